@@ -1,0 +1,12 @@
+# Benchmarks: figures printed, never run by ctest. Each bench_*.cpp is one executable.
+file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
+foreach(source ${bench_sources})
+  get_filename_component(name ${source} NAME_WE)
+  if(name MATCHES "^bench_fem" AND NOT CELLBREAK_BUILD_FEM)
+    continue()
+  endif()
+  add_executable(${name} ${source})
+  string(REGEX REPLACE "^bench_([a-z]+).*" "\\1" module ${name})
+  target_link_libraries(${name} PRIVATE cellbreak_${module} benchmark::benchmark)
+  cellbreak_warnings(${name})
+endforeach()

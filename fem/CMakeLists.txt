@@ -1,0 +1,1 @@
+# fem/: filled in by its issue.

@@ -1,0 +1,17 @@
+// The invariants of a Sample (DESIGN.md, meshes/): positive finite diameter and material
+// parameters, every cell strictly convex and counter-clockwise with positive area, the
+// cells tile the boundary polygon (areas sum to it, every interior edge shared by exactly
+// two cells), and the bond list equals the set of interior edges. validate_sample()
+// throws InputError naming `source` and the offending field on the first violation.
+#pragma once
+
+#include <string>
+
+#include "cellbreak/meshes/sample.hpp"
+
+namespace cellbreak::meshes {
+
+void validate_material(const Material& material, const std::string& source);
+void validate_sample(const Sample& sample, const std::string& source);
+
+}  // namespace cellbreak::meshes

@@ -1,0 +1,57 @@
+#include "cellbreak/meshes/result.hpp"
+
+#include <numbers>
+
+#include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/geometry.hpp"
+
+namespace cellbreak::meshes {
+
+const char* to_string(BondStateKind state) {
+  switch (state) {
+    case BondStateKind::kIntact:
+      return "intact";
+    case BondStateKind::kYielding:
+      return "yielding";
+    case BondStateKind::kBroken:
+      return "broken";
+  }
+  return "intact";
+}
+
+BondStateKind bond_state_from_string(const std::string& text, const std::string& source) {
+  if (text == "intact") return BondStateKind::kIntact;
+  if (text == "yielding") return BondStateKind::kYielding;
+  if (text == "broken") return BondStateKind::kBroken;
+  throw InputError(source + ": unknown bond state '" + text + "' (intact, yielding, broken)");
+}
+
+void fill_peak_stresses(PeakResult& peak, double diameter, double cn) {
+  peak.sigma_yy = peak.force / diameter;
+  peak.sigma_c = 2.0 * peak.force / (std::numbers::pi * diameter);
+  peak.sigma_yy_over_cn = peak.sigma_yy / cn;
+  peak.sigma_c_over_cn = peak.sigma_c / cn;
+}
+
+SampleSummary summarise_sample(const Sample& sample, const std::string& path) {
+  SampleSummary s;
+  s.path = path;
+  s.diameter = sample.diameter;
+  s.eta_target = sample.generation.eta_target;
+  s.eta_measured = sample.generation.eta_measured;
+  s.theta_deg = sample.generation.theta_deg;
+  s.configuration = sample.generation.configuration;
+  s.n_cells = static_cast<int>(sample.cells.size());
+  s.n_bonds = static_cast<int>(sample.bonds.size());
+  s.material = sample.material;
+  s.cell_centroids.reserve(sample.cells.size());
+  for (std::size_t c = 0; c < sample.cells.size(); ++c) {
+    const std::vector<Vec2> polygon = cell_polygon(sample, static_cast<int>(c));
+    s.cell_centroids.push_back(centroid(polygon));
+    s.area += signed_area(polygon);
+  }
+  for (const Bond& b : sample.bonds) s.total_bond_length += b.length;
+  return s;
+}
+
+}  // namespace cellbreak::meshes

@@ -1,0 +1,201 @@
+#include "cellbreak/meshes/sample_validation.hpp"
+
+#include <cmath>
+#include <map>
+#include <numbers>
+#include <string>
+#include <utility>
+
+#include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/geometry.hpp"
+
+namespace cellbreak::meshes {
+
+namespace {
+
+[[noreturn]] void fail(const std::string& source, const std::string& field,
+                       const std::string& what) {
+  throw InputError(source + ": " + field + ": " + what);
+}
+
+void require_positive(double x, const std::string& source, const std::string& field) {
+  if (!std::isfinite(x) || !(x > 0.0)) fail(source, field, "must be a positive finite number");
+}
+
+void require_non_negative(double x, const std::string& source, const std::string& field) {
+  if (!std::isfinite(x) || x < 0.0) fail(source, field, "must be a non-negative finite number");
+}
+
+std::string idx(const std::string& name, std::size_t i) {
+  return name + "[" + std::to_string(i) + "]";
+}
+
+// Directed edge a -> b of cell c (counter-clockwise around c).
+struct EdgeUse {
+  int cell;
+  int from;
+  int to;
+};
+
+}  // namespace
+
+void validate_material(const Material& m, const std::string& source) {
+  if (m.law != "plateau" && m.law != "mohr-brittle") {
+    fail(source, "material.law", "unknown bond law '" + m.law + "' (plateau, mohr-brittle)");
+  }
+  require_positive(m.cn, source, "material.cn");
+  require_positive(m.ct, source, "material.ct");
+  require_positive(m.gamma, source, "material.gamma");
+  require_non_negative(m.mu, source, "material.mu");
+  require_positive(m.density, source, "material.density");
+  require_positive(m.young, source, "material.young");
+  if (!std::isfinite(m.poisson) || m.poisson <= -1.0 || m.poisson >= 0.5) {
+    fail(source, "material.poisson", "must lie in (-1, 0.5)");
+  }
+}
+
+void validate_sample(const Sample& s, const std::string& source) {
+  require_positive(s.diameter, source, "geometry.diameter");
+  validate_material(s.material, source);
+  require_positive(s.loading.load_increment, source, "loading.load_increment");
+  require_positive(s.loading.time_step, source, "loading.time_step");
+  require_non_negative(s.loading.platen_friction, source, "loading.platen_friction");
+  const Generation& g = s.generation;
+  if (!std::isfinite(g.eta_target) || g.eta_target < 1.0 || g.eta_target > 10.0) {
+    fail(source, "generation.eta_target", "must lie in [1, 10]");
+  }
+  if (!std::isfinite(g.theta_deg)) fail(source, "generation.theta_deg", "must be finite");
+
+  const double radius = 0.5 * s.diameter;
+  for (std::size_t i = 0; i < s.vertices.size(); ++i) {
+    const Vec2 v = s.vertices[i];
+    if (!std::isfinite(v.x) || !std::isfinite(v.y)) {
+      fail(source, idx("geometry.vertices", i), "not finite");
+    }
+    if (norm(v) > radius * (1.0 + 1e-9)) {
+      fail(source, idx("geometry.vertices", i), "lies outside the disk of the given diameter");
+    }
+  }
+  if (s.cells.empty()) fail(source, "geometry.cells", "no cells");
+
+  const int nv = static_cast<int>(s.vertices.size());
+  std::map<std::pair<int, int>, std::vector<EdgeUse>> edges;  // ordered: deterministic errors
+  double cell_area_sum = 0.0;
+  for (std::size_t c = 0; c < s.cells.size(); ++c) {
+    const auto& cell = s.cells[c];
+    const std::string field = idx("geometry.cells", c);
+    if (cell.size() < 3) fail(source, field, "a cell needs at least 3 vertices");
+    for (int v : cell) {
+      if (v < 0 || v >= nv) fail(source, field, "vertex " + std::to_string(v) + " does not exist");
+    }
+    const std::vector<Vec2> polygon = cell_polygon(s, static_cast<int>(c));
+    const double area = signed_area(polygon);
+    if (!(area > 0.0)) fail(source, field, "non-positive area (clockwise or degenerate cell)");
+    if (!is_strictly_convex_ccw(polygon)) fail(source, field, "cell is not strictly convex");
+    cell_area_sum += area;
+    for (std::size_t k = 0; k < cell.size(); ++k) {
+      const int a = cell[k];
+      const int b = cell[(k + 1) % cell.size()];
+      if (a == b) fail(source, field, "repeated vertex");
+      edges[{std::min(a, b), std::max(a, b)}].push_back({static_cast<int>(c), a, b});
+    }
+  }
+
+  // Tiling: every edge is used once (boundary) or twice in opposite directions (interior);
+  // the boundary edges form one closed loop whose area equals the sum of cell areas.
+  std::map<std::pair<int, int>, const EdgeUse*> interior;  // (cell_i, cell_j) pairs below
+  std::map<int, int> boundary_next;                        // from -> to along the boundary
+  for (const auto& [key, uses] : edges) {
+    const std::string what = "edge " + std::to_string(key.first) + "-" + std::to_string(key.second);
+    if (uses.size() > 2) fail(source, "geometry.cells", what + " is shared by more than two cells");
+    if (uses.size() == 2) {
+      if (uses[0].from != uses[1].to || uses[0].cell == uses[1].cell) {
+        fail(source, "geometry.cells", "cells overlap along " + what);
+      }
+    } else {
+      if (!boundary_next.emplace(uses[0].from, uses[0].to).second) {
+        fail(source, "geometry.cells",
+             "cells do not tile the disk (boundary branches at vertex " +
+                 std::to_string(uses[0].from) + ")");
+      }
+    }
+  }
+  if (boundary_next.empty())
+    fail(source, "geometry.cells", "cells do not tile the disk (no boundary)");
+  std::vector<Vec2> loop;
+  const int start = boundary_next.begin()->first;
+  int at = start;
+  do {
+    loop.push_back(s.vertices[at]);
+    const auto it = boundary_next.find(at);
+    if (it == boundary_next.end() || loop.size() > boundary_next.size()) {
+      fail(source, "geometry.cells", "cells do not tile the disk (open boundary)");
+    }
+    at = it->second;
+  } while (at != start);
+  if (loop.size() != boundary_next.size()) {
+    fail(source, "geometry.cells", "cells do not tile the disk (holes or several pieces)");
+  }
+  const double boundary_area = signed_area(loop);
+  if (!(std::abs(cell_area_sum - boundary_area) <= 1e-9 * boundary_area)) {
+    fail(source, "geometry.cells", "cell areas do not sum to the area they enclose (overlap)");
+  }
+  // The region tiled is the disk: the regular boundary polygon inscribed in the circle.
+  const int m = g.boundary_segments;
+  if (m < 3) fail(source, "generation.boundary_segments", "must be at least 3");
+  const double polygon_area = 0.5 * m * radius * radius * std::sin(2.0 * std::numbers::pi / m);
+  if (!(std::abs(boundary_area - polygon_area) <= 1e-9 * polygon_area)) {
+    fail(source, "geometry.cells",
+         "cells do not tile the disk (area " + std::to_string(boundary_area) + " m^2 instead of " +
+             std::to_string(polygon_area) + " m^2)");
+  }
+
+  // Bonds: exactly the interior edges, each once, cell_i < cell_j, v0 -> v1 CCW around i.
+  const int nc = static_cast<int>(s.cells.size());
+  std::map<std::pair<int, int>, int> seen;  // edge -> bond index
+  for (std::size_t k = 0; k < s.bonds.size(); ++k) {
+    const Bond& b = s.bonds[k];
+    const std::string field = idx("geometry.bonds", k);
+    for (int c : {b.cell_i, b.cell_j}) {
+      if (c < 0 || c >= nc)
+        fail(source, field + ".cells", "cell " + std::to_string(c) + " does not exist");
+    }
+    if (b.cell_i >= b.cell_j) fail(source, field + ".cells", "expected cell_i < cell_j");
+    if (b.v0 < 0 || b.v0 >= nv || b.v1 < 0 || b.v1 >= nv) {
+      fail(source, field + ".vertices", "vertex does not exist");
+    }
+    const std::pair<int, int> key{std::min(b.v0, b.v1), std::max(b.v0, b.v1)};
+    const auto it = edges.find(key);
+    if (it == edges.end() || it->second.size() != 2) {
+      fail(source, field, "is not an interior edge shared by two cells");
+    }
+    const auto& uses = it->second;
+    const EdgeUse& ui = uses[0].cell == b.cell_i ? uses[0] : uses[1];
+    const EdgeUse& uj = uses[0].cell == b.cell_i ? uses[1] : uses[0];
+    if (ui.cell != b.cell_i || uj.cell != b.cell_j) {
+      fail(source, field + ".cells", "do not match the cells sharing that edge");
+    }
+    if (ui.from != b.v0 || ui.to != b.v1) {
+      fail(source, field + ".vertices", "must run counter-clockwise around cell_i");
+    }
+    if (!seen.emplace(key, static_cast<int>(k)).second) fail(source, field, "duplicate bond");
+    const Vec2 d = s.vertices[b.v1] - s.vertices[b.v0];
+    const double length = norm(d);
+    if (!(std::abs(b.length - length) <= 1e-9 * length)) {
+      fail(source, field + ".length", "does not match the edge length");
+    }
+    const Vec2 expected{d.y / length, -d.x / length};  // outward from cell_i
+    if (!(norm(b.normal - expected) <= 1e-9)) {
+      fail(source, field + ".normal", "is not the unit normal from cell_i to cell_j");
+    }
+  }
+  for (const auto& [key, uses] : edges) {
+    if (uses.size() == 2 && !seen.contains(key)) {
+      fail(source, "geometry.bonds",
+           "interior edge " + std::to_string(key.first) + "-" + std::to_string(key.second) +
+               " has no bond");
+    }
+  }
+}
+
+}  // namespace cellbreak::meshes
