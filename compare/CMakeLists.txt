@@ -1,1 +1,24 @@
-# compare/: filled in by its issue.
+# compare/: per-run analysis of result.json files, campaigns (child processes of the
+# cellbreak executable) and the validation report. Links no solver: it reads result
+# files through meshes' result_io.
+add_library(cellbreak_compare
+  src/branch_frame.cpp
+  src/anisotropy_tensors.cpp
+  src/micro_stress_model.cpp
+  src/weibull_fit.cpp
+  src/critical_angle.cpp
+  src/run_analysis.cpp
+  src/campaign_file.cpp
+  src/campaign_layout.cpp
+  src/campaign_runner.cpp
+  src/child_process.cpp
+  src/progress_display.cpp
+  src/campaign_analysis.cpp
+  src/gnuplot_figure.cpp
+  src/crack_pattern_svg.cpp
+  src/report_writer.cpp
+)
+target_include_directories(cellbreak_compare PUBLIC include PRIVATE src)
+target_link_libraries(cellbreak_compare PUBLIC cellbreak_meshes nlohmann_json::nlohmann_json
+  PRIVATE fmt::fmt)
+cellbreak_warnings(cellbreak_compare)

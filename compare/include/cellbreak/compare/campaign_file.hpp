@@ -1,0 +1,67 @@
+// The campaign file (JSON, format "cellbreak-campaign", documented in
+// docs/campaign-file.md): the eta values, configurations, loading angles, N0, methods,
+// material and loading parameters, the command run for each step (sample, dem, fem:
+// executable and extra arguments), the FEM E/Cn sweep, analysis settings and the
+// cross-method tolerances; and the built-in presets `quick` and `paper`. The reader is
+// strict: an unknown key, a missing required key, eta < 1, an empty list, a negative
+// tolerance... throws InputError naming the file and the field, before anything runs.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cellbreak/meshes/sample.hpp"
+
+namespace cellbreak::compare {
+
+// How one step is run: `executable` (empty = the running cellbreak itself) followed by
+// the step's own arguments (subcommand, input, -o DIR) and then `args`.
+struct StepCommand {
+  std::string executable;
+  std::vector<std::string> args;
+  double timeout_seconds = 0;  // 0 = no limit; a run over it is killed and recorded failed
+};
+
+struct Tolerances {
+  double strength_ratio = 0.15;  // |FEM/DEM - 1| of the mean sigma_yy per (eta, theta)
+  double theta_c_deg = 10.0;     // |theta_c FEM - theta_c DEM| per eta
+  double hiramatsu_eta1 = 0.2;   // |sigma_c/Cn - 1| at eta = 1, per method
+};
+
+struct CampaignSpec {
+  std::string name;
+  std::vector<double> eta;
+  int configurations = 1;
+  std::vector<double> theta_deg;
+  int n_reference = 100;
+  std::vector<std::string> methods;  // subset of {"dem", "fem"}, in this order
+  std::uint64_t seed = 1;
+  double diameter = 0.05;
+  int lloyd_iterations = 50;
+  int boundary_segments = 128;
+  meshes::Material material;
+  meshes::Loading loading;
+  StepCommand sample;
+  StepCommand dem;
+  StepCommand fem;
+  // FEM runs at each E/Cn; the first is the one compared with DEM. Empty: material.young.
+  std::vector<double> fem_young_over_cn;
+  double bin_width_deg = 5.0;
+  Tolerances tolerances;
+};
+
+inline constexpr const char* kCampaignFormat = "cellbreak-campaign";
+inline constexpr int kCampaignVersion = 1;
+
+CampaignSpec campaign_from_json(const nlohmann::json& json, const std::string& source);
+CampaignSpec read_campaign_file(const std::filesystem::path& path);
+// "quick" or "paper"; InputError otherwise.
+CampaignSpec campaign_preset(const std::string& name);
+// The spec as a campaign file (round-trips through campaign_from_json).
+nlohmann::json campaign_to_json(const CampaignSpec& spec);
+
+}  // namespace cellbreak::compare

@@ -1,0 +1,39 @@
+// Where a campaign's runs live: DIR/eta_E/config_C/theta_T/{sample.json, dem/, fem/,
+// fem_ecn_V/} with E, C, T written in shortest decimal form, and the flat, ordered list
+// of jobs (one per run and method, plus one per extra FEM E/Cn value). The order is fixed
+// (eta, configuration, theta, method), so job k is the same job for every process: ranks
+// partition the list by k mod R.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cellbreak/compare/campaign_file.hpp"
+
+namespace cellbreak::compare {
+
+struct RunKey {
+  double eta = 1;
+  int configuration = 0;
+  double theta_deg = 0;
+};
+
+struct Job {
+  int index = 0;
+  RunKey run;
+  std::string method;          // "dem" or "fem"
+  double young_over_cn = 0;    // FEM only; 0 = the sample's own E
+  bool primary = true;         // the FEM run compared with DEM (or a DEM run)
+  std::string directory_name;  // "dem", "fem", "fem_ecn_2000"
+};
+
+std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
+std::string run_label(const RunKey& run);  // "eta_3/config_0/theta_30"
+std::vector<RunKey> campaign_runs(const CampaignSpec& spec);
+std::vector<Job> campaign_jobs(const CampaignSpec& spec);
+
+// Marker of a finished job, written atomically as the job's last file.
+inline constexpr const char* kDoneMarker = "done.json";
+
+}  // namespace cellbreak::compare

@@ -1,0 +1,322 @@
+#include "cellbreak/compare/campaign_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "cellbreak/meshes/error.hpp"
+
+namespace cellbreak::compare {
+
+namespace {
+
+using nlohmann::json;
+
+// A JSON object whose keys are checked off as they are read; leftovers are errors.
+class StrictObject {
+ public:
+  StrictObject(const json& j, std::string where, const std::string& source)
+      : j_(j), where_(std::move(where)), source_(source) {
+    if (!j_.is_object()) fail("", "must be an object");
+  }
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    const std::string field = key.empty() ? where_ : (where_.empty() ? key : where_ + "." + key);
+    throw InputError(
+        fmt::format("{}: {}: {}", source_, field.empty() ? "(top level)" : field, what));
+  }
+  bool has(const std::string& key) {
+    seen_.insert(key);
+    return j_.contains(key);
+  }
+  const json& at(const std::string& key) {
+    if (!has(key)) fail(key, "missing");
+    return j_.at(key);
+  }
+  double number(const std::string& key, double fallback, bool required = false) {
+    if (!has(key)) {
+      if (required) fail(key, "missing");
+      return fallback;
+    }
+    const json& v = j_.at(key);
+    if (!v.is_number()) fail(key, "must be a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(key, "must be finite");
+    return x;
+  }
+  int integer(const std::string& key, int fallback, bool required = false) {
+    if (!has(key)) {
+      if (required) fail(key, "missing");
+      return fallback;
+    }
+    const json& v = j_.at(key);
+    if (!v.is_number_integer()) fail(key, "must be an integer");
+    return v.get<int>();
+  }
+  std::string text(const std::string& key, const std::string& fallback) {
+    if (!has(key)) return fallback;
+    if (!j_.at(key).is_string()) fail(key, "must be a string");
+    return j_.at(key).get<std::string>();
+  }
+  std::vector<double> numbers(const std::string& key, bool required) {
+    if (!has(key)) {
+      if (required) fail(key, "missing");
+      return {};
+    }
+    const json& v = j_.at(key);
+    if (!v.is_array()) fail(key, "must be a list of numbers");
+    std::vector<double> out;
+    for (const auto& e : v) {
+      if (!e.is_number() || !std::isfinite(e.get<double>())) fail(key, "must be a list of numbers");
+      out.push_back(e.get<double>());
+    }
+    return out;
+  }
+  std::vector<std::string> texts(const std::string& key) {
+    if (!has(key)) return {};
+    const json& v = j_.at(key);
+    if (!v.is_array()) fail(key, "must be a list of strings");
+    std::vector<std::string> out;
+    for (const auto& e : v) {
+      if (!e.is_string()) fail(key, "must be a list of strings");
+      out.push_back(e.get<std::string>());
+    }
+    return out;
+  }
+  void finish() const {
+    for (auto it = j_.begin(); it != j_.end(); ++it) {
+      if (!seen_.count(it.key())) fail(it.key(), "unknown key");
+    }
+  }
+  std::string child(const std::string& key) const {
+    return where_.empty() ? key : where_ + "." + key;
+  }
+
+ private:
+  const json& j_;
+  std::string where_;
+  const std::string& source_;
+  std::set<std::string> seen_;
+};
+
+StepCommand read_step(const json& j, const std::string& where, const std::string& source) {
+  StrictObject o(j, where, source);
+  StepCommand s;
+  s.executable = o.text("executable", "");
+  s.args = o.texts("args");
+  s.timeout_seconds = o.number("timeout_seconds", 0.0);
+  if (s.timeout_seconds < 0) o.fail("timeout_seconds", "must be >= 0");
+  o.finish();
+  return s;
+}
+
+json step_to_json(const StepCommand& s) {
+  return json{
+      {"executable", s.executable}, {"args", s.args}, {"timeout_seconds", s.timeout_seconds}};
+}
+
+}  // namespace
+
+CampaignSpec campaign_from_json(const json& j, const std::string& source) {
+  StrictObject o(j, "", source);
+  if (o.text("format", "") != kCampaignFormat) {
+    o.fail("format", fmt::format("must be \"{}\"", kCampaignFormat));
+  }
+  if (o.integer("version", 0, true) != kCampaignVersion) {
+    o.fail("version", fmt::format("must be {}", kCampaignVersion));
+  }
+  CampaignSpec c;
+  c.name = o.text("name", "campaign");
+  if (c.name.empty()) o.fail("name", "must not be empty");
+  c.eta = o.numbers("eta", true);
+  if (c.eta.empty()) o.fail("eta", "must not be empty");
+  for (double e : c.eta) {
+    if (e < 1.0) o.fail("eta", fmt::format("{} < 1 (eta is long over short size)", e));
+  }
+  c.configurations = o.integer("configurations", 1, true);
+  if (c.configurations < 1) o.fail("configurations", "must be >= 1");
+  c.theta_deg = o.numbers("theta_deg", true);
+  if (c.theta_deg.empty()) o.fail("theta_deg", "must not be empty");
+  for (double t : c.theta_deg) {
+    if (t < 0 || t > 90) o.fail("theta_deg", fmt::format("{} outside [0, 90]", t));
+  }
+  for (std::size_t i = 1; i < c.theta_deg.size(); ++i) {
+    if (!(c.theta_deg[i] > c.theta_deg[i - 1])) o.fail("theta_deg", "must increase strictly");
+  }
+  for (std::size_t i = 1; i < c.eta.size(); ++i) {
+    if (!(c.eta[i] > c.eta[i - 1])) o.fail("eta", "must increase strictly");
+  }
+  c.n_reference = o.integer("n_reference", 100, true);
+  if (c.n_reference < 4) o.fail("n_reference", "must be >= 4");
+  c.methods = o.texts("methods");
+  if (c.methods.empty()) o.fail("methods", "must name at least one of dem, fem");
+  {
+    std::vector<std::string> ordered;
+    for (const char* m : {"dem", "fem"}) {
+      for (const auto& given : c.methods) {
+        if (given == m && std::find(ordered.begin(), ordered.end(), given) == ordered.end()) {
+          ordered.push_back(given);
+        }
+      }
+    }
+    for (const auto& given : c.methods) {
+      if (given != "dem" && given != "fem")
+        o.fail("methods", fmt::format("unknown method '{}'", given));
+    }
+    c.methods = ordered;
+  }
+  if (o.has("seed")) {
+    const json& s = o.at("seed");
+    if (!s.is_number_unsigned()) o.fail("seed", "must be a non-negative integer");
+    c.seed = s.get<std::uint64_t>();
+  }
+  c.diameter = o.number("diameter", c.diameter);
+  if (!(c.diameter > 0)) o.fail("diameter", "must be > 0");
+  c.lloyd_iterations = o.integer("lloyd_iterations", c.lloyd_iterations);
+  if (c.lloyd_iterations < 0) o.fail("lloyd_iterations", "must be >= 0");
+  c.boundary_segments = o.integer("boundary_segments", c.boundary_segments);
+  if (c.boundary_segments < 8) o.fail("boundary_segments", "must be >= 8");
+  if (o.has("material")) {
+    StrictObject m(o.at("material"), "material", source);
+    auto& mat = c.material;
+    mat.law = m.text("law", mat.law);
+    if (mat.law != "plateau" && mat.law != "mohr-brittle")
+      m.fail("law", "must be plateau or mohr-brittle");
+    const auto positive = [&](const char* key, double& v) {
+      v = m.number(key, v);
+      if (!(v > 0)) m.fail(key, "must be > 0");
+    };
+    positive("cn", mat.cn);
+    positive("ct", mat.ct);
+    positive("gamma", mat.gamma);
+    positive("density", mat.density);
+    positive("young", mat.young);
+    mat.mu = m.number("mu", mat.mu);
+    if (mat.mu < 0) m.fail("mu", "must be >= 0");
+    mat.poisson = m.number("poisson", mat.poisson);
+    if (!(mat.poisson > -1 && mat.poisson < 0.5)) m.fail("poisson", "must lie in (-1, 0.5)");
+    m.finish();
+  }
+  if (o.has("loading")) {
+    StrictObject l(o.at("loading"), "loading", source);
+    auto& ld = c.loading;
+    ld.load_increment = l.number("load_increment", ld.load_increment);
+    if (!(ld.load_increment > 0)) l.fail("load_increment", "must be > 0");
+    ld.time_step = l.number("time_step", ld.time_step);
+    if (!(ld.time_step > 0)) l.fail("time_step", "must be > 0");
+    ld.platen_friction = l.number("platen_friction", ld.platen_friction);
+    if (ld.platen_friction < 0) l.fail("platen_friction", "must be >= 0");
+    l.finish();
+  }
+  if (o.has("commands")) {
+    StrictObject s(o.at("commands"), "commands", source);
+    if (s.has("sample")) c.sample = read_step(s.at("sample"), s.child("sample"), source);
+    if (s.has("dem")) c.dem = read_step(s.at("dem"), s.child("dem"), source);
+    if (s.has("fem")) c.fem = read_step(s.at("fem"), s.child("fem"), source);
+    s.finish();
+  }
+  c.fem_young_over_cn = o.numbers("fem_young_over_cn", false);
+  for (double v : c.fem_young_over_cn) {
+    if (!(v > 0)) o.fail("fem_young_over_cn", fmt::format("{} must be > 0", v));
+  }
+  if (o.has("analysis")) {
+    StrictObject a(o.at("analysis"), "analysis", source);
+    c.bin_width_deg = a.number("bin_width_deg", c.bin_width_deg);
+    const double bins = 180.0 / c.bin_width_deg;
+    if (!(c.bin_width_deg > 0) || std::abs(bins - std::round(bins)) > 1e-9 || bins < 4) {
+      a.fail("bin_width_deg", "180 must hold a whole number (>= 4) of bins");
+    }
+    a.finish();
+  }
+  if (o.has("tolerances")) {
+    StrictObject t(o.at("tolerances"), "tolerances", source);
+    auto& tol = c.tolerances;
+    const auto nonnegative = [&](const char* key, double& v) {
+      v = t.number(key, v);
+      if (v < 0) t.fail(key, fmt::format("{} < 0", v));
+    };
+    nonnegative("strength_ratio", tol.strength_ratio);
+    nonnegative("theta_c_deg", tol.theta_c_deg);
+    nonnegative("hiramatsu_eta1", tol.hiramatsu_eta1);
+    t.finish();
+  }
+  o.finish();
+  return c;
+}
+
+CampaignSpec read_campaign_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(fmt::format("{}: cannot open campaign file", path.string()));
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  json j;
+  try {
+    j = json::parse(buffer.str());
+  } catch (const json::parse_error& e) {
+    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
+  }
+  return campaign_from_json(j, path.string());
+}
+
+json campaign_to_json(const CampaignSpec& c) {
+  json j;
+  j["format"] = kCampaignFormat;
+  j["version"] = kCampaignVersion;
+  j["name"] = c.name;
+  j["eta"] = c.eta;
+  j["configurations"] = c.configurations;
+  j["theta_deg"] = c.theta_deg;
+  j["n_reference"] = c.n_reference;
+  j["methods"] = c.methods;
+  j["seed"] = c.seed;
+  j["diameter"] = c.diameter;
+  j["lloyd_iterations"] = c.lloyd_iterations;
+  j["boundary_segments"] = c.boundary_segments;
+  j["material"] = {{"law", c.material.law},     {"cn", c.material.cn},
+                   {"ct", c.material.ct},       {"gamma", c.material.gamma},
+                   {"mu", c.material.mu},       {"density", c.material.density},
+                   {"young", c.material.young}, {"poisson", c.material.poisson}};
+  j["loading"] = {{"load_increment", c.loading.load_increment},
+                  {"time_step", c.loading.time_step},
+                  {"platen_friction", c.loading.platen_friction}};
+  j["commands"] = {{"sample", step_to_json(c.sample)},
+                   {"dem", step_to_json(c.dem)},
+                   {"fem", step_to_json(c.fem)}};
+  j["fem_young_over_cn"] = c.fem_young_over_cn;
+  j["analysis"] = {{"bin_width_deg", c.bin_width_deg}};
+  j["tolerances"] = {{"strength_ratio", c.tolerances.strength_ratio},
+                     {"theta_c_deg", c.tolerances.theta_c_deg},
+                     {"hiramatsu_eta1", c.tolerances.hiramatsu_eta1}};
+  return j;
+}
+
+CampaignSpec campaign_preset(const std::string& name) {
+  CampaignSpec c;
+  c.methods = {"dem", "fem"};
+  if (name == "quick") {
+    c.name = "quick";
+    c.eta = {1, 3};
+    c.configurations = 1;
+    c.theta_deg = {0, 30, 60, 90};
+    c.n_reference = 100;
+    c.lloyd_iterations = 30;
+    // Every run of the quick preset is bounded so that the whole campaign stays within
+    // its 10-minute budget on 2 cores; a run over the limit is recorded as failed.
+    c.dem.timeout_seconds = 240;
+    c.fem.timeout_seconds = 240;
+  } else if (name == "paper") {
+    c.name = "paper";
+    c.eta = {1, 2, 3, 4, 5, 6};
+    c.configurations = 5;
+    for (int t = 0; t <= 90; t += 5) c.theta_deg.push_back(t);
+    c.n_reference = 400;
+  } else {
+    throw InputError(fmt::format("--preset: unknown preset '{}' (quick, paper)", name));
+  }
+  return c;
+}
+
+}  // namespace cellbreak::compare

@@ -1,0 +1,48 @@
+#include "cellbreak/compare/campaign_layout.hpp"
+
+#include <fmt/format.h>
+
+namespace cellbreak::compare {
+
+std::string run_label(const RunKey& run) {
+  return fmt::format("eta_{}/config_{}/theta_{}", run.eta, run.configuration, run.theta_deg);
+}
+
+std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run) {
+  return root / fmt::format("eta_{}", run.eta) / fmt::format("config_{}", run.configuration) /
+         fmt::format("theta_{}", run.theta_deg);
+}
+
+std::vector<RunKey> campaign_runs(const CampaignSpec& spec) {
+  std::vector<RunKey> runs;
+  for (double eta : spec.eta) {
+    for (int c = 0; c < spec.configurations; ++c) {
+      for (double theta : spec.theta_deg) runs.push_back({eta, c, theta});
+    }
+  }
+  return runs;
+}
+
+std::vector<Job> campaign_jobs(const CampaignSpec& spec) {
+  std::vector<Job> jobs;
+  for (const RunKey& run : campaign_runs(spec)) {
+    for (const std::string& method : spec.methods) {
+      if (method == "dem") {
+        jobs.push_back({static_cast<int>(jobs.size()), run, "dem", 0.0, true, "dem"});
+        continue;
+      }
+      if (spec.fem_young_over_cn.empty()) {
+        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", 0.0, true, "fem"});
+        continue;
+      }
+      for (std::size_t k = 0; k < spec.fem_young_over_cn.size(); ++k) {
+        const double v = spec.fem_young_over_cn[k];
+        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", v, k == 0,
+                        k == 0 ? std::string("fem") : fmt::format("fem_ecn_{}", v)});
+      }
+    }
+  }
+  return jobs;
+}
+
+}  // namespace cellbreak::compare

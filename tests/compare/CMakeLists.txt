@@ -1,0 +1,20 @@
+cellbreak_add_test(compare_analysis_tests
+  SOURCES anisotropy_tensors_test.cpp micro_stress_model_test.cpp weibull_fit_test.cpp
+          critical_angle_test.cpp
+  LIBS cellbreak_compare)
+
+# Stand-in for `cellbreak dem|fem` in the campaign tests (deterministic synthetic results).
+add_executable(compare_fake_solver fake_solver.cpp)
+target_link_libraries(compare_fake_solver PRIVATE cellbreak_meshes)
+cellbreak_warnings(compare_fake_solver)
+
+cellbreak_add_test(compare_campaign_tests
+  SOURCES campaign_test.cpp
+  LIBS cellbreak_compare)
+target_compile_definitions(compare_campaign_tests PRIVATE
+  FAKE_SOLVER="$<TARGET_FILE:compare_fake_solver>")
+add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
+
+cellbreak_add_test(compare_report_tests
+  SOURCES report_test.cpp
+  LIBS cellbreak_compare)

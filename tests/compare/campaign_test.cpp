@@ -1,0 +1,359 @@
+// Campaign machinery through the real `cellbreak` executable (CELLBREAK_EXE) with a tiny
+// campaign whose solver steps are the deterministic compare_fake_solver (the solvers have
+// their own tests; these check running, resuming, partitioning and failure records).
+#include <gtest/gtest.h>
+
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+#include "cellbreak/compare/campaign_file.hpp"
+#include "cellbreak/compare/campaign_layout.hpp"
+#include "cellbreak/compare/campaign_runner.hpp"
+#include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+
+namespace cellbreak::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string cellbreak_exe() {
+  const char* e = std::getenv("CELLBREAK_EXE");
+  return e != nullptr ? e : "";
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d =
+      fs::temp_directory_path() / ("cellbreak_compare_test_" + std::to_string(getpid())) / name;
+  fs::remove_all(d);
+  fs::create_directories(d.parent_path());
+  return d;
+}
+
+// A tiny campaign: eta {1, 2}, theta {0, 45, 90}, one configuration, N0 = 24.
+json tiny_campaign(double sleep_s = 0.0) {
+  const std::vector<std::string> dem_args{"--strength-factor", "1", "--sleep",
+                                          std::to_string(sleep_s)};
+  const std::vector<std::string> fem_args{"--strength-factor", "1.05", "--sleep",
+                                          std::to_string(sleep_s)};
+  return {{"format", "cellbreak-campaign"},
+          {"version", 1},
+          {"name", "tiny"},
+          {"eta", {1, 2}},
+          {"configurations", 1},
+          {"theta_deg", {0, 45, 90}},
+          {"n_reference", 24},
+          {"lloyd_iterations", 5},
+          {"boundary_segments", 32},
+          {"methods", {"dem", "fem"}},
+          {"commands",
+           {{"dem", {{"executable", FAKE_SOLVER}, {"args", dem_args}}},
+            {"fem", {{"executable", FAKE_SOLVER}, {"args", fem_args}}}}}};
+}
+
+fs::path write_campaign(const fs::path& dir, const json& j) {
+  fs::create_directories(dir);
+  const fs::path file = dir / "campaign_in.json";
+  std::ofstream(file) << j.dump(2);
+  return file;
+}
+
+ChildOutcome run_cellbreak(const std::vector<std::string>& args, const fs::path& log_dir) {
+  std::vector<std::string> argv{cellbreak_exe()};
+  argv.insert(argv.end(), args.begin(), args.end());
+  fs::create_directories(log_dir);
+  return run_child_process(argv, log_dir / "stdout.txt", log_dir / "stderr.txt", 300);
+}
+
+int count_done(const fs::path& root) {
+  int n = 0;
+  if (!fs::exists(root)) return 0;
+  for (const auto& e : fs::recursive_directory_iterator(root)) {
+    if (e.path().filename() == kDoneMarker) ++n;
+  }
+  return n;
+}
+
+class Campaign : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (cellbreak_exe().empty()) GTEST_SKIP() << "CELLBREAK_EXE not set";
+  }
+  // Keep the directories of a failed test for inspection.
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(fresh_dir("x").parent_path());
+  }
+};
+
+TEST(CampaignFile, BadFilesThrowNamingTheField) {
+  const auto expect_error = [](json j, const std::string& field) {
+    try {
+      (void)campaign_from_json(j, "bad.json");
+      ADD_FAILURE() << "no error for " << field;
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+    }
+  };
+  json j = tiny_campaign();
+  EXPECT_NO_THROW((void)campaign_from_json(j, "good.json"));
+  json unknown = j;
+  unknown["etas"] = {1};
+  expect_error(unknown, "etas");
+  json low = j;
+  low["eta"] = {0.5, 2};
+  expect_error(low, "eta");
+  json empty = j;
+  empty["theta_deg"] = json::array();
+  expect_error(empty, "theta_deg");
+  json tol = j;
+  tol["tolerances"] = {{"strength_ratio", -0.1}};
+  expect_error(tol, "tolerances.strength_ratio");
+  json nested = j;
+  nested["material"] = {{"cn", 1e7}, {"colour", 3}};
+  expect_error(nested, "material.colour");
+  json method = j;
+  method["methods"] = {"dem", "xfem"};
+  expect_error(method, "methods");
+}
+
+TEST(CampaignFile, PresetsAndRoundTrip) {
+  const auto quick = campaign_preset("quick");
+  EXPECT_EQ(quick.eta, (std::vector<double>{1, 3}));
+  EXPECT_EQ(quick.theta_deg, (std::vector<double>{0, 30, 60, 90}));
+  EXPECT_EQ(quick.configurations, 1);
+  EXPECT_EQ(quick.n_reference, 100);
+  EXPECT_EQ(campaign_jobs(quick).size(), 16u);
+  const auto paper = campaign_preset("paper");
+  EXPECT_EQ(paper.eta.size(), 6u);
+  EXPECT_EQ(paper.theta_deg.size(), 19u);
+  EXPECT_EQ(paper.configurations, 5);
+  EXPECT_EQ(paper.n_reference, 400);
+  EXPECT_THROW(campaign_preset("huge"), InputError);
+  const json again = campaign_to_json(campaign_from_json(campaign_to_json(paper), "x"));
+  EXPECT_EQ(again, campaign_to_json(paper));
+}
+
+TEST_F(Campaign, BadCampaignFileRunsNothing) {
+  const fs::path dir = fresh_dir("bad");
+  std::vector<std::pair<json, std::string>> cases;
+  json j = tiny_campaign();
+  j["theta"] = {0};
+  cases.push_back({j, "theta: unknown key"});
+  j = tiny_campaign();
+  j["eta"] = {0.5};
+  cases.push_back({j, "eta: 0.5 < 1"});
+  j = tiny_campaign();
+  j["theta_deg"] = json::array();
+  cases.push_back({j, "theta_deg: must not be empty"});
+  j = tiny_campaign();
+  j["tolerances"] = {{"theta_c_deg", -1}};
+  cases.push_back({j, "tolerances.theta_c_deg: -1 < 0"});
+  for (std::size_t k = 0; k < cases.size(); ++k) {
+    const fs::path file = write_campaign(dir / ("in" + std::to_string(k)), cases[k].first);
+    const fs::path out = dir / ("out" + std::to_string(k));
+    const auto o = run_cellbreak({"campaign", file.string(), "-o", out.string()}, dir / "log");
+    EXPECT_EQ(o.exit_code, 2) << cases[k].second;
+    const std::string message = last_line_of(dir / "log" / "stderr.txt");
+    EXPECT_NE(message.find(cases[k].second), std::string::npos) << message;
+    EXPECT_NE(message.find(file.string()), std::string::npos) << message;
+    EXPECT_FALSE(fs::exists(out)) << cases[k].second;
+  }
+}
+
+TEST_F(Campaign, SerialThreadedAndRankPartitionedRunsGiveTheSameSummary) {
+  const fs::path dir = fresh_dir("parallel");
+  const fs::path file = write_campaign(dir / "in", tiny_campaign());
+  const auto serial = run_cellbreak(
+      {"campaign", file.string(), "-o", (dir / "j1").string(), "-j", "1"}, dir / "log1");
+  // Fake strengths differ by 5 %: within the default 15 %, so the verdicts pass.
+  EXPECT_EQ(serial.exit_code, 0) << last_line_of(dir / "log1" / "stderr.txt");
+  const auto threaded = run_cellbreak(
+      {"campaign", file.string(), "-o", (dir / "j2").string(), "-j", "2"}, dir / "log2");
+  EXPECT_EQ(threaded.exit_code, 0);
+  // Two "ranks" as mpirun starts them: same command, OMPI_COMM_WORLD_RANK/SIZE set.
+  std::vector<pid_t> ranks;
+  for (int r = 0; r < 2; ++r) {
+    const pid_t pid = fork();
+    if (pid == 0) {
+      setenv("OMPI_COMM_WORLD_RANK", std::to_string(r).c_str(), 1);
+      setenv("OMPI_COMM_WORLD_SIZE", "2", 1);
+      const std::string out = (dir / "np2").string();
+      const std::string log = (dir / ("rank" + std::to_string(r) + ".txt")).string();
+      freopen(log.c_str(), "w", stderr);
+      freopen("/dev/null", "w", stdout);
+      execl(cellbreak_exe().c_str(), cellbreak_exe().c_str(), "campaign", file.c_str(), "-o",
+            out.c_str(), (char*)nullptr);
+      _exit(127);
+    }
+    ranks.push_back(pid);
+  }
+  for (pid_t pid : ranks) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status));
+  }
+  const std::string a = read_text(dir / "j1" / "report" / "summary.json");
+  ASSERT_FALSE(a.empty());
+  EXPECT_EQ(a, read_text(dir / "j2" / "report" / "summary.json"));
+  EXPECT_EQ(a, read_text(dir / "np2" / "report" / "summary.json"));
+  // The numbers come from the runs: FEM/DEM = 1.05 exactly, as the fake solver was told.
+  const json s = json::parse(a);
+  ASSERT_EQ(s["strength_ratio"].size(), 6u);
+  for (const auto& r : s["strength_ratio"]) EXPECT_NEAR(r["ratio"].get<double>(), 1.05, 1e-12);
+  EXPECT_EQ(s["counts"]["ok"], 12);
+  EXPECT_TRUE(s["all_passed"].get<bool>());
+  // Rank 1 ran only odd jobs: its log lists 6 jobs.
+  EXPECT_NE(read_text(dir / "rank1.txt").find("6 jobs"), std::string::npos);
+  // And under the real launcher.
+  if (access("/usr/bin/mpirun", X_OK) == 0) {
+    const std::vector<std::string> argv{"/usr/bin/mpirun",
+                                        "--allow-run-as-root",
+                                        "--oversubscribe",
+                                        "-np",
+                                        "2",
+                                        cellbreak_exe(),
+                                        "campaign",
+                                        file.string(),
+                                        "-o",
+                                        (dir / "mpirun").string()};
+    const auto o = run_child_process(argv, dir / "mpirun.out", dir / "mpirun.err", 300);
+    EXPECT_EQ(o.exit_code, 0) << last_line_of(dir / "mpirun.err");
+    EXPECT_EQ(a, read_text(dir / "mpirun" / "report" / "summary.json"));
+  }
+}
+
+TEST_F(Campaign, TighterToleranceFailsTheVerdictAndTheExitStatus) {
+  const fs::path dir = fresh_dir("tight");
+  json j = tiny_campaign();
+  j["eta"] = {2};
+  j["theta_deg"] = {0, 90};
+  j["tolerances"] = {{"strength_ratio", 0.01}};
+  const fs::path file = write_campaign(dir / "in", j);
+  const auto o =
+      run_cellbreak({"campaign", file.string(), "-o", (dir / "out").string()}, dir / "log");
+  EXPECT_EQ(o.exit_code, 1);
+  const json s = json::parse(read_text(dir / "out" / "report" / "summary.json"));
+  EXPECT_FALSE(s["all_passed"].get<bool>());
+}
+
+TEST_F(Campaign, FailedRunIsRecordedAndTheCampaignGoesOn) {
+  const fs::path dir = fresh_dir("failing");
+  json j = tiny_campaign();
+  j["commands"]["fem"]["args"] = {"--strength-factor", "1.05", "--fail-if-theta", "45"};
+  const fs::path file = write_campaign(dir / "in", j);
+  const auto o =
+      run_cellbreak({"campaign", file.string(), "-o", (dir / "out").string()}, dir / "log");
+  EXPECT_EQ(o.exit_code, 1);
+  const json done = json::parse(read_text(dir / "out/eta_2/config_0/theta_45/fem/done.json"));
+  EXPECT_EQ(done["status"], "failed");
+  EXPECT_EQ(done["exit_code"], 3);
+  EXPECT_NE(done["error"].get<std::string>().find("exit code 3: fake solver: asked to fail"),
+            std::string::npos);
+  const json s = json::parse(read_text(dir / "out" / "report" / "summary.json"));
+  EXPECT_EQ(s["counts"]["failed"], 2);
+  EXPECT_EQ(s["counts"]["ok"], 10);
+}
+
+TEST_F(Campaign, KilledCampaignResumesWithoutRedoingFinishedRuns) {
+  const fs::path dir = fresh_dir("kill");
+  const fs::path file = write_campaign(dir / "in", tiny_campaign(0.4));
+  const fs::path out = dir / "out";
+  const pid_t pid = fork();
+  if (pid == 0) {
+    freopen("/dev/null", "w", stdout);
+    freopen((dir / "first.txt").c_str(), "w", stderr);
+    execl(cellbreak_exe().c_str(), cellbreak_exe().c_str(), "campaign", file.c_str(), "-o",
+          out.c_str(), "-j", "1", (char*)nullptr);
+    _exit(127);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  while (count_done(out) < 4 &&
+         std::chrono::steady_clock::now() - start < std::chrono::seconds(60)) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  kill(pid, SIGKILL);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // children die by PDEATHSIG
+  const int finished = count_done(out);
+  ASSERT_GE(finished, 4);
+  ASSERT_LT(finished, 12);
+  // No half-written file: every JSON file under a final name parses; unfinished work is only
+  // under *.partial names.
+  std::map<std::string, fs::file_time_type> stamps;
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    const std::string p = e.path().string();
+    if (p.find(".partial") != std::string::npos || !e.is_regular_file()) continue;
+    EXPECT_EQ(p.find(".tmp."), std::string::npos) << p;
+    if (e.path().extension() == ".json") {
+      json parsed;
+      EXPECT_NO_THROW(parsed = json::parse(read_text(e.path()))) << p;
+    }
+    if (e.path().filename() == kDoneMarker) stamps[p] = fs::last_write_time(e.path());
+  }
+  EXPECT_EQ(static_cast<int>(stamps.size()), finished);
+  const auto resumed =
+      run_cellbreak({"campaign", file.string(), "-o", out.string(), "-j", "1"}, dir / "log");
+  EXPECT_EQ(resumed.exit_code, 0);
+  for (const auto& [p, t] : stamps) EXPECT_EQ(fs::last_write_time(p), t) << p << " was redone";
+  EXPECT_EQ(count_done(out), 12);
+  const auto fresh = run_cellbreak(
+      {"campaign", file.string(), "-o", (dir / "fresh").string(), "-j", "2"}, dir / "log2");
+  EXPECT_EQ(fresh.exit_code, 0);
+  EXPECT_EQ(read_text(out / "report" / "summary.json"),
+            read_text(dir / "fresh" / "report" / "summary.json"));
+}
+
+}  // namespace
+}  // namespace cellbreak::compare
+
+namespace cellbreak::compare {
+namespace {
+
+TEST_F(Campaign, FemYoungModulusSweepRunsEachValueOnTheSameSample) {
+  const fs::path dir = fresh_dir("sweep");
+  json j = tiny_campaign();
+  j["eta"] = {2};
+  j["theta_deg"] = {0};
+  j["methods"] = {"fem"};
+  j["fem_young_over_cn"] = {5000, 1000};
+  const fs::path file = write_campaign(dir / "in", j);
+  const fs::path out = dir / "out";
+  run_cellbreak({"campaign", file.string(), "-o", out.string()}, dir / "log");
+  const fs::path run = out / "eta_2/config_0/theta_0";
+  const auto base = meshes::read_sample(run / "sample.json");
+  const auto low = meshes::read_sample(run / "sample_ecn_5000.json");
+  const auto high = meshes::read_sample(run / "sample_ecn_1000.json");
+  EXPECT_EQ(low.material.young, 5000 * base.material.cn);
+  EXPECT_EQ(high.material.young, 1000 * base.material.cn);
+  EXPECT_EQ(high.cells, base.cells);
+  EXPECT_TRUE(job_finished(run / "fem"));
+  EXPECT_TRUE(job_finished(run / "fem_ecn_1000"));
+  const json s = json::parse(read_text(out / "report" / "summary.json"));
+  ASSERT_EQ(s["fem_sweep"].size(), 2u);
+  EXPECT_EQ(s["fem_sweep"][1]["young_over_cn"], 1000.0);
+  EXPECT_EQ(s["fem_sweep"][1]["sigma_yy_over_cn"]["n"], 1);
+}
+
+}  // namespace
+}  // namespace cellbreak::compare

@@ -1,0 +1,54 @@
+// A stand-in for `cellbreak dem|fem` in the campaign tests (the real solvers take minutes
+// and are tested in their own modules): reads a sample.json and writes a result.json,
+// curve.csv, an interfaces .vtp and a .pvd, all deterministic functions of the sample.
+// Usage: compare_fake_solver METHOD SAMPLE -o DIR [--strength-factor F] [--sleep S]
+//        [--fail-if-theta T]
+// The outputs are those of synthetic_result.hpp.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <numbers>
+#include <string>
+#include <thread>
+
+#include "cellbreak/meshes/sample_io.hpp"
+#include "synthetic_result.hpp"
+
+namespace fs = std::filesystem;
+using namespace cellbreak::meshes;
+
+int main(int argc, char** argv) {
+  if (argc < 5 || std::string(argv[3]) != "-o") {
+    std::fprintf(stderr, "usage: compare_fake_solver METHOD SAMPLE -o DIR [options]\n");
+    return 2;
+  }
+  const std::string method = argv[1];
+  const fs::path sample_path = argv[2], dir = argv[4];
+  double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0;
+  for (int i = 5; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    const double value = std::atof(argv[i + 1]);
+    if (key == "--strength-factor")
+      factor = value;
+    else if (key == "--sleep")
+      sleep_s = value;
+    else if (key == "--fail-if-theta")
+      fail_theta = value;
+  }
+  try {
+    const Sample sample = read_sample(sample_path);
+    const auto& g = sample.generation;
+    if (std::abs(g.theta_deg - fail_theta) < 1e-9) {
+      std::fprintf(stderr, "working...\nfake solver: asked to fail at theta %g\n", g.theta_deg);
+      return 3;
+    }
+    std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s));
+    cellbreak::compare::testing::write_synthetic_run(sample, sample_path, method, factor, dir);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "fake solver: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,219 @@
+// The campaign analysis and the report on result.json files written with meshes'
+// write_result from synthetic data (synthetic_result.hpp): numbers in summary.json against
+// the synthetic closed forms, every figure present with its CSV and SVG, no broken local
+// link, and the page rendered by headless Chromium is not blank.
+#include <gtest/gtest.h>
+
+#include <unistd.h>
+
+#include <fstream>
+#include <regex>
+#include <set>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "cellbreak/compare/campaign_analysis.hpp"
+#include "cellbreak/compare/campaign_layout.hpp"
+#include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/compare/report_writer.hpp"
+#include "cellbreak/meshes/atomic_file.hpp"
+#include "cellbreak/meshes/sample_generator.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+#include "synthetic_result.hpp"
+
+namespace cellbreak::compare {
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+CampaignSpec synthetic_spec() {
+  CampaignSpec spec;
+  spec.name = "synthetic";
+  spec.eta = {1, 2};
+  spec.configurations = 2;
+  spec.theta_deg = {0, 15, 30, 45, 60, 75, 90};
+  spec.n_reference = 24;
+  spec.methods = {"dem", "fem"};
+  return spec;
+}
+
+// Writes every run of the spec as the campaign runner would leave it.
+fs::path make_synthetic_campaign(const CampaignSpec& spec) {
+  const fs::path root =
+      fs::temp_directory_path() / ("cellbreak_report_test_" + std::to_string(getpid()));
+  fs::remove_all(root);
+  for (const RunKey& run : campaign_runs(spec)) {
+    meshes::GeneratorParameters p;
+    p.eta = run.eta;
+    p.configuration = run.configuration;
+    p.theta_deg = run.theta_deg;
+    p.n_reference = spec.n_reference;
+    p.lloyd_iterations = 5;
+    p.boundary_segments = 32;
+    const meshes::Sample sample = meshes::generate_sample(p);
+    const fs::path dir = run_directory(root, run);
+    fs::create_directories(dir);
+    meshes::write_sample(sample, dir / "sample.json");
+    for (const auto& method : spec.methods) {
+      testing::write_synthetic_run(sample, dir / "sample.json", method, method == "dem" ? 1.0 : 0.9,
+                                   dir / method);
+      write_file_atomically(dir / method / kDoneMarker, "{\"status\": \"ok\"}\n");
+    }
+  }
+  return root;
+}
+
+class Report : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    spec_ = new CampaignSpec(synthetic_spec());
+    root_ = new fs::path(make_synthetic_campaign(*spec_));
+    summary_ = new json(analyse_campaign(*spec_, *root_));
+    passed_ = write_report(*spec_, *summary_, *root_);
+  }
+  static void TearDownTestSuite() {
+    fs::remove_all(*root_);
+    delete spec_;
+    delete root_;
+    delete summary_;
+  }
+  static CampaignSpec* spec_;
+  static fs::path* root_;
+  static json* summary_;
+  static bool passed_;
+};
+CampaignSpec* Report::spec_ = nullptr;
+fs::path* Report::root_ = nullptr;
+json* Report::summary_ = nullptr;
+bool Report::passed_ = false;
+
+TEST_F(Report, SummaryNumbersFollowTheSyntheticRuns) {
+  const json& s = *summary_;
+  EXPECT_EQ(s["counts"]["ok"], 56);
+  // FEM was written 10 % weaker: the ratio is 0.9 everywhere, inside the default 15 %.
+  for (const auto& r : s["strength_ratio"]) EXPECT_NEAR(r["ratio"].get<double>(), 0.9, 1e-12);
+  // Mean over the 2 configurations of 1.55 + 0.01 c at eta 1: 1.555, std 0.00707.
+  const auto& p = s["per_eta"][0]["dem"]["curve"][3]["sigma_yy_over_cn"];
+  EXPECT_NEAR(p["mean"].get<double>(), 1.555, 1e-12);
+  EXPECT_NEAR(p["std"].get<double>(), 0.01 / std::sqrt(2.0), 1e-12);
+  // Hiramatsu: sigma_c = (2/pi) sigma_yy: 0.990 (DEM) and 0.891 (FEM) at eta 1, inside 0.2.
+  EXPECT_NEAR(s["per_eta"][0]["dem"]["hiramatsu_sigma_c_over_cn"]["mean"].get<double>(),
+              2.0 / std::numbers::pi * 1.555, 1e-12);
+  EXPECT_TRUE(passed_);
+  int hiramatsu_checks = 0;
+  for (const auto& v : s["verdicts"]) {
+    if (v["check"].get<std::string>().find("Hiramatsu") != std::string::npos) ++hiramatsu_checks;
+  }
+  EXPECT_EQ(hiramatsu_checks, 2);
+  EXPECT_EQ(s["verdicts"].size(), 14u + 1u + 2u);  // ratios, theta_c (eta 2), Hiramatsu
+  // theta_c at eta 2: the synthetic minimum is at 25 deg; a 15 deg grid and the parabola
+  // refinement land within 3 deg, identically for both methods (FEM = 0.9 DEM).
+  const double dem = s["per_eta"][1]["dem"]["theta_c"]["value"].get<double>();
+  EXPECT_NEAR(dem, 25.0, 3.0);
+  EXPECT_NEAR(s["theta_c_difference"][1]["difference"].get<double>(), 0.0, 1e-9);
+  // Z*: the broken bonds of the strip are excluded.
+  const auto& run = s["runs"][0]["analysis"];
+  EXPECT_LT(run["n_cohesive_at_peak"].get<int>(), run["n_bonds"].get<int>());
+  EXPECT_NEAR(run["z_star"].get<double>(),
+              2.0 * run["n_cohesive_at_peak"].get<int>() / run["n_cells"].get<int>(), 1e-12);
+}
+
+TEST_F(Report, EveryFigureIsPresentWithItsData) {
+  const fs::path dir = *root_ / "report";
+  const std::string html = read_text(dir / "index.html");
+  for (const auto& name : report_figure_names(*spec_)) {
+    EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
+    EXPECT_TRUE(fs::exists(dir / (name + ".svg"))) << name;
+    const std::string csv = read_text(dir / (name + ".csv"));
+    EXPECT_GT(std::count(csv.begin(), csv.end(), '\n'), 1) << name << " has no data";
+  }
+  // Inline figures and thumbnails (2 methods x 2 eta x 7 theta).
+  std::size_t svgs = 0;
+  for (std::size_t at = html.find("<svg"); at != std::string::npos;
+       at = html.find("<svg", at + 1)) {
+    ++svgs;
+  }
+  EXPECT_GE(svgs, report_figure_names(*spec_).size() + 28);
+  EXPECT_NE(html.find("The paper's observations"), std::string::npos);
+  EXPECT_TRUE(json::parse(read_text(dir / "summary.json")) == *summary_);
+}
+
+TEST_F(Report, NoBrokenLocalLink) {
+  const fs::path dir = *root_ / "report";
+  const std::string html = read_text(dir / "index.html");
+  const std::regex attr("(href|src)=\"([^\"]*)\"");
+  int local = 0, pvd = 0;
+  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator();
+       ++it) {
+    std::string target = (*it)[2].str();
+    if (target.rfind("http", 0) == 0 || target.rfind("#", 0) == 0) continue;
+    target = target.substr(0, target.find('#'));
+    EXPECT_TRUE(fs::exists(dir / target)) << target;
+    ++local;
+    if (target.ends_with(".pvd")) ++pvd;
+  }
+  EXPECT_GT(local, 40);
+  EXPECT_EQ(pvd, 56 + 28);  // runs table (every run) + thumbnails (configuration 0)
+}
+
+TEST_F(Report, RendersInHeadlessChromium) {
+  if (access("/usr/bin/chromium", X_OK) != 0) GTEST_SKIP() << "chromium not installed";
+  const fs::path dir = *root_ / "chromium";
+  fs::create_directories(dir);
+  const auto shoot = [&](const fs::path& page, const fs::path& png) {
+    const std::vector<std::string> argv{"/usr/bin/chromium",
+                                        "--headless",
+                                        "--no-sandbox",
+                                        "--disable-gpu",
+                                        "--disable-quic",
+                                        "--no-first-run",
+                                        "--disable-background-networking",
+                                        "--disable-component-update",
+                                        "--disable-sync",
+                                        "--user-data-dir=" + (dir / "profile").string(),
+                                        "--hide-scrollbars",
+                                        "--window-size=1200,2400",
+                                        "--screenshot=" + png.string(),
+                                        "file://" + page.string()};
+    return run_child_process(argv, dir / "out.txt", dir / "err.txt", 120);
+  };
+  const fs::path blank = dir / "blank.html";
+  std::ofstream(blank) << "<!DOCTYPE html><html><body></body></html>";
+  ASSERT_TRUE(shoot(blank, dir / "blank.png").ok()) << last_line_of(dir / "err.txt");
+  ASSERT_TRUE(shoot(*root_ / "report" / "index.html", dir / "report.png").ok())
+      << last_line_of(dir / "err.txt");
+  // A blank page compresses to almost nothing; the report (tables, plots, thumbnails) does not.
+  const auto blank_size = fs::file_size(dir / "blank.png");
+  const auto report_size = fs::file_size(dir / "report.png");
+  EXPECT_GT(report_size, 10 * blank_size) << blank_size << " vs " << report_size;
+  // The rendered DOM holds every figure.
+  const std::vector<std::string> dump{"/usr/bin/chromium",
+                                      "--headless",
+                                      "--no-sandbox",
+                                      "--disable-gpu",
+                                      "--disable-quic",
+                                      "--no-first-run",
+                                      "--disable-background-networking",
+                                      "--disable-component-update",
+                                      "--disable-sync",
+                                      "--user-data-dir=" + (dir / "profile").string(),
+                                      "--dump-dom",
+                                      "file://" + (*root_ / "report" / "index.html").string()};
+  ASSERT_TRUE(run_child_process(dump, dir / "dom.html", dir / "err.txt", 120).ok());
+  const std::string dom = read_text(dir / "dom.html");
+  for (const auto& name : report_figure_names(*spec_)) {
+    EXPECT_NE(dom.find("id=\"fig-" + name + "\""), std::string::npos) << name;
+  }
+}
+
+}  // namespace
+}  // namespace cellbreak::compare
