@@ -390,28 +390,22 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
         fmt::format("eta {}", eta_max));
     add("a'_fn at eta = 1", "~1.8",
         per_eta_value(1, method, [&](const json& m) { return curve_mean(m, "a_fn"); }), "eta 1");
-    // Theta'_c and Theta'_l against the cells' long axis, 90 -/+ theta: the sense of the
-    // sample rotation is a convention (the paper's gives 90 - theta), so both are measured
-    // and the closer one is reported with its sense.
+    // Theta'_c and Theta'_l against the cells' long axis, which the sample rotation puts
+    // at 90 - theta degrees (clockwise rotation, the paper's convention).
     for (const auto& [key, label] :
          {std::pair{"theta_c_deg", "Theta'_c"}, std::pair{"theta_l_deg", "Theta'_l"}}) {
-      std::vector<double> minus, plus;
+      std::vector<double> distances;
       for (const json& e : per_eta) {
         if (e["eta"].get<double>() <= 1 || !e.contains(method)) continue;
         for (const auto& p : e[method]["curve"]) {
           if (!p.contains(key) || !p[key].is_number()) continue;
           const double t = p["theta_deg"].get<double>(), v = p[key].get<double>();
-          for (auto [target, out] : {std::pair{90.0 - t, &minus}, std::pair{90.0 + t, &plus}}) {
-            const double d = std::fmod(std::abs(v - target), 180.0);
-            out->push_back(std::min(d, 180.0 - d));
-          }
+          const double d = std::fmod(std::abs(v - (90.0 - t)), 180.0);
+          distances.push_back(std::min(d, 180.0 - d));
         }
       }
-      const double dm = stats_of(minus).mean, dp = stats_of(plus).mean;
-      const bool use_plus = std::isfinite(dp) && (!std::isfinite(dm) || dp < dm);
-      add(fmt::format("mean axial distance of {} from the cells' axis 90 -/+ theta (deg)", label),
-          "~0 (follows pi/2 - theta)", use_plus ? dp : dm,
-          use_plus ? "eta > 1, axis 90 + theta" : "eta > 1, axis 90 - theta");
+      add(fmt::format("mean axial distance of {} from the cells' axis 90 - theta (deg)", label),
+          "~0 (follows pi/2 - theta)", stats_of(distances).mean, "eta > 1");
     }
     for (double eta : spec.eta) {
       add("anisotropy term A of eq:micro_model", "near its eta = 1 value",

@@ -277,11 +277,12 @@ Sample generate_sample(const GeneratorParameters& parameters) {
   Candidate chosen = calibrate(parameters, std::move(reference));
   Tessellation& t = chosen.tessellation;
 
-  // Rotation by theta about the centre (exactly the identity at theta = 0).
+  // Rotation by theta about the centre, clockwise, so that the long axes lie at
+  // pi/2 - theta from the x axis as in the paper (exactly the identity at theta = 0).
   Sample sample;
   sample.diameter = parameters.diameter;
   if (parameters.theta_deg != 0.0) {
-    const double angle = parameters.theta_deg * std::numbers::pi / 180.0;
+    const double angle = -parameters.theta_deg * std::numbers::pi / 180.0;
     const double c = std::cos(angle);
     const double s = std::sin(angle);
     for (Vec2& v : t.vertices) v = {c * v.x - s * v.y, s * v.x + c * v.y};

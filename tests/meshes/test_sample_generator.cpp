@@ -267,7 +267,7 @@ TEST(SampleGenerator, RotationByThirtyDegreesTurnsTheLongAxesAndKeepsSizes) {
   EXPECT_NEAR(std::abs(a0), 90.0, 1.0);
   double turn = mean_long_axis_deg(turned) - a0;
   turn -= 180.0 * std::round(turn / 180.0);  // axial directions: modulo 180 degrees
-  EXPECT_NEAR(turn, 30.0, 1.0);
+  EXPECT_NEAR(turn, -30.0, 1.0);             // clockwise: the long axis goes to 90 - 30 degrees
   ASSERT_EQ(upright.cells, turned.cells);
   ASSERT_EQ(upright.bonds.size(), turned.bonds.size());
   for (std::size_t c = 0; c < upright.cells.size(); ++c) {

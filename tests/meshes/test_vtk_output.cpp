@@ -16,9 +16,14 @@
 namespace cellbreak::meshes {
 namespace {
 
-const std::filesystem::path kDir = std::filesystem::temp_directory_path() / "cellbreak_vtk_output";
+// One directory per test: ctest runs the tests of this file in parallel processes.
+std::filesystem::path test_dir() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  return std::filesystem::temp_directory_path() / (std::string("cellbreak_vtk_") + info->name());
+}
 
 TEST(VtkOutput, SampleVtpHasCellsBondsAndArrays) {
+  const std::filesystem::path kDir = test_dir();
   const Sample s = testing::two_by_two_sample();
   write_sample_vtp(s, kDir / "sample.vtp");
   vtkNew<vtkXMLPolyDataReader> reader;
@@ -36,9 +41,11 @@ TEST(VtkOutput, SampleVtpHasCellsBondsAndArrays) {
   // Lines come first in vtkPolyData's numbering: cell 4 is the first polygon, a square.
   EXPECT_DOUBLE_EQ(data->GetCellData()->GetArray("aspect_ratio")->GetTuple1(4), 1.0);
   EXPECT_DOUBLE_EQ(data->GetCellData()->GetArray("length")->GetTuple1(0), s.bonds[0].length);
+  std::filesystem::remove_all(kDir);
 }
 
 TEST(VtkOutput, InterfacesAndPvd) {
+  const std::filesystem::path kDir = test_dir();
   std::vector<InterfaceSegment> segments = {{{0, 0}, {1, 0}, 0, 2, 1.0, -3.0, 0.5},
                                             {{1, 0}, {1, 1}, 1, 0, 0.25, 4.0, -0.5}};
   write_interfaces_vtp(segments, kDir / "interfaces_0000.vtp");
