@@ -1,1 +1,17 @@
-# dem/: filled in by its issue.
+# dem/: Contact Dynamics bonded-cell simulator (rigid Voronoi cells, Moreau-Jean, NLGS).
+add_library(cellbreak_dem
+  src/bodies.cpp
+  src/bond_law.cpp
+  src/brazilian_test.cpp
+  src/detection.cpp
+  src/frame.cpp
+  src/local_problem_dump.cpp
+  src/nlgs.cpp
+  src/simulation.cpp
+  src/vtk_frames.cpp
+)
+target_include_directories(cellbreak_dem PUBLIC include PRIVATE src)
+target_link_libraries(cellbreak_dem
+  PUBLIC cellbreak_meshes
+  PRIVATE fmt::fmt ${VTK_LIBRARIES})
+cellbreak_warnings(cellbreak_dem)

@@ -1,0 +1,43 @@
+// A frame: what the outputs need of one instant of a run (cell positions and velocities,
+// fragments, per-bond state and force, energies). The run keeps the frame of the peak
+// (onset of failure) and writes frames to ParaView every k steps.
+#pragma once
+
+#include <vector>
+
+#include "cellbreak/dem/bond_law.hpp"
+#include "cellbreak/dem/simulation.hpp"
+#include "cellbreak/meshes/result.hpp"
+
+namespace cellbreak::dem {
+
+struct BondFrame {
+  meshes::BondStateKind state = meshes::BondStateKind::kIntact;
+  double w = 0.0;               // mean over the two points of w_n + w_t, J/m^2
+  meshes::Vec2 force;           // on cell i by cell j, N
+  double f_n = 0.0;             // force on j by i along n (compression > 0), N
+  double f_t = 0.0;             // ... along t = (-n_y, n_x), N
+  meshes::Vec2 normal, p0, p1;  // current normal and edge ends (on cell i)
+  int broke_step = -1;          // step at which the bond lost its last point
+  BreakMode mode = BreakMode::kNone;
+};
+
+struct Frame {
+  int step = 0;
+  double time = 0.0;
+  double load = 0.0;          // applied platen force F_theta, N
+  double displacement = 0.0;  // platen approach, m
+  double bottom_force = 0.0;
+  double top_force = 0.0;
+  std::vector<double> x, y, angle, vx, vy, omega;  // cells only
+  std::vector<int> fragment;  // smallest cell id of the cell's cluster of held bonds
+  std::vector<BondFrame> bonds;
+  EnergyTotals energies;
+  int broken_bonds = 0;
+};
+
+// `report` is the step just done; `load` and `displacement` as the run defines them.
+Frame make_frame(const Simulation& simulation, const StepReport& report, double load,
+                 double displacement);
+
+}  // namespace cellbreak::dem

@@ -1,0 +1,125 @@
+// One Contact Dynamics run on a sample: bodies, bond points, detected contacts and the
+// Moreau-Jean time stepping (theta-method, velocity-level laws, Moreau's viability).
+// Each step is a sequence of stages: free velocities, predicted configuration
+// q_m = q + (1 - theta) h v, detection and prepare (flat records), warm start, NLGS,
+// end-of-step law updates and energies, q = q_m + theta h v. The class holds the
+// invariant that records, bond states and bodies describe the same instant.
+//
+// Energies (each computed on its own, per step, exact for any theta):
+//   external work  sum h F_theta . (v_begin + v_end) / 2
+//   kinetic        1/2 v' M v at the end of the step
+//   bond           sum over live bond points of -r . u_end (the plateau's cap times
+//                  opening/sliding rate)
+//   friction       same over contacts (broken bond points, detected contacts)
+//   impact         sum over all points of -r . (u_begin - u_end) / 2
+// and external = delta kinetic + bond + friction + impact holds to round-off.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <vector>
+
+#include "cellbreak/dem/bodies.hpp"
+#include "cellbreak/dem/bond_law.hpp"
+#include "cellbreak/dem/detection.hpp"
+#include "cellbreak/dem/interaction.hpp"
+#include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/meshes/sample.hpp"
+
+namespace cellbreak::dem {
+
+struct SimulationSettings {
+  BondLaw law = BondLaw::kPlateau;
+  double time_step = 1e-6;  // s
+  double theta = 0.5;
+  NlgsSettings nlgs;
+  double alert_distance = 0.0;  // m; <= 0: 1e-3 of the sample diameter
+  double parallel_sine = 1e-2;  // edge-edge when edges differ by less than this
+  // Moreau's viability: a contact takes part when its predicted gap is <= this (m); a
+  // little above zero so that round-off (gaps of 1e-16 m) never switches a contact off.
+  double viability_gap = 0.0;  // <= 0: 1e-3 of the alert distance
+  double platen_mass = 0.0;    // kg/m; <= 0: the total mass of the cells
+  bool bottom_platen = true;
+  bool top_platen = true;
+};
+
+// A force on a body growing linearly in time: f(t) = f0 + f1 t (fx, fy, moment).
+struct ExternalLoad {
+  int body = 0;
+  double fx0 = 0.0, fy0 = 0.0, m0 = 0.0;
+  double fx1 = 0.0, fy1 = 0.0, m1 = 0.0;
+};
+
+struct EnergyTotals {
+  double external_work = 0.0;
+  double kinetic = 0.0;
+  double bond = 0.0;
+  double friction = 0.0;
+  double impact = 0.0;
+};
+
+struct StepReport {
+  NlgsStats nlgs;
+  int broken_points_now = 0;
+  double bottom_force = 0.0;  // sum of the platen contact forces, N (compression > 0)
+  double top_force = 0.0;
+};
+
+class Simulation {
+ public:
+  Simulation(const meshes::Sample& sample, const SimulationSettings& settings);
+
+  void add_load(const ExternalLoad& load) { loads_.push_back(load); }
+  // One time step; with `dump`, writes the step's local problem and its solution there.
+  StepReport step(std::ostream* dump = nullptr);
+
+  const Bodies& bodies() const { return bodies_; }
+  const std::vector<BondPointState>& bond_points() const { return points_; }
+  const std::vector<Interaction>& interactions() const { return records_; }
+  const EnergyTotals& energies() const { return energies_; }
+  const SimulationSettings& settings() const { return settings_; }
+  const meshes::Sample& sample() const { return sample_; }
+  double time() const { return time_; }
+  int steps_done() const { return step_; }
+  // The load of body `body` at time t (sum of its ExternalLoads).
+  void load_at(int body, double t, double& fx, double& fy, double& m) const;
+
+  bool bond_broken(int bond) const {
+    return points_[2 * bond].broken && points_[2 * bond + 1].broken;
+  }
+  int broken_bond_count() const;
+  // Force on cell i by cell j of each bond, summed over the bond points and any detected
+  // contact of that pair, N (from the last step's impulses).
+  std::vector<meshes::Vec2> bond_forces() const;
+  // Current endpoints of bond b's edge on cell i and its current normal.
+  void bond_geometry(int bond, meshes::Vec2& p0, meshes::Vec2& p1, meshes::Vec2& normal) const;
+
+ private:
+  void build_records();
+  bool pair_has_live_bond(int i, int j) const;
+
+  meshes::Sample sample_;
+  SimulationSettings settings_;
+  Bodies bodies_;
+  std::vector<BondPointState> points_;
+  std::vector<ExternalLoad> loads_;
+  std::vector<Interaction> records_;
+  std::vector<ContactPoint> contacts_;
+  struct Warm {
+    int a, b, fa, fb;
+    double r_n, r_t;
+  };
+  std::vector<Warm> warm_;  // detected contacts of the last step, sorted by key
+  struct PairBond {
+    int i, j, bond;
+  };
+  std::vector<PairBond> pair_bonds_;  // sorted by (i, j)
+  // scratch, reused every step
+  std::vector<double> xm_, ym_, am_, vbx_, vby_, vbw_;
+  std::vector<meshes::Vec2> world_;
+  EnergyTotals energies_;
+  double time_ = 0.0;
+  int step_ = 0;
+};
+
+}  // namespace cellbreak::dem

@@ -1,0 +1,259 @@
+#include "cellbreak/dem/brazilian_test.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+#include <vector>
+
+#include "cellbreak/dem/frame.hpp"
+#include "cellbreak/dem/vtk_frames.hpp"
+#include "cellbreak/meshes/atomic_file.hpp"
+#include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/result_io.hpp"
+#include "cellbreak/meshes/vtk_output.hpp"
+
+namespace cellbreak::dem {
+
+namespace fs = std::filesystem;
+
+BrazilianSettings settings_from_sample(const meshes::Sample& sample) {
+  BrazilianSettings s;
+  s.simulation.law = bond_law_from_string(sample.material.law, "sample: material.law");
+  s.simulation.time_step = sample.loading.time_step;
+  s.load_increment = sample.loading.load_increment;
+  return s;
+}
+
+void validate_settings(const BrazilianSettings& s, const std::string& source) {
+  auto positive = [&](double v, const char* name) {
+    if (!(v > 0.0) || !std::isfinite(v)) {
+      throw InputError(fmt::format("{}: {} must be positive and finite (got {})", source, name, v));
+    }
+  };
+  positive(s.simulation.time_step, "time step");
+  positive(s.simulation.nlgs.tolerance, "NLGS tolerance");
+  positive(s.load_increment, "load increment");
+  positive(s.equilibrium_tolerance, "equilibrium tolerance");
+  positive(s.stop_reaction_fraction, "stop reaction fraction");
+  positive(s.travel_fraction, "travel fraction");
+  if (!(s.simulation.theta >= 0.5 && s.simulation.theta <= 1.0)) {
+    throw InputError(
+        fmt::format("{}: theta must lie in [0.5, 1] (got {})", source, s.simulation.theta));
+  }
+  if (s.simulation.nlgs.max_iterations < 1) {
+    throw InputError(source + ": max iterations must be at least 1");
+  }
+  if (s.max_steps < 1) throw InputError(source + ": max steps must be at least 1");
+  if (s.output_every < 0) throw InputError(source + ": output-every must be >= 0");
+  if (s.simulation.alert_distance < 0.0 || s.simulation.platen_mass < 0.0 ||
+      s.simulation.viability_gap < 0.0 ||
+      !(s.simulation.parallel_sine > 0.0 && s.simulation.parallel_sine < 1.0)) {
+    throw InputError(
+        source +
+        ": alert distance, viability gap and platen mass must be >= 0, parallel sine in (0, 1)");
+  }
+}
+
+nlohmann::json settings_to_json(const BrazilianSettings& s) {
+  nlohmann::json j = nlohmann::json::object();
+  j["law"] = to_string(s.simulation.law);
+  j["time_step"] = s.simulation.time_step;
+  j["theta"] = s.simulation.theta;
+  j["load_increment"] = s.load_increment;
+  j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
+  j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
+  j["alert_distance"] = s.simulation.alert_distance;
+  j["parallel_sine"] = s.simulation.parallel_sine;
+  j["viability_gap"] = s.simulation.viability_gap;
+  j["platen_mass"] = s.simulation.platen_mass;
+  j["equilibrium_tolerance"] = s.equilibrium_tolerance;
+  j["stop_reaction_fraction"] = s.stop_reaction_fraction;
+  j["travel_fraction"] = s.travel_fraction;
+  j["max_steps"] = s.max_steps;
+  j["output_every"] = s.output_every;
+  j["dump_local_problem_step"] = s.dump_local_problem_step;
+  return j;
+}
+
+namespace {
+
+meshes::Energies to_energies(const EnergyTotals& e) {
+  meshes::Energies out;
+  out.platen_work = e.external_work;
+  out.kinetic = e.kinetic;
+  out.bond_dissipation = e.bond;
+  out.friction_dissipation = e.friction;
+  out.impact_loss = e.impact;
+  return out;
+}
+
+struct FrameWriter {
+  fs::path vtk_dir;
+  const meshes::Sample& sample;
+  const Bodies& bodies;
+  std::vector<meshes::PvdEntry> entries;
+  int count = 0;
+
+  void write(const Frame& f) {
+    const std::string tag = fmt::format("{:04d}", count++);
+    const std::string names[3] = {"cells_" + tag + ".vtp", "bonds_" + tag + ".vtp",
+                                  "interfaces_" + tag + ".vtp"};
+    write_cells_vtp(f, bodies, vtk_dir / names[0]);
+    write_bonds_vtp(f, sample, vtk_dir / names[1]);
+    write_interfaces(f, sample, vtk_dir / names[2]);
+    for (int part = 0; part < 3; ++part) entries.push_back({f.time, names[part], part});
+  }
+};
+
+}  // namespace
+
+meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,
+                                  const BrazilianSettings& settings_in, const fs::path& out_dir,
+                                  BrazilianRunInfo* info) {
+  validate_settings(settings_in, "dem settings");
+  Simulation sim(sample, settings_in.simulation);
+  BrazilianSettings settings = settings_in;
+  settings.simulation = sim.settings();  // with the defaults resolved
+  const double h = settings.simulation.time_step;
+  const double theta = settings.simulation.theta;
+  const double d = sample.diameter;
+  const double df = settings.load_increment * sample.material.cn * d;
+  const int top = sim.bodies().top_platen();
+  sim.add_load({.body = top, .fy1 = -df / h});
+  const double top_y0 = sim.bodies().y[top];
+
+  if (settings.write_files) fs::create_directories(out_dir / "vtk");
+  FrameWriter frames{out_dir / "vtk", sample, sim.bodies(), {}, 0};
+
+  std::ostringstream curve;
+  curve << "step,time,platen_displacement,applied_force,top_force,bottom_force,broken_bonds,"
+           "platen_work,kinetic,bond_dissipation,friction_dissipation,impact_loss,iterations,"
+           "residual\n";
+  Frame peak;
+  bool peak_found = false;
+  bool lost_after_peak = false;
+  double fc = 0.0;
+  std::string stop_reason = "step budget spent";
+  std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
+  int max_iter = 0;
+  double max_residual = 0.0;
+  StepReport report;
+  std::int64_t step = 0;
+  while (step < settings.max_steps) {
+    std::ostringstream dump;
+    const bool dumping = settings.write_files && step == settings.dump_local_problem_step;
+    report = sim.step(dumping ? &dump : nullptr);
+    if (dumping) {
+      write_file_atomically(out_dir / fmt::format("local_problem_{}.txt", step), dump.str());
+    }
+    const double load = (static_cast<double>(step) + theta) * df;
+    const double displacement = top_y0 - sim.bodies().y[top];
+    iterations += report.nlgs.iterations;
+    local_solves += report.nlgs.local_solves;
+    max_iter = std::max(max_iter, report.nlgs.iterations);
+    max_residual = std::max(max_residual, report.nlgs.residual);
+    if (!report.nlgs.converged) ++unconverged;
+    const EnergyTotals& e = sim.energies();
+    const int broken = sim.broken_bond_count();
+    curve << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, sim.time(),
+                         displacement, load, report.top_force, report.bottom_force, broken,
+                         e.external_work, e.kinetic, e.bond, e.friction, e.impact,
+                         report.nlgs.iterations, report.nlgs.residual);
+    const bool equilibrium =
+        std::abs(report.bottom_force - load) <= settings.equilibrium_tolerance * load;
+    if (equilibrium && load > fc) {
+      fc = load;
+      peak = make_frame(sim, report, load, displacement);
+      peak_found = true;
+    } else if (!equilibrium && peak_found) {
+      lost_after_peak = true;
+    }
+    ++step;
+    if (settings.write_files && settings.output_every > 0 && step % settings.output_every == 0) {
+      frames.write(make_frame(sim, report, load, displacement));
+    }
+    if (lost_after_peak && report.bottom_force < settings.stop_reaction_fraction * fc) {
+      stop_reason =
+          fmt::format("reaction fell below {} Fc after the peak", settings.stop_reaction_fraction);
+      break;
+    }
+    if (displacement >= settings.travel_fraction * d) {
+      stop_reason = fmt::format("platen travelled {} d", settings.travel_fraction);
+      break;
+    }
+  }
+  const Frame last = make_frame(sim, report, (static_cast<double>(step - 1) + theta) * df,
+                                top_y0 - sim.bodies().y[top]);
+  if (!peak_found) peak = last;
+
+  meshes::Result r;
+  r.method = "dem";
+  r.law = to_string(settings.simulation.law);
+  r.solver_settings = settings_to_json(settings);
+  nlohmann::json stats = nlohmann::json::object();
+  stats["steps"] = step;
+  stats["total_iterations"] = iterations;
+  stats["mean_iterations"] = step > 0 ? static_cast<double>(iterations) / step : 0.0;
+  stats["max_iterations_in_a_step"] = max_iter;
+  stats["unconverged_steps"] = unconverged;
+  stats["max_final_residual"] = max_residual;
+  stats["local_solves"] = local_solves;
+  stats["broken_bonds_at_peak"] = peak.broken_bonds;
+  stats["broken_bonds_at_end"] = last.broken_bonds;
+  r.solver_statistics = stats;
+  r.stop_reason = stop_reason;
+  r.sample = meshes::summarise_sample(sample, sample_path);
+  r.peak.found = peak_found;
+  r.peak.force = peak_found ? fc : 0.0;
+  r.peak.time = peak.time;
+  r.peak.platen_displacement = peak.displacement;
+  r.peak.step = peak.step;
+  meshes::fill_peak_stresses(r.peak, d, sample.material.cn);
+  r.energies = to_energies(last.energies);
+  r.energies_at_peak = to_energies(peak.energies);
+  for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
+    const BondFrame& b = peak.bonds[k];
+    const int i = sample.bonds[k].cell_i, j = sample.bonds[k].cell_j;
+    meshes::BondResult br;
+    br.cell_i = i;
+    br.cell_j = j;
+    br.state = b.state;
+    br.force = b.force;
+    br.branch = {peak.x[j] - peak.x[i], peak.y[j] - peak.y[i]};
+    br.length = sample.bonds[k].length;
+    br.w = b.w;
+    br.f_n = b.f_n;
+    br.f_t = b.f_t;
+    if (b.broke_step >= 0) {
+      br.broke_at_load = (static_cast<double>(b.broke_step) + theta) * df;
+      br.break_mode = to_string(b.mode);
+    }
+    r.bonds.push_back(br);
+  }
+  r.curve_csv = "curve.csv";
+  r.pvd = "vtk/dem.pvd";
+  if (settings.write_files) {
+    frames.write(peak);
+    std::stable_sort(
+        frames.entries.begin(), frames.entries.end(),
+        [](const meshes::PvdEntry& a, const meshes::PvdEntry& b) { return a.time < b.time; });
+    meshes::write_pvd(frames.entries, out_dir / "vtk" / "dem.pvd");
+    write_file_atomically(out_dir / "curve.csv", curve.str());
+    meshes::write_result(r, out_dir / "result.json");
+  }
+  if (info != nullptr) {
+    info->steps = step;
+    info->local_solves = local_solves;
+    info->mean_iterations = step > 0 ? static_cast<double>(iterations) / step : 0.0;
+    info->unconverged_steps = unconverged;
+    info->broken_at_end.clear();
+    for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
+      if (sim.bond_broken(static_cast<int>(k))) info->broken_at_end.push_back(static_cast<int>(k));
+    }
+  }
+  return r;
+}
+
+}  // namespace cellbreak::dem

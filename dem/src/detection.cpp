@@ -1,0 +1,173 @@
+#include "cellbreak/dem/detection.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "cellbreak/meshes/geometry.hpp"
+
+namespace cellbreak::dem {
+
+using meshes::Vec2;
+
+namespace {
+
+Vec2 edge_normal(Vec2 p, Vec2 q) {
+  const Vec2 d = q - p;
+  const double l = std::hypot(d.x, d.y);
+  return {d.y / l, -d.x / l};  // outward for a counter-clockwise polygon
+}
+
+struct Separation {
+  double distance = -std::numeric_limits<double>::infinity();
+  int edge = 0;
+};
+
+// Largest separation of `other` from the edges of `poly` (SAT over poly's normals).
+Separation max_separation(std::span<const Vec2> poly, std::span<const Vec2> other) {
+  Separation best;
+  const std::size_t n = poly.size();
+  for (std::size_t e = 0; e < n; ++e) {
+    const Vec2 p = poly[e];
+    const Vec2 nrm = edge_normal(p, poly[(e + 1) % n]);
+    double s = std::numeric_limits<double>::infinity();
+    for (const Vec2 q : other) s = std::min(s, meshes::dot(nrm, q - p));
+    if (s > best.distance) best = {s, static_cast<int>(e)};
+  }
+  return best;
+}
+
+}  // namespace
+
+void collide_polygons(std::span<const Vec2> pa, int index_a, std::span<const Vec2> pb, int index_b,
+                      double alert, double parallel_sine, std::vector<ContactPoint>& out) {
+  const Separation sa = max_separation(pa, pb);
+  if (sa.distance > alert) return;
+  const Separation sb = max_separation(pb, pa);
+  if (sb.distance > alert) return;
+  // Reference polygon: the one with the larger separation; ties go to a (deterministic).
+  const double slack = 1e-9 * alert;
+  const bool ref_is_a = sa.distance >= sb.distance - slack;
+  const std::span<const Vec2> ref = ref_is_a ? pa : pb;
+  const std::span<const Vec2> inc = ref_is_a ? pb : pa;
+  const int ref_body = ref_is_a ? index_a : index_b;
+  const int inc_body = ref_is_a ? index_b : index_a;
+  const int e = ref_is_a ? sa.edge : sb.edge;
+  const Vec2 v1 = ref[e];
+  const Vec2 v2 = ref[(e + 1) % ref.size()];
+  const Vec2 nrm = edge_normal(v1, v2);
+  const Vec2 tan{-nrm.y, nrm.x};
+  const double length = meshes::dot(tan, v2 - v1);
+
+  // Incident edge: the most anti-parallel one.
+  const std::size_t m = inc.size();
+  std::size_t ie = 0;
+  double most = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < m; ++k) {
+    const double d = meshes::dot(edge_normal(inc[k], inc[(k + 1) % m]), nrm);
+    if (d < most) {
+      most = d;
+      ie = k;
+    }
+  }
+  const Vec2 q[2] = {inc[ie], inc[(ie + 1) % m]};
+  const Vec2 dq = q[1] - q[0];
+  const double inc_length = std::hypot(dq.x, dq.y);
+  const bool parallel = std::abs(meshes::cross(tan, dq)) <= parallel_sine * inc_length;
+  const double s0 = meshes::dot(tan, q[0] - v1);
+  const double s1 = meshes::dot(tan, q[1] - v1);
+  for (int end = 0; end < 2; ++end) {
+    const double s = end == 0 ? s0 : s1;
+    Vec2 point = q[end];
+    if (s < 0.0 || s > length) {
+      // Outside the reference edge: only an edge-edge contact keeps the clipped point;
+      // otherwise this is a vertex-vertex configuration, discarded.
+      if (!parallel || s1 == s0) continue;
+      const double bound = s < 0.0 ? 0.0 : length;
+      const double f = (bound - s0) / (s1 - s0);
+      if (f < 0.0 || f > 1.0) continue;
+      point = q[0] + f * dq;
+    }
+    const double gap = meshes::dot(nrm, point - v1);
+    if (gap > alert) continue;
+    ContactPoint c;
+    c.a = ref_body;
+    c.b = inc_body;
+    c.feature_a = e;
+    c.feature_b = 2 * static_cast<int>(ie) + end;
+    c.point = point - (0.5 * gap) * nrm;  // midway between the two surfaces
+    c.normal = nrm;
+    c.gap = gap;
+    out.push_back(c);
+  }
+}
+
+void detect_contacts(const DetectionInput& in, const std::function<bool(int, int)>& skip_pair,
+                     std::vector<ContactPoint>& out) {
+  out.clear();
+  const int n = in.n_cells;
+  auto cell = [&](int c) {
+    return in.vertices.subspan(in.vertex_begin[c], in.vertex_begin[c + 1] - in.vertex_begin[c]);
+  };
+  // Platens: each vertex within the alert distance is one point.
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 0 && !in.bottom_platen) continue;
+    if (pass == 1 && !in.top_platen) continue;
+    for (int c = 0; c < n; ++c) {
+      const auto poly = cell(c);
+      for (std::size_t k = 0; k < poly.size(); ++k) {
+        const double gap = pass == 0 ? poly[k].y - in.bottom_y : in.top_y - poly[k].y;
+        if (gap > in.alert) continue;
+        ContactPoint p;
+        p.a = pass == 0 ? in.bottom_body : c;
+        p.b = pass == 0 ? c : in.top_body;
+        p.feature_a = pass == 0 ? 0 : static_cast<int>(k);
+        p.feature_b = pass == 0 ? static_cast<int>(k) : 0;
+        p.point = {poly[k].x, pass == 0 ? poly[k].y - 0.5 * gap : poly[k].y + 0.5 * gap};
+        p.normal = {0.0, 1.0};
+        p.gap = gap;
+        out.push_back(p);
+      }
+    }
+  }
+  // Broad phase: sweep and prune along x on boxes grown by half the alert distance.
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  std::vector<Box> boxes(static_cast<std::size_t>(n));
+  std::vector<int> order(static_cast<std::size_t>(n));
+  for (int c = 0; c < n; ++c) {
+    Box b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
+          std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+    for (const Vec2 v : cell(c)) {
+      b.x0 = std::min(b.x0, v.x);
+      b.x1 = std::max(b.x1, v.x);
+      b.y0 = std::min(b.y0, v.y);
+      b.y1 = std::max(b.y1, v.y);
+    }
+    const double h = 0.5 * in.alert;
+    boxes[c] = {b.x0 - h, b.x1 + h, b.y0 - h, b.y1 + h};
+    order[c] = c;
+  }
+  std::sort(order.begin(), order.end(), [&](int i, int j) {
+    return boxes[i].x0 < boxes[j].x0 || (boxes[i].x0 == boxes[j].x0 && i < j);
+  });
+  std::vector<std::pair<int, int>> pairs;
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    const Box& bi = boxes[order[p]];
+    for (std::size_t q = p + 1; q < order.size(); ++q) {
+      const Box& bj = boxes[order[q]];
+      if (bj.x0 > bi.x1) break;
+      if (bj.y0 > bi.y1 || bi.y0 > bj.y1) continue;
+      pairs.emplace_back(std::min(order[p], order[q]), std::max(order[p], order[q]));
+    }
+  }
+  std::sort(pairs.begin(), pairs.end());
+  for (const auto& [i, j] : pairs) {
+    if (skip_pair(i, j)) continue;
+    collide_polygons(cell(i), i, cell(j), j, in.alert, in.parallel_sine, out);
+  }
+}
+
+}  // namespace cellbreak::dem

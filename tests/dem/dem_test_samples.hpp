@@ -1,0 +1,33 @@
+// Hand-made samples for the DEM tests: squares of side L sharing bit-identical vertices.
+// They are not disks (validate_sample would refuse them); the Simulation does not need
+// one. Header-only, tests only.
+#pragma once
+
+#include "cellbreak/meshes/sample.hpp"
+
+namespace cellbreak::dem::testing {
+
+// Two squares side by side, [0, L] x [0, L] and [L, 2L] x [0, L], with `bonded` one bond
+// along x = L (cell 0 -> cell 1, normal +x).
+inline meshes::Sample two_squares(double side, bool bonded = true) {
+  meshes::Sample s;
+  s.diameter = 2 * side;
+  s.vertices = {{0, 0}, {side, 0}, {2 * side, 0}, {0, side}, {side, side}, {2 * side, side}};
+  s.cells = {{0, 1, 4, 3}, {1, 2, 5, 4}};
+  if (bonded) s.bonds = {{0, 1, 1, 4, side, {1.0, 0.0}}};
+  return s;
+}
+
+// `n` squares stacked along y, [0, L] x [kL, (k+1)L], not bonded.
+inline meshes::Sample column(double side, int n) {
+  meshes::Sample s;
+  s.diameter = side;
+  for (int k = 0; k <= n; ++k) {
+    s.vertices.push_back({0, k * side});
+    s.vertices.push_back({side, k * side});
+  }
+  for (int k = 0; k < n; ++k) s.cells.push_back({2 * k, 2 * k + 1, 2 * k + 3, 2 * k + 2});
+  return s;
+}
+
+}  // namespace cellbreak::dem::testing

@@ -1,0 +1,98 @@
+// The local solves of each regime on hand-made W and free velocities, against solutions
+// worked out by hand (W = [[2, 0.5], [0.5, 1]], det = 1.75).
+#include <gtest/gtest.h>
+
+#include "cellbreak/dem/interaction.hpp"
+#include "cellbreak/dem/local_solve.hpp"
+
+namespace cellbreak::dem {
+namespace {
+
+const LocalBlock kW{2.0, 0.5, 1.0};
+
+void expect_impulse(const LocalImpulse& r, double r_n, double r_t, LocalRegime regime) {
+  EXPECT_NEAR(r.r_n, r_n, 1e-12);
+  EXPECT_NEAR(r.r_t, r_t, 1e-12);
+  EXPECT_EQ(r.regime, regime);
+}
+
+TEST(LocalSolve, IntactBondSticks) {
+  // r = -W^-1 uf, uf = (1, 0.5): W^-1 = [[1, -0.5], [-0.5, 2]] / 1.75 -> r = -(0.75, 0.5)/1.75
+  expect_impulse(solve_plateau_bond(kW, 1.0, 0.5, 10.0, 10.0), -0.75 / 1.75, -0.5 / 1.75,
+                 LocalRegime::kStick);
+  // compression is unlimited: uf_n = -100 (closing fast), tiny caps
+  const LocalImpulse r = solve_plateau_bond(kW, -100.0, 0.0, 1e-3, 1e3);
+  expect_impulse(r, 100.0 / 1.75, -50.0 / 1.75, LocalRegime::kStick);
+}
+
+TEST(LocalSolve, BondYieldsInTension) {
+  // opening uf = (4, 0): stick would need r_n = -4/1.75 < -cap_n = -1. At the cap r_n = -1,
+  // u_t = 0 -> r_t = -(0 + 0.5 * -1)/1 = 0.5; u_n = 4 - 2 + 0.25 = 2.25 >= 0.
+  const LocalImpulse r = solve_plateau_bond(kW, 4.0, 0.0, 1.0, 10.0);
+  expect_impulse(r, -1.0, 0.5, LocalRegime::kOpening);
+  expect_impulse(bond_yield_tension(kW, 4.0, 0.0, 1.0), -1.0, 0.5, LocalRegime::kOpening);
+}
+
+TEST(LocalSolve, BondYieldsInShear) {
+  // sliding uf = (0, 3), cap_t = 1: stick r_t = -3*2/1.75 beyond the cap. At r_t = -1 (u_t > 0),
+  // u_n = 0 -> r_n = -(0 + 0.5 * -1)/2 = 0.25; u_t = 3 + 0.125 - 1 = 2.125 > 0.
+  const LocalImpulse r = solve_plateau_bond(kW, 0.0, 3.0, 10.0, 1.0);
+  expect_impulse(r, 0.25, -1.0, LocalRegime::kSliding);
+  expect_impulse(bond_yield_shear(kW, 0.0, -3.0, 1.0, -1.0), -0.25, 1.0, LocalRegime::kSliding);
+}
+
+TEST(LocalSolve, BondYieldsInBoth) {
+  // uf = (5, 5), caps 1: r = (-1, -1); u = (5 - 2 - 0.5, 5 - 0.5 - 1) = (2.5, 3.5) both > 0.
+  expect_impulse(solve_plateau_bond(kW, 5.0, 5.0, 1.0, 1.0), -1.0, -1.0,
+                 LocalRegime::kOpeningSliding);
+  expect_impulse(bond_yield_both(1.0, 2.0, -1.0), -1.0, 2.0, LocalRegime::kOpeningSliding);
+}
+
+TEST(LocalSolve, ContactSeparates) {
+  expect_impulse(solve_coulomb_contact(kW, 0.1, -7.0, 0.4), 0.0, 0.0, LocalRegime::kOpening);
+}
+
+TEST(LocalSolve, ContactSticks) {
+  // uf = (-1, -0.1): r = -W^-1 uf = (1 - 0.05, -0.5 + 0.2)/1.75 = (0.95, -0.3)/1.75; |r_t| < 0.4
+  // r_n.
+  expect_impulse(solve_coulomb_contact(kW, -1.0, -0.1, 0.4), 0.95 / 1.75, -0.3 / 1.75,
+                 LocalRegime::kStick);
+}
+
+TEST(LocalSolve, ContactSlides) {
+  // uf = (-1, 2), mu = 0.4, sliding with u_t > 0: r_t = -0.4 r_n, u_n = 0:
+  // -1 + 2 r_n - 0.2 r_n = 0 -> r_n = 1/1.8; u_t = 2 + 0.5/1.8 - 0.4/1.8 > 0.
+  const LocalImpulse r = solve_coulomb_contact(kW, -1.0, 2.0, 0.4);
+  expect_impulse(r, 1.0 / 1.8, -0.4 / 1.8, LocalRegime::kSliding);
+  // and the other way: uf = (-1, -2): r_t = +0.4 r_n: -1 + 2 r_n + 0.2 r_n = 0 -> r_n = 1/2.2
+  expect_impulse(solve_coulomb_contact(kW, -1.0, -2.0, 0.4), 1.0 / 2.2, 0.4 / 2.2,
+                 LocalRegime::kSliding);
+}
+
+TEST(LocalSolve, MohrBondIsAShiftedCone) {
+  // Inside the cone: uf = (0.4, 0.1) -> stick r = -W^-1 uf = -(0.35, 0)/1.75 = (-0.2, 0), which
+  // lies inside r_n >= -1, |r_t| <= r_n + 1.
+  expect_impulse(solve_mohr_bond(kW, 0.4, 0.1, 1.0, 1.0), -0.2, 0.0, LocalRegime::kStick);
+  // Opening beyond the cap: r_n = -cap_n exactly, r_t = 0 (the apex), regime opening.
+  expect_impulse(solve_mohr_bond(kW, 10.0, 0.0, 1.0, 1.0), -1.0, 0.0, LocalRegime::kOpening);
+  // Sliding at zero normal velocity: uf = (0, 10), cap 1, slope 0.5: shifted uf' = (-2, 9.5),
+  // r_n' = 2/(2 - 0.25) with r_t = -0.5 r_n'; r_n = r_n' - 1.
+  const double rn_shift = 2.0 / 1.75;
+  expect_impulse(solve_mohr_bond(kW, 0.0, 10.0, 1.0, 0.5), rn_shift - 1.0, -0.5 * rn_shift,
+                 LocalRegime::kSliding);
+}
+
+TEST(LocalSolve, DispatchFollowsTheRecordsLaw) {
+  Interaction k;
+  k.w = kW;
+  k.cap_n = 1.0;
+  k.cap_t = 10.0;
+  k.mu = 0.4;
+  k.law = PointLaw::kPlateauBond;
+  expect_impulse(solve_local(k, 4.0, 0.0), -1.0, 0.5, LocalRegime::kOpening);
+  k.law = PointLaw::kContact;
+  expect_impulse(solve_local(k, 4.0, 0.0), 0.0, 0.0, LocalRegime::kOpening);
+}
+
+}  // namespace
+}  // namespace cellbreak::dem
