@@ -190,13 +190,21 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
       std::vector<std::vector<double>> table(spec.configurations,
                                              std::vector<double>(spec.theta_deg.size(), kNaN));
       std::vector<double> all, sigma_c;
+      int without_failure = 0;
       json curves = json::array();
       for (std::size_t k = 0; k < spec.theta_deg.size(); ++k) {
         const double theta = spec.theta_deg[k];
         std::map<std::string, std::vector<double>> v;
+        int point_without_failure = 0;
         for (const LoadedRun& r : runs) {
           if (!r.ok || r.job.method != method || !r.job.primary || r.job.run.eta != eta ||
               r.job.run.theta_deg != theta) {
+            continue;
+          }
+          // A run that never lost equilibrium has no strength, only a lower bound: it is
+          // counted, not averaged.
+          if (!r.analysis.peak_found) {
+            ++point_without_failure;
             continue;
           }
           const double s = r.analysis.sigma_yy_over_cn;
@@ -212,7 +220,8 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
           }
           v["anisotropy_term"].push_back(r.analysis.model.anisotropy_term);
         }
-        json point{{"theta_deg", theta}};
+        json point{{"theta_deg", theta}, {"runs_without_failure", point_without_failure}};
+        without_failure += point_without_failure;
         for (const auto& [key, values] : v) {
           if (key.rfind("theta_", 0) == 0) {
             point[key] = number_or_null(axial_mean_deg(values));
@@ -225,6 +234,7 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
         curves.push_back(point);
       }
       m["curve"] = curves;
+      m["runs_without_failure"] = without_failure;
       const auto tc = critical_angle_with_bootstrap(spec.theta_deg, table);
       theta_c[method][eta] = tc;
       m["theta_c"] = {{"value", number_or_null(tc.theta_c)},
@@ -301,6 +311,21 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
       const double h = get_or_nan(e[method]["hiramatsu_sigma_c_over_cn"], "mean");
       verdicts.push_back(
           verdict("Hiramatsu sigma_c/Cn at eta 1", method, h, 1.0, tol.hiramatsu_eta1));
+    }
+  }
+  // A run without failure (step budget spent in equilibrium) has no strength to compare.
+  for (const auto& method : spec.methods) {
+    int count = 0;
+    for (const json& e : per_eta) {
+      if (e.contains(method)) count += e[method]["runs_without_failure"].get<int>();
+    }
+    if (count > 0) {
+      verdicts.push_back({{"check", "every run failed within its budget"},
+                          {"where", method},
+                          {"value", count},
+                          {"target", 0},
+                          {"tolerance", 0},
+                          {"passed", false}});
     }
   }
   if (!failed.empty()) {

@@ -306,6 +306,9 @@ CampaignSpec campaign_preset(const std::string& name) {
     // Every run of the quick preset is bounded so that the whole campaign stays within
     // its 10-minute budget on 2 cores; a run over the limit is recorded as failed.
     c.dem.timeout_seconds = 240;
+    // Rigid cells can carry a load in pure compression columns (eta > 1, theta near 90):
+    // a budget of 1e5 steps (sigma_yy up to 10 Cn at the default increment) bounds them.
+    c.dem.args = {"--max-steps", "100000"};
     c.fem.timeout_seconds = 240;
   } else if (name == "paper") {
     c.name = "paper";

@@ -205,7 +205,9 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.solver_statistics = stats;
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
-  r.peak.found = peak_found;
+  // A peak is found only when equilibrium was lost after it; a run that spends its step
+  // budget (or travel) still in equilibrium reports its largest load as a lower bound.
+  r.peak.found = peak_found && lost_after_peak;
   r.peak.force = peak_found ? fc : 0.0;
   r.peak.time = peak.time;
   r.peak.platen_displacement = peak.displacement;
