@@ -39,7 +39,7 @@ struct BondResult {
 
 struct PeakResult {
   bool found = false;              // false when the run ended before equilibrium was lost
-  double force = 0;                // Fc, N (per 1 m thickness)
+  double force = 0;                // Fc, N (per 1 m thickness); a lower bound when !found
   double time = 0;                 // s (DEM) or load parameter (FEM)
   double platen_displacement = 0;  // m, positive when the platens approach
   int step = 0;
