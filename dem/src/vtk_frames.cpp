@@ -7,35 +7,13 @@
 #include <vtkNew.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
 
 #include <cmath>
-#include <stdexcept>
 #include <vector>
 
-#include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
 
 namespace cellbreak::dem {
-
-namespace {
-
-void write_polydata(vtkPolyData* data, const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = temporary_path_for(path);
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
-  writer->SetInputData(data);
-  writer->SetDataModeToBinary();
-  if (writer->Write() != 1) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string());
-  }
-  commit_temporary(path);
-}
-
-}  // namespace
 
 void write_cells_vtp(const Frame& frame, const Bodies& bodies, const std::filesystem::path& path) {
   vtkNew<vtkPoints> points;
@@ -71,7 +49,7 @@ void write_cells_vtp(const Frame& frame, const Bodies& bodies, const std::filesy
   data->GetCellData()->AddArray(id);
   data->GetCellData()->AddArray(fragment);
   data->GetCellData()->AddArray(velocity);
-  write_polydata(data, path);
+  meshes::write_polydata_vtp(data, path);
 }
 
 void write_bonds_vtp(const Frame& frame, const meshes::Sample& sample,
@@ -104,7 +82,7 @@ void write_bonds_vtp(const Frame& frame, const meshes::Sample& sample,
   data->GetCellData()->AddArray(f_n);
   data->GetCellData()->AddArray(f_t);
   data->GetCellData()->AddArray(state);
-  write_polydata(data, path);
+  meshes::write_polydata_vtp(data, path);
 }
 
 void write_interfaces(const Frame& frame, const meshes::Sample& sample,

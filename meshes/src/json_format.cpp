@@ -111,6 +111,18 @@ bool Object::boolean(const std::string& key) const {
   return v.get<bool>();
 }
 
+void require_format(const Object& root, const std::string& format, std::int64_t version) {
+  const std::string found = root.string("format");
+  if (found != format) {
+    root.fail("format", "unknown format '" + found + "' (expected '" + format + "')");
+  }
+  const std::int64_t v = root.integer("version");
+  if (v != version) {
+    root.fail("version", "unsupported version " + std::to_string(v) + " (this build reads " +
+                             std::to_string(version) + ")");
+  }
+}
+
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,
                  const std::string& field) {
   if (i >= array.size() || !array[i].is_number()) {

@@ -51,6 +51,9 @@ class Object {
   std::string path_;
 };
 
+// Checks the document's "format" and "version" fields against what this build reads.
+void require_format(const Object& root, const std::string& format, std::int64_t version);
+
 // Element access with the path "field[i]" in errors.
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,
                  const std::string& field);

@@ -119,14 +119,7 @@ std::string result_to_json_text(const Result& r) {
 Result result_from_json_text(const std::string& text, const std::string& source) {
   const nlohmann::json doc = json_format::parse(text, source);
   const Object root(doc, source, "");
-  const std::string format = root.string("format");
-  if (format != kResultFormat) {
-    root.fail("format", "unknown format '" + format + "' (expected '" + kResultFormat + "')");
-  }
-  const std::int64_t version = root.integer("version");
-  if (version != kResultVersion) {
-    root.fail("version", "unsupported version " + std::to_string(version));
-  }
+  json_format::require_format(root, kResultFormat, kResultVersion);
   Result r;
   r.method = root.string("method");
   if (r.method != "dem" && r.method != "fem") root.fail("method", "expected 'dem' or 'fem'");

@@ -92,15 +92,7 @@ std::string sample_to_json_text(const Sample& sample) {
 Sample sample_from_json_text(const std::string& text, const std::string& source) {
   const nlohmann::json doc = json_format::parse(text, source);
   const Object root(doc, source, "");
-  const std::string format = root.string("format");
-  if (format != kSampleFormat) {
-    root.fail("format", "unknown format '" + format + "' (expected '" + kSampleFormat + "')");
-  }
-  const std::int64_t version = root.integer("version");
-  if (version != kSampleVersion) {
-    root.fail("version", "unsupported version " + std::to_string(version) + " (this build reads " +
-                             std::to_string(kSampleVersion) + ")");
-  }
+  json_format::require_format(root, kSampleFormat, kSampleVersion);
 
   Sample sample;
   const Object geometry = root.object("geometry");

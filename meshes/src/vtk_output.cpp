@@ -37,7 +37,9 @@ vtkNew<vtkIntArray> int_array(const char* name, vtkIdType n) {
   return a;
 }
 
-void write_polydata(vtkPolyData* data, const std::filesystem::path& path) {
+}  // namespace
+
+void write_polydata_vtp(vtkPolyData* data, const std::filesystem::path& path) {
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const std::filesystem::path tmp = temporary_path_for(path);
   vtkNew<vtkXMLPolyDataWriter> writer;
@@ -51,8 +53,6 @@ void write_polydata(vtkPolyData* data, const std::filesystem::path& path) {
   }
   commit_temporary(path);
 }
-
-}  // namespace
 
 void write_sample_vtp(const Sample& sample, const std::filesystem::path& path) {
   vtkNew<vtkPoints> points;
@@ -114,7 +114,7 @@ void write_sample_vtp(const Sample& sample, const std::filesystem::path& path) {
            kind, id, area, aspect, orientation, length, normal_angle}) {
     data->GetCellData()->AddArray(a);
   }
-  write_polydata(data, path);
+  write_polydata_vtp(data, path);
 }
 
 void write_interfaces_vtp(const std::vector<InterfaceSegment>& segments,
@@ -147,7 +147,7 @@ void write_interfaces_vtp(const std::vector<InterfaceSegment>& segments,
   for (vtkAbstractArray* a : std::initializer_list<vtkAbstractArray*>{bond, state, w, fn, ft}) {
     data->GetCellData()->AddArray(a);
   }
-  write_polydata(data, path);
+  write_polydata_vtp(data, path);
 }
 
 void write_pvd(const std::vector<PvdEntry>& entries, const std::filesystem::path& path) {

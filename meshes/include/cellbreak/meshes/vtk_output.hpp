@@ -11,7 +11,13 @@
 
 #include "cellbreak/meshes/sample.hpp"
 
+class vtkPolyData;
+
 namespace cellbreak::meshes {
+
+// Any polydata as a binary .vtp, through a temporary name and a rename (for the
+// method-specific files: DEM cells and bonds).
+void write_polydata_vtp(vtkPolyData* data, const std::filesystem::path& path);
 
 // The sample: polygons with cell data id, area, aspect_ratio, long_axis_angle (degrees),
 // and the bonds as lines between the two edge vertices with length and normal_angle.
