@@ -1,0 +1,44 @@
+// Wall time of full FEM Brazilian runs (targets: N0 = 100 < 60 s, N0 = 400 < 5 min) for
+// eta = 1 and 4: DoFs, load steps, Newton iterations per step, assembly vs linear-solve
+// time, and where the run stopped. A main() that prints figures (not run by ctest).
+// Usage: bench_fem_run [N0 ...]   (default: 100 400)
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+#include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/sample_generator.hpp"
+
+int main(int argc, char** argv) {
+  std::vector<int> sizes;
+  for (int i = 1; i < argc; ++i) sizes.push_back(std::atoi(argv[i]));
+  if (sizes.empty()) sizes = {100, 400};
+  const cellbreak::fem::MpiSession mpi;
+  for (const int n0 : sizes)
+    for (const double eta : {1.0, 4.0}) {
+      cellbreak::meshes::GeneratorParameters g;
+      g.n_reference = n0;
+      g.eta = eta;
+      const auto sample = cellbreak::meshes::generate_sample(g);
+      const cellbreak::fem::FemParameters p;
+      const auto start = std::chrono::steady_clock::now();
+      const auto r = cellbreak::fem::run_brazilian(sample, p, {}, "generated");
+      const double wall =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      const auto& s = r.solver_statistics;
+      const int steps = s.at("load_steps").get<int>();
+      if (mpi.rank() == 0)
+        std::printf(
+            "N0 %d eta %.0f cells %zu: wall %.1f s, dofs %d, load steps %d, Newton/step %.2f, "
+            "assembly %.1f s, linear solve %.1f s (%ld solves), stop %s, Fc %.4g N, "
+            "sigma_c/Cn %.3f\n",
+            n0, eta, sample.cells.size(), wall, s.at("dofs").get<int>(), steps,
+            static_cast<double>(s.at("newton_iterations").get<long>()) / steps,
+            s.at("assembly_seconds").get<double>(), s.at("solve_seconds").get<double>(),
+            s.at("linear_solves").get<long>(), r.stop_reason.c_str(), r.peak.force,
+            r.peak.sigma_c_over_cn);
+    }
+  return 0;
+}

@@ -1,0 +1,32 @@
+// Settings of a cohesive-zone FEM run (cellbreak fem): discretisation (refine, degree), the
+// penalty factor alpha of K = alpha E / dcl, the law's regularisation (drop, viscosity), the
+// load control and the Newton / linear-solver settings. Every field is recorded in
+// result.json (to_json); validate() throws InputError naming the bad option.
+#pragma once
+
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace cellbreak::fem {
+
+struct FemParameters {
+  int refine = 0;                  // global bisections of the quad mesh
+  int degree = 1;                  // FE_Q(p), p = 1 or 2
+  double alpha = 50.0;             // K = alpha E / dcl, dcl = sqrt(disk area / cells)
+  double drop_fraction = 0.3;      // dissipation of the linear drop, in units of Gc / 2
+  double viscosity = 0.0;          // Gao-Bower viscous traction viscosity * K * (jump increment)
+  std::string solver = "mumps";    // "mumps" (direct) or "cg-amg" (CG + BoomerAMG)
+  int steps_to_peak = 40;          // nominal load steps up to the estimated peak
+  int max_steps = 400;             // load-step budget
+  int max_cuts = 12;               // successive step halvings before giving up
+  int max_newton = 25;             // Newton iterations per attempt
+  double newton_tolerance = 1e-9;  // residual norm / (Cn d)
+  double stop_fraction = 0.5;      // stop once the force fell below this fraction of Fc
+  int output_every = 10;           // VTK output every this many load steps (0: peak and end only)
+};
+
+void validate(const FemParameters& parameters);  // throws InputError
+nlohmann::json to_json(const FemParameters& parameters);
+
+}  // namespace cellbreak::fem

@@ -1,0 +1,124 @@
+// The cohesive-zone finite-element model (private to fem/): grains with duplicated vertices,
+// the geometrically matched face pairs carrying the interface law, rigid platens or edge
+// loading, Newton-Raphson on the consistent tangent under displacement or indirect
+// (lateral-expansion) control, PETSc linear solves. The deal.II types live behind the pimpl
+// in cohesive_model.cpp, the only deal.II translation unit of the load path.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cellbreak/fem/fem_parameters.hpp"
+#include "cellbreak/fem/interface_law.hpp"
+#include "cellbreak/meshes/quad_mesh.hpp"
+#include "cellbreak/meshes/result.hpp"
+#include "cellbreak/meshes/sample.hpp"
+#include "cellbreak/meshes/vtk_output.hpp"
+
+namespace cellbreak::fem {
+
+struct ModelSetup {
+  meshes::QuadMesh mesh;
+  std::vector<meshes::Bond> bonds;  // cell ids as in mesh.quad_cell
+  meshes::Material material;
+  double cell_size = 1.0;  // dcl of K = alpha E / dcl
+  FemParameters parameters;
+  bool single_grain = false;    // merge coincident vertices: no interfaces at all
+  double force_strength = 0.0;  // Pa; Newton's force scale is this times a length (0: Cn)
+};
+
+struct NewtonReport {
+  bool converged = false;
+  int iterations = 0;
+  double residual = 0.0;  // final residual norm, N
+};
+
+struct InterfaceTotals {
+  double sigma_mean = 0.0;  // length-weighted means over all interface points
+  double tau_mean = 0.0;
+  double jump_n_mean = 0.0;
+  double jump_t_mean = 0.0;
+  double dissipated = 0.0;  // integral of w, J
+  double elastic = 0.0;     // energy stored in the penalty springs, J
+  double max_penetration = 0.0;
+  int broken_points = 0;
+  int points = 0;
+  double length = 0.0;
+  int broken_bonds = 0;
+  int yielding_bonds = 0;
+};
+
+struct SolverStatistics {
+  long linear_solves = 0;
+  long linear_iterations = 0;
+  double assembly_seconds = 0.0;
+  double solve_seconds = 0.0;
+};
+
+// The converged state of the model, to come back to (the peak).
+struct ModelSnapshot {
+  std::vector<double> u;
+  double lambda = 0.0;
+  std::vector<InterfacePointState> interface;
+  std::vector<double> platen_slip;
+  double viscous = 0.0;
+};
+
+// The model of a sample: its quad mesh (parameters.refine), bonds, material, dcl.
+ModelSetup model_setup_for(const meshes::Sample& sample, const FemParameters& parameters);
+
+class CohesiveModel {
+ public:
+  explicit CohesiveModel(const ModelSetup& setup);
+  ~CohesiveModel();
+  CohesiveModel(const CohesiveModel&) = delete;
+  CohesiveModel& operator=(const CohesiveModel&) = delete;
+
+  // Loading: two rigid platens touching the highest and lowest mesh points (top driven
+  // down by lambda, bottom fixed), or the edge y = y_fixed fixed and the edge y = y_driven
+  // displaced by lambda * direction.
+  void use_platens(double friction);
+  void use_edges(double y_fixed, double y_driven, meshes::Vec2 direction);
+  void set_edge_direction(meshes::Vec2 direction);
+
+  // One load step from the committed state; the trial state is kept until commit/revert.
+  NewtonReport solve_displacement(double lambda);
+  // Platens only: indirect control of lateral expansion + weight * lambda (weight 0: the
+  // lateral expansion alone). The weight keeps the control monotonic when a local mechanism
+  // under a platen advances the platen with little lateral expansion.
+  NewtonReport solve_lateral(double target, double weight);
+  double control_value(double weight) const;
+  void commit();
+  void revert();
+
+  double lambda() const;
+  double lateral_expansion() const;             // u_x(right) - u_x(left) on the horizontal diameter
+  std::array<double, 2> platen_forces() const;  // {top, bottom}, N, compression > 0
+  InterfaceTotals interface_totals() const;
+  double bulk_elastic_energy() const;
+  double viscous_dissipation() const;  // committed, J
+  double interface_stiffness() const;
+  int n_dofs() const;
+  bool is_root() const;
+  int n_ranks() const;
+  const SolverStatistics& statistics() const;
+
+  // Per bond (sample order): force on cell i by cell j integrated over the shared edge, f_n,
+  // f_t, state, mean w. Branch vectors are left to the caller.
+  std::vector<meshes::BondResult> bond_results(std::size_t n_bonds) const;
+  std::vector<meshes::InterfaceSegment> interface_segments() const;
+  std::vector<std::array<double, 3>> stress_at(const std::vector<meshes::Vec2>& points) const;
+  void write_solution_vtu(const std::filesystem::path& path) const;  // collective; rank 0 writes
+
+  ModelSnapshot snapshot() const;
+  void restore(const ModelSnapshot& snapshot);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace cellbreak::fem

@@ -1,0 +1,58 @@
+#include "cellbreak/fem/fem_parameters.hpp"
+
+#include <cmath>
+#include <string>
+
+#include "cellbreak/meshes/error.hpp"
+
+namespace cellbreak::fem {
+namespace {
+
+void require(bool condition, const std::string& message) {
+  if (!condition) throw InputError("fem: " + message);
+}
+
+}  // namespace
+
+void validate(const FemParameters& p) {
+  require(p.refine >= 0 && p.refine <= 6,
+          "--refine must be in [0, 6], got " + std::to_string(p.refine));
+  require(p.degree == 1 || p.degree == 2,
+          "--degree must be 1 or 2, got " + std::to_string(p.degree));
+  require(std::isfinite(p.alpha) && p.alpha >= 1.0, "--alpha must be >= 1");
+  require(std::isfinite(p.drop_fraction) && p.drop_fraction >= 0.0 && p.drop_fraction <= 1.0,
+          "--drop must be in [0, 1]");
+  require(std::isfinite(p.viscosity) && p.viscosity >= 0.0, "--viscosity must be >= 0");
+  require(p.solver == "mumps" || p.solver == "cg-amg",
+          "--solver must be mumps or cg-amg, got '" + p.solver + "'");
+  require(p.steps_to_peak >= 2, "--steps-to-peak must be >= 2");
+  require(p.max_steps >= 1, "--max-steps must be >= 1");
+  require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
+  require(p.max_newton >= 1, "--max-newton must be >= 1");
+  require(std::isfinite(p.newton_tolerance) && p.newton_tolerance > 0.0,
+          "--newton-tolerance must be > 0");
+  require(std::isfinite(p.stop_fraction) && p.stop_fraction > 0.0 && p.stop_fraction < 1.0,
+          "--stop-fraction must be in (0, 1)");
+  require(p.output_every >= 0, "--output-every must be >= 0");
+}
+
+nlohmann::json to_json(const FemParameters& p) {
+  return nlohmann::json{{"refine", p.refine},
+                        {"degree", p.degree},
+                        {"alpha", p.alpha},
+                        {"drop_fraction", p.drop_fraction},
+                        {"viscosity", p.viscosity},
+                        {"solver", p.solver},
+                        {"steps_to_peak", p.steps_to_peak},
+                        {"max_steps", p.max_steps},
+                        {"max_cuts", p.max_cuts},
+                        {"max_newton", p.max_newton},
+                        {"newton_tolerance", p.newton_tolerance},
+                        {"stop_fraction", p.stop_fraction},
+                        {"output_every", p.output_every},
+                        {"control", "lateral expansion of the horizontal diameter"},
+                        {"interface_quadrature", "Gauss-Lobatto"},
+                        {"bulk", "linear elastic, plane stress"}};
+}
+
+}  // namespace cellbreak::fem

@@ -1,0 +1,7 @@
+# fem/ tests: the bond law at one point (no deal.II, no MPI), and the finite-element model
+# (single interface, elastic disk, Brazilian test, outputs, MPI) with one MPI session per
+# test process.
+cellbreak_add_test(fem_law_tests SOURCES test_interface_law.cpp LIBS cellbreak_fem)
+cellbreak_add_test(fem_model_tests
+  SOURCES mpi_environment.cpp test_two_grains.cpp test_elastic_disk.cpp test_brazilian.cpp
+  LIBS cellbreak_fem cellbreak_meshes ${VTK_LIBRARIES})

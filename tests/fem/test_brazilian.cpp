@@ -1,0 +1,205 @@
+// The Brazilian run's outputs and plumbing: result.json, curve.csv and the ParaView series
+// read back (VTK XML readers), the CLI's one-line errors, and MPI (mpirun -np 2 reproduces
+// the serial load path). Kept short: an eta = 1, N0 = 100 sample, a few load steps.
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <vtkCellData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+#include <vtkXMLPolyDataReader.h>
+#include <vtkXMLUnstructuredGridReader.h>
+
+#include "../meshes/generated_samples.hpp"
+#include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/result_io.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+
+namespace cellbreak::fem {
+namespace {
+
+namespace fs = std::filesystem;
+
+fs::path fresh_directory(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("cellbreak_fem_test_" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::vector<std::vector<double>> read_csv(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    std::vector<double> row;
+    std::stringstream fields(line);
+    std::string field;
+    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+struct Command {
+  int status = -1;
+  std::string output;
+};
+
+Command run(const std::string& command) {
+  Command c;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return c;
+  std::array<char, 512> buffer{};
+  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) c.output += buffer.data();
+  const int raw = pclose(pipe);
+  c.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return c;
+}
+
+TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
+  const auto& sample = testing::generated_sample(100, 1.0);
+  const fs::path dir = fresh_directory("outputs");
+  FemParameters p;
+  p.max_steps = 4;
+  p.output_every = 2;
+  const meshes::Result written = run_brazilian(sample, p, dir, "generated");
+  const meshes::Result result = meshes::read_result(dir / "result.json");
+  EXPECT_EQ(result.method, "fem");
+  EXPECT_EQ(result.stop_reason, "max-steps");  // 4 steps: far below the peak
+  EXPECT_FALSE(result.peak.found);
+  ASSERT_EQ(result.bonds.size(), sample.bonds.size());
+  EXPECT_EQ(result.solver_settings.at("alpha").get<double>(), p.alpha);
+  EXPECT_EQ(result.solver_statistics.at("load_steps").get<int>(), 4);
+  // sigma_c = 2 Fc / (pi d) (Hiramatsu), filled from the peak force.
+  EXPECT_NEAR(result.peak.sigma_c, 2 * result.peak.force / (M_PI * sample.diameter),
+              1e-9 * result.peak.sigma_c);
+  // Bond forces integrate the interface traction: elastic, all intact, compression
+  // dominates the loaded diameter; and each bond's f_n is the normal projection.
+  double sum_fn = 0.0;
+  for (std::size_t b = 0; b < result.bonds.size(); ++b) {
+    const auto& r = result.bonds[b];
+    const auto& n = sample.bonds[b].normal;
+    EXPECT_NEAR(r.f_n, -(r.force.x * n.x + r.force.y * n.y), 1e-9 * (1 + std::abs(r.f_n)));
+    sum_fn += r.f_n;
+  }
+  EXPECT_GT(sum_fn, 0.0);
+
+  const auto curve = read_csv(dir / "curve.csv");
+  ASSERT_EQ(curve.size(), 5u);  // step 0 and 4 load steps
+  for (std::size_t i = 1; i < curve.size(); ++i) {
+    EXPECT_GT(curve[i][2], curve[i - 1][2]);                    // force rises (elastic)
+    EXPECT_NEAR(curve[i][3], curve[i][2], 1e-4 * curve[i][2]);  // bottom = top (Newton tol.)
+  }
+  EXPECT_NEAR(curve.back()[2], result.peak.force, 1e-9 * result.peak.force);
+
+  // ParaView series: every file named in fem.pvd exists and has its arrays.
+  std::ifstream pvd(dir / "vtk" / "fem.pvd");
+  std::stringstream text;
+  text << pvd.rdbuf();
+  for (const char* file :
+       {"solution_0002.vtu", "interfaces_0002.vtp", "solution_0004.vtu", "interfaces_0004.vtp"})
+    EXPECT_NE(text.str().find(file), std::string::npos) << file;
+  vtkNew<vtkXMLUnstructuredGridReader> grid_reader;
+  grid_reader->SetFileName((dir / "vtk" / "solution_0004.vtu").c_str());
+  grid_reader->Update();
+  vtkUnstructuredGrid* grid = grid_reader->GetOutput();
+  ASSERT_NE(grid, nullptr);
+  EXPECT_GT(grid->GetNumberOfCells(), 0);
+  for (const char* name : {"displacement", "stress_xx", "stress_yy", "stress_xy", "von_mises"})
+    EXPECT_NE(grid->GetPointData()->GetArray(name), nullptr) << name;
+  EXPECT_NE(grid->GetPointData()->GetArray("grain_id"), nullptr);  // deal.II: per patch point
+  vtkNew<vtkXMLPolyDataReader> interface_reader;
+  interface_reader->SetFileName((dir / "vtk" / "interfaces_0004.vtp").c_str());
+  interface_reader->Update();
+  vtkPolyData* lines = interface_reader->GetOutput();
+  ASSERT_NE(lines, nullptr);
+  EXPECT_GT(lines->GetNumberOfCells(), static_cast<vtkIdType>(sample.bonds.size()));
+  for (const char* name : {"bond", "state", "w/Gc", "f_n", "f_t"})
+    EXPECT_NE(lines->GetCellData()->GetArray(name), nullptr) << name;
+  EXPECT_EQ(written.peak.force, result.peak.force);
+}
+
+TEST(BrazilianRun, BadOptionsGiveOneLineErrorsAndNonZeroExit) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  const fs::path dir = fresh_directory("cli");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  const std::string base =
+      std::string(exe) + " fem " + (dir / "s.json").string() + " -o " + (dir / "out").string();
+  for (const std::string& bad : {std::string(" --degree 3"), std::string(" --solver lu"),
+                                 std::string(" --alpha 0"), std::string(" --refine -1")}) {
+    const Command c = run(base + bad);
+    EXPECT_NE(c.status, 0) << bad;
+    EXPECT_EQ(std::count(c.output.begin(), c.output.end(), '\n'), 1) << c.output;
+    EXPECT_NE(c.output.find("fem: --"), std::string::npos) << c.output;
+  }
+  const Command missing = run(std::string(exe) + " fem " + (dir / "none.json").string());
+  EXPECT_NE(missing.status, 0);
+  EXPECT_EQ(std::count(missing.output.begin(), missing.output.end(), '\n'), 1) << missing.output;
+}
+
+// Newton failing at the smallest step: reported in result.json (stop_reason, the last
+// converged state as the described state), never a silent number, non-zero exit.
+TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  const fs::path dir = fresh_directory("divergence");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  // Two Newton iterations and no step cut: the first yielding step cannot converge.
+  const Command c = run(std::string(exe) + " fem " + (dir / "s.json").string() + " -o " +
+                        (dir / "out").string() + " --max-newton 2 --max-cuts 0 --output-every 0");
+  EXPECT_NE(c.status, 0) << c.output;
+  EXPECT_NE(c.output.find("Newton failed"), std::string::npos) << c.output;
+  const meshes::Result r = meshes::read_result(dir / "out" / "result.json");
+  EXPECT_EQ(r.stop_reason, "newton-failed");
+  EXPECT_FALSE(r.peak.found);
+  EXPECT_GT(r.peak.force, 0.0);  // the last converged state
+  const auto curve = read_csv(dir / "out" / "curve.csv");
+  EXPECT_EQ(static_cast<int>(curve.size()) - 1, r.solver_statistics.at("load_steps").get<int>());
+}
+
+// mpirun -np 2 reproduces the serial load path (forces at every step).
+TEST(BrazilianRun, MpiTwoRanksReproduceSerial) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  if (run("command -v mpirun").status != 0) GTEST_SKIP() << "mpirun not installed";
+  const fs::path dir = fresh_directory("mpi");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  const std::string args = " fem " + (dir / "s.json").string() + " --max-steps 3 --output-every 0";
+  const Command serial = run(std::string(exe) + args + " -o " + (dir / "serial").string());
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  // A clean environment: this test process runs MPI itself (singleton), and its variables
+  // would make mpirun believe it is nested.
+  const char* path = std::getenv("PATH");
+  const Command parallel = run(
+      "env -i PATH='" + std::string(path != nullptr ? path : "/usr/bin:/bin") +
+      "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+      std::string(exe) + args + " -o " + (dir / "mpi").string());
+  ASSERT_EQ(parallel.status, 0) << parallel.output;
+  const auto a = read_csv(dir / "serial" / "curve.csv");
+  const auto b = read_csv(dir / "mpi" / "curve.csv");
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 1; i < a.size(); ++i)
+    EXPECT_NEAR(b[i][2], a[i][2], 1e-6 * a[i][2]) << "step " << i;
+  const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
+  const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
+  std::printf("MPI: serial F = %.12g N, 2 ranks F = %.12g N, relative difference %.2e\n",
+              rs.peak.force, rp.peak.force, std::abs(rp.peak.force / rs.peak.force - 1));
+  EXPECT_NEAR(rp.peak.force, rs.peak.force, 1e-6 * rs.peak.force);
+  EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
+}
+
+}  // namespace
+}  // namespace cellbreak::fem
