@@ -136,6 +136,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   bool lost_after_peak = false;
   double fc = 0.0;
   std::string stop_reason = "step budget spent";
+  bool failed = false;
   std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
   int max_iter = 0;
   double max_residual = 0.0;
@@ -177,10 +178,12 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     if (lost_after_peak && report.bottom_force < settings.stop_reaction_fraction * fc) {
       stop_reason =
           fmt::format("reaction fell below {} Fc after the peak", settings.stop_reaction_fraction);
+      failed = true;
       break;
     }
     if (displacement >= settings.travel_fraction * d) {
       stop_reason = fmt::format("platen travelled {} d", settings.travel_fraction);
+      failed = true;
       break;
     }
   }
@@ -205,9 +208,10 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.solver_statistics = stats;
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
-  // A peak is found only when equilibrium was lost after it; a run that spends its step
-  // budget (or travel) still in equilibrium reports its largest load as a lower bound.
-  r.peak.found = peak_found && lost_after_peak;
+  // A peak is found only when the run ended by failure (reaction collapse or runaway
+  // platen); a run that spends its step budget reports its largest equilibrium load as a
+  // lower bound, whatever transient losses of equilibrium it went through.
+  r.peak.found = peak_found && failed;
   r.peak.force = peak_found ? fc : 0.0;
   r.peak.time = peak.time;
   r.peak.platen_displacement = peak.displacement;
