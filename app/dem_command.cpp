@@ -30,6 +30,7 @@ struct DemOptions {
   double alert_distance = 0.0;
   double parallel_sine = 1e-2;
   double viability_gap = 0.0;
+  bool unscaled_warm_start = false;
   double platen_mass = 0.0;
   double equilibrium_tolerance = 0.02;
   double stop_fraction = 0.5;
@@ -60,6 +61,7 @@ void run(const DemOptions& o, int& status) {
   s.simulation.alert_distance = o.alert_distance;
   s.simulation.parallel_sine = o.parallel_sine;
   s.simulation.viability_gap = o.viability_gap;
+  s.simulation.scale_warm_start = !o.unscaled_warm_start;
   s.simulation.platen_mass = o.platen_mass;
   s.equilibrium_tolerance = o.equilibrium_tolerance;
   s.stop_reaction_fraction = o.stop_fraction;
@@ -112,6 +114,9 @@ void add_dem_command(CLI::App& app, int& status) {
   cmd->add_option("--viability-gap", o->viability_gap,
                   "Contacts take part when their predicted gap is below this, m (0: 1e-3 alert)")
       ->capture_default_str();
+  cmd->add_flag("--unscaled-warm-start", o->unscaled_warm_start,
+                "Warm start from the last step's impulses as they are (default: scaled by the "
+                "load ratio)");
   cmd->add_option("--platen-mass", o->platen_mass, "Top platen mass, kg/m (0: the cells' mass)")
       ->capture_default_str();
   cmd->add_option("--equilibrium-tolerance", o->equilibrium_tolerance,

@@ -67,6 +67,7 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["alert_distance"] = s.simulation.alert_distance;
   j["parallel_sine"] = s.simulation.parallel_sine;
   j["viability_gap"] = s.simulation.viability_gap;
+  j["scale_warm_start"] = s.simulation.scale_warm_start;
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
   j["stop_reaction_fraction"] = s.stop_reaction_fraction;

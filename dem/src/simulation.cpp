@@ -63,6 +63,16 @@ void Simulation::load_at(int body, double t, double& fx, double& fy, double& m) 
   }
 }
 
+double Simulation::load_size(double t) const {
+  double size = 0.0;
+  for (int i = 0; i < bodies_.size(); ++i) {
+    double fx, fy, m;
+    load_at(i, t, fx, fy, m);
+    size += std::hypot(fx, fy) + std::abs(m);
+  }
+  return size;
+}
+
 bool Simulation::pair_has_live_bond(int i, int j) const {
   auto it = std::lower_bound(pair_bonds_.begin(), pair_bonds_.end(), std::make_pair(i, j),
                              [](const PairBond& p, const std::pair<int, int>& k) {
@@ -110,15 +120,15 @@ void Simulation::build_records() {
         k.cap_n = mat.cn * p.half_length * h;
         k.cap_t = mat.ct * p.half_length * h;
         k.mu = settings_.law == BondLaw::kMohrBrittle ? mat.ct / mat.cn : 0.0;
-        k.r_n = p.r_n;
-        k.r_t = p.r_t;
+        k.r_n = warm_scale_ * p.r_n;
+        k.r_t = warm_scale_ * p.r_t;
       } else {
         k.law = PointLaw::kContact;
         k.mu = mat.mu;
         k.active = k.gap <= settings_.viability_gap;
         if (k.active) {
-          k.r_n = p.r_n;
-          k.r_t = p.r_t;
+          k.r_n = warm_scale_ * p.r_n;
+          k.r_t = warm_scale_ * p.r_t;
         }
       }
       prepare_interaction(k, bodies_, xm_, ym_);
@@ -160,8 +170,8 @@ void Simulation::build_records() {
           });
       if (it != warm_.end() && it->a == c.a && it->b == c.b && it->fa == c.feature_a &&
           it->fb == c.feature_b) {
-        k.r_n = it->r_n;
-        k.r_t = it->r_t;
+        k.r_n = warm_scale_ * it->r_n;
+        k.r_t = warm_scale_ * it->r_t;
       }
     }
     prepare_interaction(k, bodies_, xm_, ym_);
@@ -193,6 +203,12 @@ StepReport Simulation::step(std::ostream* dump) {
     for (int v = bodies_.vertex_begin[c]; v < bodies_.vertex_begin[c + 1]; ++v) {
       world_[v] = to_world(xm_[c], ym_[c], co, si, bodies_.local[v]);
     }
+  }
+  warm_scale_ = 1.0;
+  if (settings_.scale_warm_start && step_ > 0) {
+    const double now = load_size(time_ + theta * h);
+    const double before = load_size(time_ - h + theta * h);
+    if (now > 0.0 && before > 0.0) warm_scale_ = now / before;
   }
   build_records();
   for (Interaction& k : records_) relative_velocity(k, bodies_, k.ub_n, k.ub_t);

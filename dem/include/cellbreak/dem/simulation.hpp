@@ -39,6 +39,10 @@ struct SimulationSettings {
   // little above zero so that round-off (gaps of 1e-16 m) never switches a contact off.
   double viability_gap = 0.0;  // <= 0: 1e-3 of the alert distance
   double platen_mass = 0.0;    // kg/m; <= 0: the total mass of the cells
+  // Warm start scaled by the ratio of the external loads of this step and the last: in
+  // the rigid (pre-yield) regime the impulses are proportional to the load, so the
+  // scaled guess is already the solution and NLGS stops after a sweep or two.
+  bool scale_warm_start = true;
   bool bottom_platen = true;
   bool top_platen = true;
 };
@@ -83,6 +87,8 @@ class Simulation {
   int steps_done() const { return step_; }
   // The load of body `body` at time t (sum of its ExternalLoads).
   void load_at(int body, double t, double& fx, double& fy, double& m) const;
+  // Sum over bodies of |F(t)| + |M(t)|: the size of the external load at t.
+  double load_size(double t) const;
 
   bool bond_broken(int bond) const {
     return points_[2 * bond].broken && points_[2 * bond + 1].broken;
@@ -109,7 +115,8 @@ class Simulation {
     int a, b, fa, fb;
     double r_n, r_t;
   };
-  std::vector<Warm> warm_;  // detected contacts of the last step, sorted by key
+  std::vector<Warm> warm_;   // detected contacts of the last step, sorted by key
+  double warm_scale_ = 1.0;  // factor applied to this step's warm start
   struct PairBond {
     int i, j, bond;
   };
