@@ -40,6 +40,9 @@ void add_fem_command(CLI::App& app, int& status) {
                   "Viscous regularisation: traction viscosity*K*(jump increment per step)")
       ->capture_default_str();
   cmd->add_option("--solver", p.solver, "Linear solver: mumps or cg-amg")->capture_default_str();
+  cmd->add_option("--integration", p.integration,
+                  "Interface law: implex (extrapolated in the step) or implicit")
+      ->capture_default_str();
   cmd->add_option("--steps-to-peak", p.steps_to_peak, "Nominal load steps up to the peak")
       ->capture_default_str();
   cmd->add_option("--max-steps", p.max_steps, "Load-step budget")->capture_default_str();

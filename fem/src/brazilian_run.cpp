@@ -125,6 +125,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
 
   // Elastic probe under platen displacement: gives the lateral expansion per unit force.
   const double probe = 0.02 * force_estimate / sample.material.young;
+  model.set_step_size(0.0);
   NewtonReport report = model.solve_displacement(probe);
   if (!report.converged)
     throw std::runtime_error("fem: Newton failed on the elastic probe step (check the mesh)");
@@ -148,6 +149,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   int consecutive_cuts = 0;
   if (parameters.output_every > 0) output(step);
   while (step < parameters.max_steps) {
+    model.set_step_size(increment);
     report = model.solve_lateral(model.control_value(weight) + increment, weight);
     if (!report.converged) {
       model.revert();

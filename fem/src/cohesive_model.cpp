@@ -214,6 +214,10 @@ struct CohesiveModel::Impl {
   double lambda_committed = 0.0;
   double control_weight = 0.0;  // control: lateral expansion + control_weight * lambda
   std::vector<InterfacePointState> committed;
+  std::vector<InterfacePointState> committed_previous;  // IMPL-EX: the step before
+  bool implex = true;
+  double step_size = 0.0;       // this step's pseudo-time increment
+  double last_step_size = 0.0;  // the last committed step's
   std::vector<InterfaceResponse> trial;
   std::vector<PlatenPoint> platen_committed;
   std::vector<PlatenPoint> platen_trial;
@@ -238,6 +242,7 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
   law.stiffness = penalty;
   law.drop_fraction = parameters.drop_fraction;
   law.viscosity = parameters.viscosity;
+  implex = parameters.integration == "implex";
   elasticity = plane_stress_tensor(material.young, material.poisson);
   grounding = 1e-9 * material.young;
   build_triangulation(setup);
@@ -363,6 +368,7 @@ void CohesiveModel::Impl::find_face_pairs(const std::vector<meshes::Bond>& bonds
     for (unsigned int q = 0; q < nq; ++q) outer_weight.push_back(boundary.JxW(q));
   }
   committed.assign(pairs.size() * nq, InterfacePointState{});
+  committed_previous = committed;
   trial.assign(pairs.size() * nq, InterfaceResponse{});
   platen_committed.assign(outer.size() * nq, PlatenPoint{});
   platen_trial = platen_committed;
@@ -506,7 +512,15 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
       const double jx = values1[r][0] - values0[q][0];
       const double jy = values1[r][1] - values0[q][1];
       const std::size_t k = p * nq + q;
-      trial[k] = evaluate_interface_point(law, committed[k], jx * nx + jy * ny, jx * tx + jy * ty);
+      const double jump_n = jx * nx + jy * ny;
+      const double jump_t = jx * tx + jy * ty;
+      if (implex) {
+        const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
+        trial[k] = evaluate_interface_point_implex(law, committed[k], committed_previous[k], ratio,
+                                                   jump_n, jump_t);
+      } else {
+        trial[k] = evaluate_interface_point(law, committed[k], jump_n, jump_t);
+      }
       if (!mine) continue;
       const auto& response = trial[k];
       const double traction[2] = {response.sigma * nx + response.tau * tx,
@@ -714,6 +728,10 @@ void CohesiveModel::set_edge_direction(meshes::Vec2 direction) {
   impl_->direction = direction;
 }
 
+void CohesiveModel::set_step_size(double size) {
+  impl_->step_size = size;
+}
+
 // Newton-Raphson with a backtracking line search: the law's kinks (elastic/plateau/drop,
 // contact open/closed, stick/slip) can make full steps cycle between two active sets; a
 // step that raises the residual norm is halved (up to four times) before the next solve.
@@ -787,6 +805,8 @@ void CohesiveModel::commit() {
   auto& m = *impl_;
   m.u_committed = m.u;
   m.lambda_committed = m.lambda;
+  m.committed_previous = m.committed;
+  m.last_step_size = m.step_size;
   for (std::size_t k = 0; k < m.trial.size(); ++k) {
     m.committed[k] = m.trial[k].state;
     m.viscous += m.trial[k].viscous_work * m.pair_weight[k];
@@ -1035,6 +1055,8 @@ ModelSnapshot CohesiveModel::snapshot() const {
   s.u.assign(m.u_committed.begin(), m.u_committed.end());
   s.lambda = m.lambda_committed;
   s.interface = m.committed;
+  s.interface_previous = m.committed_previous;
+  s.step_size = m.last_step_size;
   for (const auto& p : m.platen_committed) s.platen_slip.push_back(p.slip);
   s.viscous = m.viscous;
   return s;
@@ -1045,6 +1067,11 @@ void CohesiveModel::restore(const ModelSnapshot& s) {
   std::copy(s.u.begin(), s.u.end(), m.u_committed.begin());
   m.lambda_committed = s.lambda;
   m.committed = s.interface;
+  m.committed_previous = s.interface_previous;
+  m.last_step_size = s.step_size;
+  // No extrapolation for the restored state itself: its interface tractions are then the
+  // implicit ones, K (jump - p), consistent with the restored plastic openings.
+  m.step_size = 0.0;
   for (std::size_t k = 0; k < m.platen_committed.size(); ++k)
     m.platen_committed[k].slip = s.platen_slip[k];
   m.viscous = s.viscous;

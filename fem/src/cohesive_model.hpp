@@ -63,6 +63,8 @@ struct ModelSnapshot {
   std::vector<double> u;
   double lambda = 0.0;
   std::vector<InterfacePointState> interface;
+  std::vector<InterfacePointState> interface_previous;  // IMPL-EX: the step before
+  double step_size = 0.0;
   std::vector<double> platen_slip;
   double viscous = 0.0;
 };
@@ -83,6 +85,9 @@ class CohesiveModel {
   void use_platens(double friction);
   void use_edges(double y_fixed, double y_driven, meshes::Vec2 direction);
   void set_edge_direction(meshes::Vec2 direction);
+  // Pseudo-time increment of the next load step (IMPL-EX extrapolates the interface state
+  // by this over the last committed step's increment; 0: no extrapolation).
+  void set_step_size(double size);
 
   // One load step from the committed state; the trial state is kept until commit/revert.
   NewtonReport solve_displacement(double lambda);

@@ -25,6 +25,8 @@ void validate(const FemParameters& p) {
   require(std::isfinite(p.viscosity) && p.viscosity >= 0.0, "--viscosity must be >= 0");
   require(p.solver == "mumps" || p.solver == "cg-amg",
           "--solver must be mumps or cg-amg, got '" + p.solver + "'");
+  require(p.integration == "implex" || p.integration == "implicit",
+          "--integration must be implex or implicit, got '" + p.integration + "'");
   require(p.steps_to_peak >= 2, "--steps-to-peak must be >= 2");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
@@ -43,6 +45,7 @@ nlohmann::json to_json(const FemParameters& p) {
                         {"drop_fraction", p.drop_fraction},
                         {"viscosity", p.viscosity},
                         {"solver", p.solver},
+                        {"integration", p.integration},
                         {"steps_to_peak", p.steps_to_peak},
                         {"max_steps", p.max_steps},
                         {"max_cuts", p.max_cuts},

@@ -92,6 +92,8 @@ std::vector<TwoGrainState> run_two_grain_path(const TwoGrainSetup& two,
       const double f = static_cast<double>(done + 1) / pieces;
       model.set_edge_direction(
           {start.x + f * (target.x - start.x), start.y + f * (target.y - start.y)});
+      // Pseudo-time = length of the imposed path (IMPL-EX extrapolation ratio).
+      model.set_step_size(std::hypot(target.x - start.x, target.y - start.y) / pieces);
       if (model.solve_displacement(1.0).converged) {
         model.commit();
         ++done;

@@ -174,4 +174,30 @@ InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
   return r;
 }
 
+InterfaceResponse evaluate_interface_point_implex(const InterfaceLaw& law,
+                                                  const InterfacePointState& committed,
+                                                  const InterfacePointState& previous, double ratio,
+                                                  double jump_n, double jump_t) {
+  InterfaceResponse r = evaluate_interface_point(law, committed, jump_n, jump_t);
+  if (committed.broken) return r;
+  // A point that was intact at the previous step keeps its extrapolated traction for the
+  // step in which the implicit update breaks it; the contact law takes over next step.
+  const double k = law.stiffness;
+  const double pn = committed.plastic_n + ratio * (committed.plastic_n - previous.plastic_n);
+  const double pt = committed.plastic_t + ratio * (committed.plastic_t - previous.plastic_t);
+  r.sigma = k * (jump_n - pn);
+  r.tau = k * (jump_t - pt);
+  r.tangent = {};
+  r.tangent[0][0] = k;
+  r.tangent[1][1] = k;
+  if (law.viscosity > 0.0) {
+    const double eta = law.viscosity * k;
+    r.sigma += eta * (jump_n - committed.jump_n);
+    r.tau += eta * (jump_t - committed.jump_t);
+    r.tangent[0][0] += eta;
+    r.tangent[1][1] += eta;
+  }
+  return r;
+}
+
 }  // namespace cellbreak::fem

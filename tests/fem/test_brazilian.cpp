@@ -1,6 +1,7 @@
 // The Brazilian run's outputs and plumbing: result.json, curve.csv and the ParaView series
 // read back (VTK XML readers), the CLI's one-line errors, and MPI (mpirun -np 2 reproduces
 // the serial load path). Kept short: an eta = 1, N0 = 100 sample, a few load steps.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <vtkCell.h>
 #include <vtkCellData.h>
+#include <vtkDataArray.h>
+#include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
@@ -157,7 +161,8 @@ TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
   ASSERT_NE(exe, nullptr);
   const fs::path dir = fresh_directory("divergence");
   meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
-  // Two Newton iterations and no step cut: the first yielding step cannot converge.
+  // Two Newton iterations and no step cut: a step that needs more (IMPL-EX: at step 189, a
+  // contact or platen stick/slip switch while about 50 interfaces yield) cannot converge.
   const Command c = run(std::string(exe) + " fem " + (dir / "s.json").string() + " -o " +
                         (dir / "out").string() + " --max-newton 2 --max-cuts 0 --output-every 0");
   EXPECT_NE(c.status, 0) << c.output;
@@ -199,6 +204,64 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerial) {
               rs.peak.force, rp.peak.force, std::abs(rp.peak.force / rs.peak.force - 1));
   EXPECT_NEAR(rp.peak.force, rs.peak.force, 1e-6 * rs.peak.force);
   EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
+}
+
+// The Brazilian test through its peak (issue 4) on the eta = 1, N0 = 100 sample, refine 0,
+// p = 1, default settings (IMPL-EX): strength sigma_c/Cn in [0.7, 1.4], the force falls below
+// 0.7 Fc after the peak, and the interfaces broken at the end lie near the loaded diameter
+// (length-weighted mean |x| / R; 4 / (3 pi) = 0.42 for interfaces spread over the disk).
+TEST(BrazilianRun, PassesThePeakWithStrengthNearCnAndCracksOnTheLoadedDiameter) {
+  const auto& sample = testing::generated_sample(100, 1.0);
+  const fs::path dir = fresh_directory("peak");
+  FemParameters p;
+  p.output_every = 0;  // the last step and the peak only
+  const meshes::Result result = run_brazilian(sample, p, dir, "generated");
+  EXPECT_EQ(result.stop_reason, "peak-passed");
+  EXPECT_TRUE(result.peak.found);
+  EXPECT_GE(result.peak.sigma_c_over_cn, 0.7);
+  EXPECT_LE(result.peak.sigma_c_over_cn, 1.4);
+
+  const auto curve = read_csv(dir / "curve.csv");
+  const int peak_row = result.peak.step;  // row i is load step i
+  ASSERT_LT(peak_row + 1, static_cast<int>(curve.size()));
+  EXPECT_NEAR(curve[static_cast<std::size_t>(peak_row)][2], result.peak.force,
+              1e-9 * result.peak.force);
+  double after = result.peak.force;
+  for (std::size_t i = static_cast<std::size_t>(peak_row) + 1; i < curve.size(); ++i)
+    after = std::min(after, curve[i][2]);
+  EXPECT_LT(after, 0.7 * result.peak.force);
+
+  const int last = result.solver_statistics.at("load_steps").get<int>();
+  vtkNew<vtkXMLPolyDataReader> reader;
+  const std::string file =
+      dir / "vtk" / ("interfaces_" + std::to_string(10000 + last).substr(1) + ".vtp");
+  reader->SetFileName(file.c_str());
+  reader->Update();
+  vtkPolyData* lines = reader->GetOutput();
+  ASSERT_NE(lines, nullptr);
+  vtkDataArray* state = lines->GetCellData()->GetArray("state");
+  ASSERT_NE(state, nullptr);
+  double length = 0.0, moment = 0.0;
+  int broken = 0;
+  for (vtkIdType c = 0; c < lines->GetNumberOfCells(); ++c) {
+    if (state->GetComponent(c, 0) != 2.0) continue;
+    double a[3], b[3];
+    vtkIdList* ids = lines->GetCell(c)->GetPointIds();
+    lines->GetPoint(ids->GetId(0), a);
+    lines->GetPoint(ids->GetId(ids->GetNumberOfIds() - 1), b);
+    const double l = std::hypot(b[0] - a[0], b[1] - a[1]);
+    length += l;
+    moment += l * std::abs(0.5 * (a[0] + b[0]));
+    ++broken;
+  }
+  ASSERT_GT(broken, 0);
+  const double mean_x = moment / length / (0.5 * sample.diameter);
+  std::printf(
+      "Brazilian fem: Fc = %.6g N, sigma_c/Cn = %.4f (peak step %d of %d), F_min after "
+      "peak / Fc = %.3f, broken segments %d, mean |x|/R = %.3f\n",
+      result.peak.force, result.peak.sigma_c_over_cn, result.peak.step, last,
+      after / result.peak.force, broken, mean_x);
+  EXPECT_LT(mean_x, 0.25);
 }
 
 }  // namespace

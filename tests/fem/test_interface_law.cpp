@@ -165,5 +165,40 @@ TEST(InterfaceLaw, ViscousTermIsReportedAndVanishesAtRest) {
   EXPECT_EQ(again.viscous_work, 0.0);
 }
 
+// IMPL-EX: within a step the traction is K (jump - extrapolated plastic opening), linear
+// with the constant tangent K; the state returned is the implicit return mapping's; broken
+// points keep the contact law.
+TEST(InterfaceLaw, ImplexExtrapolatesTheTractionAndCommitsTheImplicitState) {
+  const InterfaceLaw law = default_law();
+  const double k = law.stiffness;
+  // Two converged steps on the plateau in tension: plastic opening 1 um then 2 um.
+  const double dy = law.cn / k;
+  InterfacePointState previous = evaluate_interface_point(law, {}, 1e-6 + dy, 0.0).state;
+  InterfacePointState committed = evaluate_interface_point(law, previous, 2e-6 + dy, 0.0).state;
+  ASSERT_NEAR(committed.plastic_n - previous.plastic_n, 1e-6, 1e-12);
+  const double jump = 2.6e-6 + dy;
+  const double ratio = 0.5;  // half the last step: extrapolated opening 2.5 um
+  const auto r = evaluate_interface_point_implex(law, committed, previous, ratio, jump, 4e-9);
+  EXPECT_NEAR(r.sigma, k * (jump - 2.5e-6), 1e-6 * law.cn);  // Cn + 0.1 um K: over the cap
+  EXPECT_NEAR(r.tau, k * 4e-9, 1e-6 * law.cn);               // no slip yet: elastic
+  EXPECT_EQ(r.tangent[0][0], k);
+  EXPECT_EQ(r.tangent[1][1], k);
+  EXPECT_EQ(r.tangent[0][1], 0.0);
+  EXPECT_EQ(r.tangent[1][0], 0.0);
+  const auto implicit = evaluate_interface_point(law, committed, jump, 4e-9);
+  EXPECT_NEAR(implicit.sigma, law.cn, 1e-9 * law.cn);  // the implicit traction is capped
+  EXPECT_EQ(r.state.plastic_n, implicit.state.plastic_n);
+  EXPECT_EQ(r.state.w, implicit.state.w);
+  EXPECT_EQ(r.mode, implicit.mode);
+  // Broken: identical to the implicit contact response.
+  InterfacePointState broken;
+  broken.broken = true;
+  broken.w = law.gc;
+  const auto c = evaluate_interface_point_implex(law, broken, broken, 1.0, -1e-8, 2e-9);
+  const auto ci = evaluate_interface_point(law, broken, -1e-8, 2e-9);
+  EXPECT_EQ(c.sigma, ci.sigma);
+  EXPECT_EQ(c.tau, ci.tau);
+}
+
 }  // namespace
 }  // namespace cellbreak::fem

@@ -15,6 +15,9 @@ namespace {
 TwoGrainSetup setup() {
   TwoGrainSetup s;  // L = 1 mm, defaults: Cn = Ct = 10 MPa, gamma = 50 J/m^2, E = 50 GPa
   s.divisions = 2;
+  // The reference: the return mapping inside Newton. IMPL-EX at one point overshoots the cap
+  // by K times the jump increment of the step where yielding starts (checked below).
+  s.parameters.integration = "implicit";
   return s;
 }
 
@@ -121,6 +124,36 @@ TEST(TwoGrains, ViscousRegularisationIsReportedAndSmall) {
   EXPECT_LT(f.last->viscous, 0.01 * gcl);
   EXPECT_NEAR(f.last->dissipated, gcl, 0.02 * gcl);  // the law's share is still exactly Gc L
   EXPECT_NEAR(f.work, f.last->dissipated + f.last->viscous, 0.02 * gcl);
+}
+
+// IMPL-EX at one interface: the committed state is the implicit update, so the law's
+// dissipation is exactly Gc L; the traction is extrapolated, so the peak overshoots Cn by
+// about one step's elastic traction increment and the extrapolation error (first order in
+// the step), shrinking with it.
+TEST(TwoGrains, ImplexDissipatesGcLAndConvergesToCnWithTheStep) {
+  TwoGrainSetup s = setup();
+  s.parameters.integration = "implex";
+  const double delta_c = 2 * s.material.gamma / s.material.cn;
+  const double gcl = 2 * s.material.gamma * s.side;
+  double overshoot[2] = {0.0, 0.0};
+  const int steps[2] = {260, 2600};
+  for (int i = 0; i < 2; ++i) {
+    const auto states = run_two_grain_path(s, ramp({0, 0}, {0, 1.3 * delta_c}, steps[i]));
+    const Figures f = figures(states, false);
+    ASSERT_TRUE(f.last->converged);
+    overshoot[i] = f.peak / s.material.cn - 1.0;
+    std::printf("implex %d steps: peak/Cn = %.6f, work/(Gc L) = %.6f, dissipated/(Gc L) = %.6f\n",
+                steps[i], f.peak / s.material.cn, f.work / gcl, f.last->dissipated / gcl);
+    EXPECT_NEAR(f.last->dissipated, gcl, 1e-9 * gcl);  // the stored state: exactly Gc L
+    EXPECT_EQ(f.last->broken_points, f.last->points);
+    if (i == 1) {
+      EXPECT_NEAR(f.work, gcl, 0.02 * gcl);  // work of the load: Gc L, +-2 %
+    }
+  }
+  // Measured 1.16 Cn at 260 steps and 0.116 Cn at 2600: first order in the step. At one
+  // isolated point the step must be small; in a disk the redistribution is gradual.
+  EXPECT_GT(overshoot[1], 0.0);
+  EXPECT_LT(overshoot[1], 0.2 * overshoot[0]);
 }
 
 }  // namespace

@@ -11,19 +11,22 @@
 namespace cellbreak::fem {
 
 struct FemParameters {
-  int refine = 0;                  // global bisections of the quad mesh
-  int degree = 1;                  // FE_Q(p), p = 1 or 2
-  double alpha = 50.0;             // K = alpha E / dcl, dcl = sqrt(disk area / cells)
-  double drop_fraction = 0.3;      // dissipation of the linear drop, in units of Gc / 2
-  double viscosity = 0.0;          // Gao-Bower viscous traction viscosity * K * (jump increment)
-  std::string solver = "mumps";    // "mumps" (direct) or "cg-amg" (CG + BoomerAMG)
-  int steps_to_peak = 40;          // nominal load steps up to the estimated peak
-  int max_steps = 400;             // load-step budget
+  int refine = 0;                // global bisections of the quad mesh
+  int degree = 1;                // FE_Q(p), p = 1 or 2
+  double alpha = 50.0;           // K = alpha E / dcl, dcl = sqrt(disk area / cells)
+  double drop_fraction = 0.3;    // dissipation of the linear drop, in units of Gc / 2
+  double viscosity = 0.0;        // Gao-Bower viscous traction viscosity * K * (jump increment)
+  std::string solver = "mumps";  // "mumps" (direct) or "cg-amg" (CG + BoomerAMG)
+  // "implex" (interface law extrapolated within a step, implicit update on commit) or
+  // "implicit" (backward-Euler return mapping inside Newton).
+  std::string integration = "implex";
+  int steps_to_peak = 320;         // nominal load steps up to the estimated peak (IMPL-EX error)
+  int max_steps = 2000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt
   double newton_tolerance = 1e-9;  // residual norm / (Cn d)
   double stop_fraction = 0.5;      // stop once the force fell below this fraction of Fc
-  int output_every = 10;           // VTK output every this many load steps (0: peak and end only)
+  int output_every = 40;           // VTK output every this many load steps (0: peak and end only)
 };
 
 void validate(const FemParameters& parameters);  // throws InputError

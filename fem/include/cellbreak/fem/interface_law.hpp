@@ -53,6 +53,17 @@ InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
                                            const InterfacePointState& committed, double jump_n,
                                            double jump_t);
 
+// IMPL-EX (Oliver, Huespe & Cante 2008): the traction comes from the plastic openings
+// extrapolated linearly from the last two converged states, p = p_n + ratio (p_n - p_n-1),
+// ratio = (this step's pseudo-time increment) / (the last one's), so it is linear in the
+// jump with the constant elastic tangent K (no elastic/plateau switching inside a step);
+// `state` and `mode` are those of the implicit return mapping at the same jump (what is
+// committed, so w still reaches exactly Gc). Broken points keep the implicit contact law.
+InterfaceResponse evaluate_interface_point_implex(const InterfaceLaw& law,
+                                                  const InterfacePointState& committed,
+                                                  const InterfacePointState& previous, double ratio,
+                                                  double jump_n, double jump_t);
+
 // Work per unit length at which the drop starts (w1 = Gc - A).
 double drop_start_work(const InterfaceLaw& law);
 
