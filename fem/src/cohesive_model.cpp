@@ -652,7 +652,14 @@ void CohesiveModel::Impl::solve_linear(const PETScWrappers::MPI::Vector& rhs,
     PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
     data.symmetric_operator = true;
     PETScWrappers::PreconditionBoomerAMG amg(matrix, data);
-    cg.solve(matrix, x, rhs, amg);
+    try {
+      cg.solve(matrix, x, rhs, amg);
+    } catch (const SolverControl::NoConvergence& e) {
+      // deal.II's message spans a screen; the CLI reports input and solver errors in one line.
+      throw std::runtime_error("fem: CG + BoomerAMG did not converge in " +
+                               std::to_string(e.last_step) + " iterations (residual " +
+                               std::to_string(e.last_residual) + "); use --solver mumps");
+    }
     statistics.linear_iterations += control.last_step();
   } else {
     // One solver for the run: PETSc refactors only when the matrix changed, so the second
