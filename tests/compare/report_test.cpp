@@ -25,6 +25,24 @@
 namespace cellbreak::compare {
 namespace {
 
+// Debian's chromium, headless, with nothing that reaches the network, a profile in `dir`
+// and then `extra` arguments.
+std::vector<std::string> headless_chromium(const std::filesystem::path& dir,
+                                           const std::vector<std::string>& extra) {
+  std::vector<std::string> argv{"/usr/bin/chromium",
+                                "--headless",
+                                "--no-sandbox",
+                                "--disable-gpu",
+                                "--disable-quic",
+                                "--no-first-run",
+                                "--disable-background-networking",
+                                "--disable-component-update",
+                                "--disable-sync",
+                                "--user-data-dir=" + (dir / "profile").string()};
+  argv.insert(argv.end(), extra.begin(), extra.end());
+  return argv;
+}
+
 namespace fs = std::filesystem;
 using nlohmann::json;
 
@@ -170,20 +188,9 @@ TEST_F(Report, RendersInHeadlessChromium) {
   const fs::path dir = *root_ / "chromium";
   fs::create_directories(dir);
   const auto shoot = [&](const fs::path& page, const fs::path& png) {
-    const std::vector<std::string> argv{"/usr/bin/chromium",
-                                        "--headless",
-                                        "--no-sandbox",
-                                        "--disable-gpu",
-                                        "--disable-quic",
-                                        "--no-first-run",
-                                        "--disable-background-networking",
-                                        "--disable-component-update",
-                                        "--disable-sync",
-                                        "--user-data-dir=" + (dir / "profile").string(),
-                                        "--hide-scrollbars",
-                                        "--window-size=1200,2400",
-                                        "--screenshot=" + png.string(),
-                                        "file://" + page.string()};
+    const std::vector<std::string> argv =
+        headless_chromium(dir, {"--hide-scrollbars", "--window-size=1200,2400",
+                                "--screenshot=" + png.string(), "file://" + page.string()});
     return run_child_process(argv, dir / "out.txt", dir / "err.txt", 120);
   };
   const fs::path blank = dir / "blank.html";
@@ -196,18 +203,8 @@ TEST_F(Report, RendersInHeadlessChromium) {
   const auto report_size = fs::file_size(dir / "report.png");
   EXPECT_GT(report_size, 10 * blank_size) << blank_size << " vs " << report_size;
   // The rendered DOM holds every figure.
-  const std::vector<std::string> dump{"/usr/bin/chromium",
-                                      "--headless",
-                                      "--no-sandbox",
-                                      "--disable-gpu",
-                                      "--disable-quic",
-                                      "--no-first-run",
-                                      "--disable-background-networking",
-                                      "--disable-component-update",
-                                      "--disable-sync",
-                                      "--user-data-dir=" + (dir / "profile").string(),
-                                      "--dump-dom",
-                                      "file://" + (*root_ / "report" / "index.html").string()};
+  const std::vector<std::string> dump = headless_chromium(
+      dir, {"--dump-dom", "file://" + (*root_ / "report" / "index.html").string()});
   ASSERT_TRUE(run_child_process(dump, dir / "dom.html", dir / "err.txt", 120).ok());
   const std::string dom = read_text(dir / "dom.html");
   for (const auto& name : report_figure_names(*spec_)) {
