@@ -25,6 +25,7 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
+#include <petscmat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -71,6 +72,23 @@ using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point start) {
   return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+// Assembly grid: every local contribution is rounded to a multiple of a power of two
+// (2^-44 of its scale), so that sums of such numbers are exact in double precision and
+// therefore independent of the order in which the ranks add them; the rounding is far below
+// the Newton tolerance (see validate()).
+double grid_quantum(double scale) {
+  return std::ldexp(1.0, std::ilogb(scale) - 44);
+}
+double on_grid(double value, double quantum) {
+  return std::nearbyint(value / quantum) * quantum;
+}
+void round_to_grid(Vector<double>& v, double quantum) {
+  for (auto& x : v) x = on_grid(x, quantum);
+}
+void round_to_grid(FullMatrix<double>& m, double quantum) {
+  for (auto& x : m) x = on_grid(x, quantum);
 }
 
 // Two boundary faces of different grains on the same segment: side 0 is the lower grain
@@ -155,11 +173,14 @@ struct CohesiveModel::Impl {
   void setup_system();
   void compute_bulk_matrices();
   void assemble(bool with_matrix);
-  void solve_linear(const PETScWrappers::MPI::Vector& rhs, Vector<double>& solution_full);
+  void solve_linear(const Vector<double>& rhs_full, Vector<double>& solution_full);
+  void solve_direct(const Vector<double>& rhs_full, Vector<double>& solution_full);
+  void gather_tangent_on_root();
+  void gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) const;
   void apply_edge_values();
   void rebuild_matrix();
   NewtonReport newton(bool lateral, double expansion);
-  double residual_norm() const { return residual.l2_norm(); }
+  double residual_norm() const;
   bool residual_ok(double norm) const {
     return std::isfinite(norm) && norm <= parameters.newton_tolerance * force_scale;
   }
@@ -191,10 +212,22 @@ struct CohesiveModel::Impl {
   std::vector<FullMatrix<double>> bulk_matrices;  // by active cell index
 
   PETScWrappers::MPI::SparseMatrix matrix;
-  SolverControl mumps_control{1, 0.0};
-  std::unique_ptr<PETScWrappers::SparseDirectMUMPS> mumps;
   PETScWrappers::MPI::Vector residual;
   PETScWrappers::MPI::Vector residual_lambda;
+  Vector<double> residual_full;  // replicated on every rank, deal.II numbering
+  Vector<double> residual_lambda_full;
+  double force_quantum = 1.0;      // assembly grid of the residuals (N)
+  double stiffness_quantum = 1.0;  // assembly grid of the tangent (N/m)
+
+  // Direct solves are made on rank 0 with the tangent renumbered in an order that does not
+  // depend on the partition (first appearance over the cells in triangulation order), so
+  // that N ranks repeat the serial run bit for bit (see docs/fem.md, "Linear solves and MPI").
+  std::vector<types::global_dof_index> canonical;  // deal.II dof -> canonical index
+  std::vector<types::global_dof_index> dof_at;     // canonical index -> deal.II dof
+  PETScWrappers::SparseMatrix root_matrix;         // rank 0: the tangent, canonical numbering
+  bool root_matrix_stale = true;
+  SolverControl mumps_control{1, 0.0};
+  std::unique_ptr<PETScWrappers::SparseDirectMUMPS> mumps;  // rank 0, PETSC_COMM_SELF
 
   // Loading.
   bool platens = true;
@@ -235,6 +268,7 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
       cell_quadrature(static_cast<unsigned int>(setup.parameters.degree) + 1),
       face_quadrature(static_cast<unsigned int>(setup.parameters.degree) + 1) {
   penalty = parameters.alpha * material.young / setup.cell_size;
+  stiffness_quantum = grid_quantum(parameters.alpha * material.young);  // K dcl
   law.cn = material.cn;
   law.ct = material.ct;
   law.gc = 2.0 * material.gamma;
@@ -405,6 +439,20 @@ void CohesiveModel::Impl::setup_system() {
   u_committed.reinit(dof_handler.n_dofs());
   residual.reinit(owned, comm);
   residual_lambda.reinit(owned, comm);
+  residual_full.reinit(dof_handler.n_dofs());
+  residual_lambda_full.reinit(dof_handler.n_dofs());
+  const auto invalid = numbers::invalid_dof_index;
+  canonical.assign(dof_handler.n_dofs(), invalid);
+  dof_at.clear();
+  std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
+  for (const auto& cell : dof_handler.active_cell_iterators()) {
+    cell->get_dof_indices(dofs);
+    for (const auto d : dofs)
+      if (canonical[d] == invalid) {
+        canonical[d] = dof_at.size();
+        dof_at.push_back(d);
+      }
+  }
 }
 
 void CohesiveModel::Impl::compute_bulk_matrices() {
@@ -424,6 +472,7 @@ void CohesiveModel::Impl::compute_bulk_matrices() {
         for (unsigned int j = 0; j < n; ++j) k(i, j) += (stress * strain[j]) * values.JxW(q);
       }
     }
+    round_to_grid(k, stiffness_quantum);
   }
 }
 
@@ -448,6 +497,13 @@ void CohesiveModel::Impl::rebuild_matrix() {
   }
   m.mumps.reset();  // a new matrix object: a new factorisation
   m.matrix.reinit(m.owned, m.owned, pattern, m.comm);
+  m.root_matrix_stale = true;
+  if (m.parameters.solver == "mumps" && Utilities::MPI::this_mpi_process(m.comm) == 0) {
+    DynamicSparsityPattern renumbered(m.dof_handler.n_dofs());
+    for (auto entry = pattern.begin(); entry != pattern.end(); ++entry)
+      renumbered.add(m.canonical[entry->row()], m.canonical[entry->column()]);
+    m.root_matrix.reinit(renumbered);
+  }
 }
 
 void CohesiveModel::Impl::apply_edge_values() {
@@ -469,7 +525,11 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
   Vector<double> face_r(n);
   Vector<double> face_rl(n);
   FullMatrix<double> face_k(n, n);
-  if (with_matrix) matrix = 0.0;
+  force_quantum = grid_quantum(force_scale);
+  if (with_matrix) {
+    matrix = 0.0;
+    root_matrix_stale = true;
+  }
   residual = 0.0;
   residual_lambda = 0.0;
 
@@ -479,6 +539,7 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
     for (unsigned int i = 0; i < n; ++i) cell_u[i] = u[dofs[i]];
     const auto& k = bulk_matrices[cell->active_cell_index()];
     k.vmult(cell_r, cell_u);
+    round_to_grid(cell_r, force_quantum);
     if (with_matrix)
       constraints.distribute_local_to_global(k, cell_r, dofs, matrix, residual);
     else
@@ -549,6 +610,8 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
       }
     }
     if (!mine) continue;
+    round_to_grid(pair_r, force_quantum);
+    if (with_matrix) round_to_grid(pair_k, stiffness_quantum);
     pair.cell0->get_dof_indices(dofs);
     std::copy(dofs.begin(), dofs.end(), both.begin());
     pair.cell1->get_dof_indices(dofs);
@@ -625,6 +688,9 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
         }
       }
       if (!mine || !any) continue;
+      round_to_grid(face_r, force_quantum);
+      round_to_grid(face_rl, stiffness_quantum);  // N per m of platen displacement
+      if (with_matrix) round_to_grid(face_k, stiffness_quantum);
       face.cell->get_dof_indices(dofs);
       if (with_matrix)
         constraints.distribute_local_to_global(face_k, face_r, dofs, matrix, residual);
@@ -634,19 +700,42 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
     }
   }
   if (with_matrix) {
-    for (const auto i : owned) matrix.add(i, i, grounding);
+    const double diagonal = on_grid(grounding, stiffness_quantum);
+    for (const auto i : owned) matrix.add(i, i, diagonal);
     matrix.compress(VectorOperation::add);
   }
   residual.compress(VectorOperation::add);
   residual_lambda.compress(VectorOperation::add);
+  gather(residual, residual_full);
+  gather(residual_lambda, residual_lambda_full);
   statistics.assembly_seconds += seconds_since(start);
 }
 
-void CohesiveModel::Impl::solve_linear(const PETScWrappers::MPI::Vector& rhs,
+void CohesiveModel::Impl::gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) const {
+  PETScWrappers::MPI::Vector ghosted(owned, ghosts, comm);
+  ghosted = v;
+  ghosted.update_ghost_values();
+  full.reinit(dof_handler.n_dofs());
+  std::vector<types::global_dof_index> all(dof_handler.n_dofs());
+  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
+  ghosted.extract_subvector_to(all.begin(), all.end(), full.begin());
+}
+
+// In the partition-independent order, so that every rank count takes the same decisions.
+double CohesiveModel::Impl::residual_norm() const {
+  double sum = 0.0;
+  for (const auto d : dof_at) sum += residual_full[d] * residual_full[d];
+  return std::sqrt(sum);
+}
+
+void CohesiveModel::Impl::solve_linear(const Vector<double>& rhs_full,
                                        Vector<double>& solution_full) {
   const auto start = Clock::now();
-  PETScWrappers::MPI::Vector x(owned, comm);
   if (parameters.solver == "cg-amg") {
+    PETScWrappers::MPI::Vector rhs(owned, comm);
+    for (const auto i : owned) rhs(i) = rhs_full[i];
+    rhs.compress(VectorOperation::insert);
+    PETScWrappers::MPI::Vector x(owned, comm);
     SolverControl control(5000, 1e-12 * rhs.l2_norm());
     PETScWrappers::SolverCG cg(control, comm);
     PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
@@ -661,22 +750,90 @@ void CohesiveModel::Impl::solve_linear(const PETScWrappers::MPI::Vector& rhs,
                                std::to_string(e.last_residual) + "); use --solver mumps");
     }
     statistics.linear_iterations += control.last_step();
+    gather(x, solution_full);
   } else {
-    // One solver for the run: PETSc refactors only when the matrix changed, so the second
-    // (bordering) solve of a Newton iteration reuses the factorisation.
-    if (!mumps) mumps = std::make_unique<PETScWrappers::SparseDirectMUMPS>(mumps_control, comm);
-    mumps->solve(matrix, x, rhs);
+    solve_direct(rhs_full, solution_full);
   }
   ++statistics.linear_solves;
-  PETScWrappers::MPI::Vector gathered(owned, ghosts, comm);
-  gathered = x;
-  gathered.update_ghost_values();
-  solution_full.reinit(dof_handler.n_dofs());
-  std::vector<types::global_dof_index> all(dof_handler.n_dofs());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  gathered.extract_subvector_to(all.begin(), all.end(), solution_full.begin());
   constraints.set_zero(solution_full);
   statistics.solve_seconds += seconds_since(start);
+}
+
+// The assembled tangent, whole, on rank 0 in the canonical numbering (collective). Rows of
+// constrained dofs get a fixed diagonal: deal.II puts a local average there, which is not on
+// the assembly grid.
+void CohesiveModel::Impl::gather_tangent_on_root() {
+  const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
+  const PetscInt n = static_cast<PetscInt>(dof_handler.n_dofs());
+  IS rows = nullptr;
+  ISCreateStride(PETSC_COMM_SELF, root ? n : 0, 0, 1, &rows);
+  Mat* whole = nullptr;
+  const PetscInt count = root ? 1 : 0;
+  PetscErrorCode error =
+      MatCreateSubMatrices(matrix.petsc_matrix(), count, &rows, &rows, MAT_INITIAL_MATRIX, &whole);
+  ISDestroy(&rows);
+  if (error != 0) throw std::runtime_error("fem: PETSc could not gather the tangent on rank 0");
+  if (root) {
+    std::vector<types::global_dof_index> columns;
+    std::vector<PetscScalar> values;
+    for (PetscInt r = 0; r < n; ++r) {
+      PetscInt length = 0;
+      const PetscInt* cols = nullptr;
+      const PetscScalar* vals = nullptr;
+      MatGetRow(whole[0], r, &length, &cols, &vals);
+      columns.resize(static_cast<std::size_t>(length));
+      values.assign(vals, vals + length);
+      for (PetscInt j = 0; j < length; ++j)
+        columns[static_cast<std::size_t>(j)] = canonical[static_cast<std::size_t>(cols[j])];
+      MatRestoreRow(whole[0], r, &length, &cols, &vals);
+      root_matrix.set(canonical[static_cast<std::size_t>(r)], columns, values, false);
+    }
+    root_matrix.compress(VectorOperation::insert);
+    for (PetscInt r = 0; r < n; ++r)
+      if (constraints.is_constrained(static_cast<types::global_dof_index>(r))) {
+        const auto c = canonical[static_cast<std::size_t>(r)];
+        root_matrix.set(c, c, material.young);
+      }
+    root_matrix.compress(VectorOperation::insert);
+  }
+  MatDestroySubMatrices(count, &whole);
+  root_matrix_stale = false;
+}
+
+// MUMPS on rank 0 (PETSC_COMM_SELF); the solution is broadcast. PETSc refactors only when the
+// matrix changed, so the second (bordering) solve of a Newton iteration reuses the
+// factorisation.
+void CohesiveModel::Impl::solve_direct(const Vector<double>& rhs_full,
+                                       Vector<double>& solution_full) {
+  if (root_matrix_stale) gather_tangent_on_root();
+  const auto n = dof_handler.n_dofs();
+  std::vector<double> x_canonical(n, 0.0);
+  int failed = 0;
+  std::string message;
+  if (Utilities::MPI::this_mpi_process(comm) == 0) {
+    try {
+      if (!mumps)
+        mumps = std::make_unique<PETScWrappers::SparseDirectMUMPS>(mumps_control, PETSC_COMM_SELF);
+      PETScWrappers::MPI::Vector b(PETSC_COMM_SELF, n, n);
+      PETScWrappers::MPI::Vector x(PETSC_COMM_SELF, n, n);
+      for (types::global_dof_index c = 0; c < n; ++c) b(c) = rhs_full[dof_at[c]];
+      b.compress(VectorOperation::insert);
+      mumps->solve(root_matrix, x, b);
+      for (types::global_dof_index c = 0; c < n; ++c) x_canonical[c] = x(c);
+    } catch (const std::exception& e) {
+      failed = 1;
+      message = e.what();
+    }
+  }
+  MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
+  if (failed != 0) {
+    const auto newline = message.find('\n');
+    throw std::runtime_error("fem: MUMPS failed on the tangent" +
+                             (message.empty() ? std::string() : ": " + message.substr(0, newline)));
+  }
+  MPI_Bcast(x_canonical.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm);
+  solution_full.reinit(n);
+  for (types::global_dof_index c = 0; c < n; ++c) solution_full[dof_at[c]] = x_canonical[c];
 }
 
 // ---------------------------------------------------------------------------------------
@@ -790,12 +947,12 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
     previous = report.residual;
     halvings = 0;
     fraction = 1.0;
-    PETScWrappers::MPI::Vector rhs(residual);
+    Vector<double> rhs(residual_full);
     rhs *= -1.0;
     solve_linear(rhs, step);
     step_lambda = 0.0;
     if (lateral) {
-      solve_linear(residual_lambda, b);
+      solve_linear(residual_lambda_full, b);
       const double cb = b[right_dof] - b[left_dof] - control_weight;
       if (cb == 0.0 || !std::isfinite(cb)) return report;
       step_lambda = (step[right_dof] - step[left_dof] + gap) / cb;

@@ -31,8 +31,10 @@ void validate(const FemParameters& p) {
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
   require(p.max_newton >= 1, "--max-newton must be >= 1");
-  require(std::isfinite(p.newton_tolerance) && p.newton_tolerance > 0.0,
-          "--newton-tolerance must be > 0");
+  // The residual is assembled on a grid of 2^-44 Cn d (partition-independent sums): a
+  // tolerance much below 1e-11 could not be met.
+  require(std::isfinite(p.newton_tolerance) && p.newton_tolerance >= 1e-11,
+          "--newton-tolerance must be >= 1e-11");
   require(std::isfinite(p.stop_fraction) && p.stop_fraction > 0.0 && p.stop_fraction < 1.0,
           "--stop-fraction must be in (0, 1)");
   require(p.output_every >= 0, "--output-every must be >= 0");

@@ -175,14 +175,18 @@ TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
   EXPECT_EQ(static_cast<int>(curve.size()) - 1, r.solver_statistics.at("load_steps").get<int>());
 }
 
-// mpirun -np 2 reproduces the serial load path (forces at every step).
-TEST(BrazilianRun, MpiTwoRanksReproduceSerial) {
+// mpirun -np 2 reproduces the serial run through the peak and the first ruptures (issue 4:
+// Fc within 1e-6). The peak sits on a sequence of rupture events that a round-off change
+// moves by ~1e-3 of Fc, so this holds only because the assembly and the direct solve do not
+// depend on the partition (docs/fem.md); the curves are then identical at every step.
+TEST(BrazilianRun, MpiTwoRanksReproduceSerialThroughThePeak) {
   const char* exe = std::getenv("CELLBREAK_EXE");
   ASSERT_NE(exe, nullptr);
   if (run("command -v mpirun").status != 0) GTEST_SKIP() << "mpirun not installed";
   const fs::path dir = fresh_directory("mpi");
   meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
-  const std::string args = " fem " + (dir / "s.json").string() + " --max-steps 3 --output-every 0";
+  const std::string args =
+      " fem " + (dir / "s.json").string() + " --steps-to-peak 160 --output-every 0";
   const Command serial = run(std::string(exe) + args + " -o " + (dir / "serial").string());
   ASSERT_EQ(serial.status, 0) << serial.output;
   // A clean environment: this test process runs MPI itself (singleton), and its variables
@@ -193,16 +197,27 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerial) {
       "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
       std::string(exe) + args + " -o " + (dir / "mpi").string());
   ASSERT_EQ(parallel.status, 0) << parallel.output;
+  const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
+  const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
+  ASSERT_EQ(rs.stop_reason, "peak-passed");
+  EXPECT_EQ(rp.stop_reason, "peak-passed");
+  EXPECT_GT(std::count_if(rs.bonds.begin(), rs.bonds.end(),
+                          [](const auto& b) { return b.state != meshes::BondStateKind::kIntact; }),
+            0);
   const auto a = read_csv(dir / "serial" / "curve.csv");
   const auto b = read_csv(dir / "mpi" / "curve.csv");
   ASSERT_EQ(a.size(), b.size());
+  double worst = 0.0;
   for (std::size_t i = 1; i < a.size(); ++i)
-    EXPECT_NEAR(b[i][2], a[i][2], 1e-6 * a[i][2]) << "step " << i;
-  const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
-  const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
-  std::printf("MPI: serial F = %.12g N, 2 ranks F = %.12g N, relative difference %.2e\n",
-              rs.peak.force, rp.peak.force, std::abs(rp.peak.force / rs.peak.force - 1));
+    worst = std::max(worst, std::abs(b[i][2] - a[i][2]) / std::abs(a[i][2]));
+  std::printf(
+      "MPI: serial Fc = %.12g N, 2 ranks Fc = %.12g N, relative difference %.2e; worst over "
+      "%zu curve rows %.2e\n",
+      rs.peak.force, rp.peak.force, std::abs(rp.peak.force / rs.peak.force - 1), a.size() - 1,
+      worst);
   EXPECT_NEAR(rp.peak.force, rs.peak.force, 1e-6 * rs.peak.force);
+  EXPECT_EQ(rp.peak.step, rs.peak.step);
+  EXPECT_LE(worst, 1e-6);
   EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
 }
 
