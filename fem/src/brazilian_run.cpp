@@ -33,6 +33,7 @@ struct CurveRow {
   double platen_work = 0.0;
   double elastic = 0.0;
   double dissipated = 0.0;
+  double friction = 0.0;
   double viscous = 0.0;
   int newton = 0;
 };
@@ -43,6 +44,7 @@ meshes::Energies energies_of(const CohesiveModel& model, const InterfaceTotals& 
   e.platen_work = platen_work;
   e.elastic = model.bulk_elastic_energy() + totals.elastic;
   e.bond_dissipation = totals.dissipated;
+  e.friction_dissipation = totals.friction + model.platen_friction();
   e.viscous = model.viscous_dissipation();
   return e;
 }
@@ -50,12 +52,12 @@ meshes::Energies energies_of(const CohesiveModel& model, const InterfaceTotals& 
 std::string curve_text(const std::vector<CurveRow>& rows) {
   std::ostringstream out;
   out << "time,platen_displacement,force_top,force_bottom,broken_bonds,yielding_bonds,"
-         "platen_work,elastic,bond_dissipation,viscous,lateral_expansion,newton_iterations,"
-         "step\n";
+         "platen_work,elastic,bond_dissipation,friction_dissipation,viscous,lateral_expansion,"
+         "newton_iterations,step\n";
   for (const auto& r : rows)
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.lambda, r.lambda, r.force_top,
-                       r.force_bottom, r.broken_bonds, r.yielding_bonds, r.platen_work, r.elastic,
-                       r.dissipated, r.viscous, r.lateral, r.newton, r.step);
+    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.lambda, r.lambda,
+                       r.force_top, r.force_bottom, r.broken_bonds, r.yielding_bonds, r.platen_work,
+                       r.elastic, r.dissipated, r.friction, r.viscous, r.lateral, r.newton, r.step);
   return out.str();
 }
 
@@ -104,6 +106,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
     row.platen_work = platen_work;
     row.elastic = model.bulk_elastic_energy() + totals.elastic;
     row.dissipated = totals.dissipated;
+    row.friction = totals.friction + model.platen_friction();
     row.viscous = model.viscous_dissipation();
     row.newton = newton;
     rows.push_back(row);

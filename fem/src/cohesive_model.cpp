@@ -257,6 +257,7 @@ struct CohesiveModel::Impl {
   double top_force = 0.0;
   double bottom_force = 0.0;
   double viscous = 0.0;
+  double platen_friction = 0.0;
   SolverStatistics statistics;
 };
 
@@ -975,6 +976,12 @@ void CohesiveModel::commit() {
     m.committed[k] = m.trial[k].state;
     m.viscous += m.trial[k].viscous_work * m.pair_weight[k];
   }
+  // Platen friction of the step: shear times the move of the slip reference (zero when the
+  // point sticks or is open).
+  for (std::size_t k = 0; k < m.platen_trial.size(); ++k)
+    m.platen_friction += std::abs(m.platen_trial[k].shear) *
+                         std::abs(m.platen_trial[k].slip - m.platen_committed[k].slip) *
+                         m.outer_weight[k];
   m.platen_committed = m.platen_trial;
 }
 
@@ -996,6 +1003,9 @@ std::array<double, 2> CohesiveModel::platen_forces() const {
 }
 double CohesiveModel::viscous_dissipation() const {
   return impl_->viscous;
+}
+double CohesiveModel::platen_friction() const {
+  return impl_->platen_friction;
 }
 double CohesiveModel::interface_stiffness() const {
   return impl_->penalty;
@@ -1029,6 +1039,7 @@ InterfaceTotals CohesiveModel::interface_totals() const {
       totals.jump_n_mean += r.state.jump_n * w;
       totals.jump_t_mean += r.state.jump_t * w;
       totals.dissipated += r.state.w * w;
+      totals.friction += r.state.friction * w;
       totals.elastic += 0.5 * (r.sigma * r.sigma + r.tau * r.tau) / m.penalty * w;
       totals.max_penetration = std::max(totals.max_penetration, -r.state.jump_n);
       totals.length += w;
@@ -1223,6 +1234,7 @@ ModelSnapshot CohesiveModel::snapshot() const {
   s.step_size = m.last_step_size;
   for (const auto& p : m.platen_committed) s.platen_slip.push_back(p.slip);
   s.viscous = m.viscous;
+  s.platen_friction = m.platen_friction;
   return s;
 }
 
@@ -1239,6 +1251,7 @@ void CohesiveModel::restore(const ModelSnapshot& s) {
   for (std::size_t k = 0; k < m.platen_committed.size(); ++k)
     m.platen_committed[k].slip = s.platen_slip[k];
   m.viscous = s.viscous;
+  m.platen_friction = s.platen_friction;
   revert();
 }
 

@@ -42,6 +42,7 @@ struct InterfaceTotals {
   double jump_n_mean = 0.0;
   double jump_t_mean = 0.0;
   double dissipated = 0.0;  // integral of w, J
+  double friction = 0.0;    // frictional work at broken interfaces, J
   double elastic = 0.0;     // energy stored in the penalty springs, J
   double max_penetration = 0.0;
   int broken_points = 0;
@@ -67,6 +68,7 @@ struct ModelSnapshot {
   double step_size = 0.0;
   std::vector<double> platen_slip;
   double viscous = 0.0;
+  double platen_friction = 0.0;
 };
 
 // The model of a sample: its quad mesh (parameters.refine), bonds, material, dcl.
@@ -105,6 +107,7 @@ class CohesiveModel {
   InterfaceTotals interface_totals() const;
   double bulk_elastic_energy() const;
   double viscous_dissipation() const;  // committed, J
+  double platen_friction() const;      // frictional work at the platens, committed, J
   double interface_stiffness() const;
   int n_dofs() const;
   bool is_root() const;

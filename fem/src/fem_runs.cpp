@@ -119,6 +119,7 @@ std::vector<TwoGrainState> run_two_grain_path(const TwoGrainSetup& two,
     state.force = {state.tau * totals.length, state.sigma * totals.length};
     state.dissipated = totals.dissipated;
     state.viscous = model.viscous_dissipation();
+    state.friction = totals.friction;
     state.broken_points = totals.broken_points;
     state.points = totals.points;
     state.max_penetration = totals.max_penetration;

@@ -42,6 +42,8 @@ void contact_response(const InterfaceLaw& law, const InterfacePointState& commit
     r.tau = sign * cap;
     r.state.plastic_t = jump_t - r.tau / k;
     r.tangent[1][0] = -sign * law.mu * k;
+    // Backward Euler: the sliding traction times the slip of the step.
+    r.state.friction = committed.friction + cap * std::abs(r.state.plastic_t - committed.plastic_t);
   }
 }
 

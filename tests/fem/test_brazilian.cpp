@@ -277,6 +277,21 @@ TEST(BrazilianRun, PassesThePeakWithStrengthNearCnAndCracksOnTheLoadedDiameter) 
       result.peak.force, result.peak.sigma_c_over_cn, result.peak.step, last,
       after / result.peak.force, broken, mean_x);
   EXPECT_LT(mean_x, 0.25);
+
+  // Energy: the work of the platens goes into elastic energy, the interfaces' w and friction
+  // (broken interfaces and platens). IMPL-EX's extrapolated traction overshoots the cap by
+  // one step's increment where a point starts to yield (first order in the step; one
+  // interface at 260 steps: 8.8 % extra work), so the balance is checked to 8 %.
+  const auto balance = [](const meshes::Energies& e) {
+    return (e.elastic + e.bond_dissipation + e.friction_dissipation + e.viscous) / e.platen_work;
+  };
+  std::printf("energy out/in at the peak %.4f, at the end %.4f; friction at the end %.3g J/m\n",
+              balance(result.energies_at_peak), balance(result.energies),
+              result.energies.friction_dissipation);
+  EXPECT_NEAR(balance(result.energies_at_peak), 1.0, 0.08);
+  EXPECT_NEAR(balance(result.energies), 1.0, 0.08);
+  EXPECT_GT(result.energies.friction_dissipation, 0.0);
+  EXPECT_GE(result.energies.friction_dissipation, result.energies_at_peak.friction_dissipation);
 }
 
 }  // namespace

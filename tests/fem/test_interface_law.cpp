@@ -117,6 +117,24 @@ TEST(InterfaceLaw, BrokenContactHasNoTensionAndCoulombFriction) {
   EXPECT_NEAR(stuck.tau, law.stiffness * 1e-9, 1e-6 * law.stiffness * 1e-9);  // stick
 }
 
+// Frictional work after rupture: a closed crack (penetration 1e-8 m, |sigma| = 1e7 Pa) slid
+// by 2e-6 m in 20 steps dissipates mu |sigma| (2e-6 - mu |sigma| / K) per unit length: the
+// stick part mu |sigma| / K is stored, not dissipated; an open crack dissipates nothing.
+TEST(InterfaceLaw, SlidingBrokenPointDissipatesMuSigmaTimesSlip) {
+  const InterfaceLaw law = default_law();
+  InterfacePointState state;
+  state.broken = true;
+  state.w = law.gc;
+  state = evaluate_interface_point(law, state, -1e-8, 0.0).state;  // close the crack
+  for (int i = 1; i <= 20; ++i) state = evaluate_interface_point(law, state, -1e-8, 1e-7 * i).state;
+  const double pressure = law.stiffness * 1e-8;
+  const double expected = law.mu * pressure * (2e-6 - law.mu * pressure / law.stiffness);
+  EXPECT_NEAR(state.friction, expected, 1e-9 * expected);
+  const double before = state.friction;
+  state = evaluate_interface_point(law, state, 1e-6, 5e-6).state;  // open and move
+  EXPECT_EQ(state.friction, before);
+}
+
 // The consistent tangent matches central differences in every regime.
 TEST(InterfaceLaw, TangentMatchesFiniteDifferences) {
   InterfaceLaw law = default_law();

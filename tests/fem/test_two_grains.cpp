@@ -106,6 +106,14 @@ TEST(TwoGrains, BrokenInterfaceContactAndFriction) {
               compressed.max_penetration * k / -compressed.sigma, sliding.tau / -sliding.sigma,
               s.material.mu);
   EXPECT_NEAR(sliding.tau / -sliding.sigma, s.material.mu, 0.01 * s.material.mu);  // mu +-1 %
+  // Frictional work of the slide: mu |sigma| L times the frictional slip, i.e. the growth of
+  // the mean jump less the stick part mu |sigma| / K (closed form, +-1 %); none before it.
+  const double slip = sliding.jump_t - compressed.jump_t - s.material.mu * -sliding.sigma / k;
+  const double expected = s.material.mu * -sliding.sigma * s.side * slip;
+  std::printf("broken: friction work / (mu |sigma| L slip) = %.6f (slip %.3g m)\n",
+              sliding.friction / expected, slip);
+  EXPECT_LT(compressed.friction, 1e-6 * expected);
+  EXPECT_NEAR(sliding.friction, expected, 0.01 * expected);
   // Reopened (step 261 is still open, 1.3 delta_c -> ...): no tension at all while open.
   EXPECT_LE(states[261].sigma, 1e-9 * s.material.cn);
 }

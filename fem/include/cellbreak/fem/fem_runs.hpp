@@ -71,6 +71,7 @@ struct TwoGrainState {
   meshes::Vec2 force;       // force on grain 0 from grain 1 (integral of the traction), N
   double dissipated = 0.0;  // integral of w over the interface, J
   double viscous = 0.0;     // viscous dissipation so far, J
+  double friction = 0.0;    // frictional work at the broken interface so far, J
   int broken_points = 0;
   int points = 0;
   double max_penetration = 0.0;  // largest closing jump -[u]_n, m

@@ -32,6 +32,7 @@ struct InterfacePointState {
   double plastic_n = 0.0;  // plastic opening, m
   double plastic_t = 0.0;  // plastic slip (intact) or frictional slip (broken), m
   double w = 0.0;          // dissipated work per unit length, J/m^2
+  double friction = 0.0;   // frictional work per unit length after rupture, J/m^2
   bool broken = false;
   double jump_n = 0.0;  // jump at the end of the step (viscous term)
   double jump_t = 0.0;
