@@ -112,6 +112,7 @@ struct PlatenPoint {
   double slip = 0.0;      // friction reference position of u_x
   double pressure = 0.0;  // normal force per unit length (compression > 0)
   double shear = 0.0;     // f_x on the body per unit length
+  int regime = 2;         // 0 stick, 1 sliding, 2 no contact
 };
 
 SymmetricTensor<4, 2> plane_stress_tensor(double young, double poisson) {
@@ -227,7 +228,8 @@ struct CohesiveModel::Impl {
   PETScWrappers::SparseMatrix root_matrix;         // rank 0: the tangent, canonical numbering
   bool root_matrix_stale = true;
   SolverControl mumps_control{1, 0.0};
-  std::unique_ptr<PETScWrappers::SparseDirectMUMPS> mumps;  // rank 0, PETSC_COMM_SELF
+  std::unique_ptr<PETScWrappers::SparseDirectMUMPS> mumps;    // rank 0, PETSC_COMM_SELF
+  std::unique_ptr<PETScWrappers::PreconditionBoomerAMG> amg;  // --solver cg-amg
 
   // Loading.
   bool platens = true;
@@ -249,10 +251,15 @@ struct CohesiveModel::Impl {
   std::vector<InterfacePointState> committed;
   std::vector<InterfacePointState> committed_previous;  // IMPL-EX: the step before
   bool implex = true;
+  // CG needs a symmetric positive tangent: with --solver cg-amg the sliding friction's coupling
+  // of the tangential force to the normal jump (non-symmetric) is left out of the Newton
+  // matrix; the residual is unchanged, so converged states are too.
+  bool symmetric_tangent = false;
   double step_size = 0.0;       // this step's pseudo-time increment
   double last_step_size = 0.0;  // the last committed step's
   std::vector<InterfaceResponse> trial;
   std::vector<PlatenPoint> platen_committed;
+  std::vector<PlatenPoint> platen_previous;  // IMPL-EX: the step before
   std::vector<PlatenPoint> platen_trial;
   double top_force = 0.0;
   double bottom_force = 0.0;
@@ -278,6 +285,7 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
   law.drop_fraction = parameters.drop_fraction;
   law.viscosity = parameters.viscosity;
   implex = parameters.integration == "implex";
+  symmetric_tangent = parameters.solver == "cg-amg";
   elasticity = plane_stress_tensor(material.young, material.poisson);
   grounding = 1e-9 * material.young;
   build_triangulation(setup);
@@ -407,6 +415,7 @@ void CohesiveModel::Impl::find_face_pairs(const std::vector<meshes::Bond>& bonds
   trial.assign(pairs.size() * nq, InterfaceResponse{});
   platen_committed.assign(outer.size() * nq, PlatenPoint{});
   platen_trial = platen_committed;
+  platen_previous = platen_committed;
 
   // Platen positions and the horizontal diameter's end points from the outer boundary.
   top0 = -std::numeric_limits<double>::max();
@@ -497,6 +506,7 @@ void CohesiveModel::Impl::rebuild_matrix() {
     m.constraints.add_entries_local_to_global(both, pattern, false);
   }
   m.mumps.reset();  // a new matrix object: a new factorisation
+  m.amg.reset();
   m.matrix.reinit(m.owned, m.owned, pattern, m.comm);
   m.root_matrix_stale = true;
   if (m.parameters.solver == "mumps" && Utilities::MPI::this_mpi_process(m.comm) == 0) {
@@ -530,9 +540,12 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
   if (with_matrix) {
     matrix = 0.0;
     root_matrix_stale = true;
+    amg.reset();
   }
   residual = 0.0;
   residual_lambda = 0.0;
+  const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
+  const bool friction_implex = implex && ratio > 0.0;
 
   for (const auto& cell : dof_handler.active_cell_iterators()) {
     if (!cell->is_locally_owned()) continue;
@@ -577,7 +590,6 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
       const double jump_n = jx * nx + jy * ny;
       const double jump_t = jx * tx + jy * ty;
       if (implex) {
-        const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
         trial[k] = evaluate_interface_point_implex(law, committed[k], committed_previous[k], ratio,
                                                    jump_n, jump_t);
       } else {
@@ -588,11 +600,13 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
       const double traction[2] = {response.sigma * nx + response.tau * tx,
                                   response.sigma * ny + response.tau * ty};
       const double e[2][2] = {{nx, ny}, {tx, ty}};  // local frame rows: n, t
+      auto tangent = response.tangent;
+      if (symmetric_tangent) tangent[0][1] = tangent[1][0] = 0.0;  // see symmetric_tangent
       double d[2][2] = {};
       for (int a = 0; a < 2; ++a)
         for (int b = 0; b < 2; ++b)
           for (int c = 0; c < 2; ++c)
-            for (int dd = 0; dd < 2; ++dd) d[c][dd] += response.tangent[a][b] * e[a][c] * e[b][dd];
+            for (int dd = 0; dd < 2; ++dd) d[c][dd] += tangent[a][b] * e[a][c] * e[b][dd];
       for (unsigned int i = 0; i < n; ++i)
         for (unsigned int c = 0; c < 2; ++c) {
           shape[i][c] = -side0.shape_value_component(i, q, c);
@@ -647,31 +661,53 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
         const double gap = face.platen > 0 ? top - y : y - bottom0;
         PlatenPoint& point = platen_trial[k];
         point = platen_committed[k];
+        // IMPL-EX friction (not for the probe step or a restored state: ratio 0): the shear
+        // is linear in u_x with the stick stiffness K about the slip extrapolated from the
+        // two last converged steps, or zero if the point was off the platen; what is
+        // committed is the implicit update below (slip, pressure, regime).
+        const int frozen = friction_implex ? platen_committed[k].regime : -1;
         if (gap > 0.0) {
           point.slip = values[q][0];
           point.pressure = 0.0;
           point.shear = 0.0;
-          continue;
+          point.regime = 2;
+          if (frozen < 0 || frozen == 2) continue;
         }
         any = true;
         const double s = static_cast<double>(face.platen);  // dp/du_y = s K (top: +, bottom: -)
-        point.pressure = -penalty * gap;
-        const double shear_trial = penalty * (values[q][0] - point.slip);
-        const bool stick = std::abs(shear_trial) <= friction * point.pressure;
         double dfx_dux = 0.0, dfx_duy = 0.0, dfx_dl = 0.0;
-        if (stick) {
-          point.shear = -shear_trial;
-          dfx_dux = -penalty;
-        } else {
-          const double sign = shear_trial > 0.0 ? 1.0 : -1.0;
-          point.shear = -friction * point.pressure * sign;
-          point.slip = values[q][0] - friction * point.pressure * sign / penalty;
-          dfx_duy = -friction * sign * s * penalty;
-          dfx_dl = face.platen > 0 ? -friction * sign * penalty : 0.0;
+        if (gap <= 0.0) {
+          point.pressure = -penalty * gap;
+          const double shear_trial = penalty * (values[q][0] - point.slip);
+          const bool stick = std::abs(shear_trial) <= friction * point.pressure;
+          if (stick) {
+            point.shear = -shear_trial;
+            point.regime = 0;
+            dfx_dux = -penalty;
+          } else {
+            const double sign = shear_trial > 0.0 ? 1.0 : -1.0;
+            point.shear = -friction * point.pressure * sign;
+            point.slip = values[q][0] - friction * point.pressure * sign / penalty;
+            point.regime = 1;
+            if (!symmetric_tangent) dfx_duy = -friction * sign * s * penalty;
+            dfx_dl = face.platen > 0 ? -friction * sign * penalty : 0.0;
+          }
+        }
+        if (frozen >= 0) {
+          const PlatenPoint& c = platen_committed[k];
+          dfx_dux = dfx_duy = dfx_dl = 0.0;
+          point.shear = 0.0;
+          if (frozen != 2) {
+            const auto& before = platen_previous[k];
+            const double drift =
+                frozen == 1 && before.regime != 2 ? ratio * (c.slip - before.slip) : 0.0;
+            point.shear = -penalty * (values[q][0] - c.slip - drift);
+            dfx_dux = -penalty;
+          }
         }
         const double fy = -s * point.pressure;
-        const double dfy_duy = -penalty;
-        const double dfy_dl = face.platen > 0 ? -penalty : 0.0;
+        const double dfy_duy = gap <= 0.0 ? -penalty : 0.0;
+        const double dfy_dl = gap <= 0.0 && face.platen > 0 ? -penalty : 0.0;
         const double jxw = outer_weight[k];
         (face.platen > 0 ? top_force : bottom_force) += point.pressure * jxw;
         if (!mine) continue;
@@ -737,13 +773,18 @@ void CohesiveModel::Impl::solve_linear(const Vector<double>& rhs_full,
     for (const auto i : owned) rhs(i) = rhs_full[i];
     rhs.compress(VectorOperation::insert);
     PETScWrappers::MPI::Vector x(owned, comm);
-    SolverControl control(5000, 1e-12 * rhs.l2_norm());
+    // Relative to the first residual in PETSc's (preconditioned) norm: an absolute tolerance
+    // in force units would be compared with the preconditioned residual, which is a
+    // displacement. Newton absorbs the inexact solve.
+    ReductionControl control(5000, 1e-300, 1e-8);
     PETScWrappers::SolverCG cg(control, comm);
-    PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
-    data.symmetric_operator = true;
-    PETScWrappers::PreconditionBoomerAMG amg(matrix, data);
+    if (!amg) {  // one hierarchy per assembled tangent (the bordering solve reuses it)
+      PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
+      data.symmetric_operator = true;
+      amg = std::make_unique<PETScWrappers::PreconditionBoomerAMG>(matrix, data);
+    }
     try {
-      cg.solve(matrix, x, rhs, amg);
+      cg.solve(matrix, x, rhs, *amg);
     } catch (const SolverControl::NoConvergence& e) {
       // deal.II's message spans a screen; the CLI reports input and solver errors in one line.
       throw std::runtime_error("fem: CG + BoomerAMG did not converge in " +
@@ -976,12 +1017,13 @@ void CohesiveModel::commit() {
     m.committed[k] = m.trial[k].state;
     m.viscous += m.trial[k].viscous_work * m.pair_weight[k];
   }
-  // Platen friction of the step: shear times the move of the slip reference (zero when the
-  // point sticks or is open).
+  // Platen friction of the step, backward Euler: the sliding shear mu p times the move of
+  // the slip reference (zero when the point sticks; p = 0 when it is open).
   for (std::size_t k = 0; k < m.platen_trial.size(); ++k)
-    m.platen_friction += std::abs(m.platen_trial[k].shear) *
+    m.platen_friction += m.friction * m.platen_trial[k].pressure *
                          std::abs(m.platen_trial[k].slip - m.platen_committed[k].slip) *
                          m.outer_weight[k];
+  m.platen_previous = m.platen_committed;
   m.platen_committed = m.platen_trial;
 }
 

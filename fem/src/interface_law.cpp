@@ -27,6 +27,7 @@ void contact_response(const InterfaceLaw& law, const InterfacePointState& commit
     r.sigma = 0.0;
     r.tau = 0.0;
     r.state.plastic_t = jump_t;
+    r.state.contact = ContactRegime::kOpen;
     return;
   }
   r.sigma = k * jump_n;  // compression
@@ -36,11 +37,13 @@ void contact_response(const InterfaceLaw& law, const InterfacePointState& commit
   if (std::abs(trial) <= cap) {
     r.tau = trial;
     r.state.plastic_t = committed.plastic_t;
+    r.state.contact = ContactRegime::kStick;
     r.tangent[1][1] = k;
   } else {
     const double sign = trial > 0.0 ? 1.0 : -1.0;
     r.tau = sign * cap;
     r.state.plastic_t = jump_t - r.tau / k;
+    r.state.contact = ContactRegime::kSliding;
     r.tangent[1][0] = -sign * law.mu * k;
     // Backward Euler: the sliding traction times the slip of the step.
     r.state.friction = committed.friction + cap * std::abs(r.state.plastic_t - committed.plastic_t);
@@ -181,7 +184,30 @@ InterfaceResponse evaluate_interface_point_implex(const InterfaceLaw& law,
                                                   const InterfacePointState& previous, double ratio,
                                                   double jump_n, double jump_t) {
   InterfaceResponse r = evaluate_interface_point(law, committed, jump_n, jump_t);
-  if (committed.broken) return r;
+  if (committed.broken) {
+    if (ratio <= 0.0) return r;
+    // Coulomb friction switches stick/slip and the slip direction inside Newton; with the
+    // penalty K far stiffer than the grains a sliding point's zero tangential stiffness
+    // lets the iterates overshoot and cycle (a fresh wedge under a platen did so at every
+    // step size). IMPL-EX as for the cohesive slip: linear in the jump, tangent K, the
+    // slip extrapolated while sliding; a point that was open carries no friction.
+    const double k = law.stiffness;
+    const bool closed = jump_n < 0.0;
+    r.sigma = closed ? k * jump_n : 0.0;
+    r.tangent = {};
+    if (closed) r.tangent[0][0] = k;
+    if (committed.contact == ContactRegime::kOpen) {
+      r.tau = 0.0;
+      return r;
+    }
+    const bool sliding = committed.contact == ContactRegime::kSliding && previous.broken &&
+                         previous.contact != ContactRegime::kOpen;
+    const double pt =
+        committed.plastic_t + (sliding ? ratio * (committed.plastic_t - previous.plastic_t) : 0.0);
+    r.tau = k * (jump_t - pt);
+    r.tangent[1][1] = k;
+    return r;
+  }
   // A point that was intact at the previous step keeps its extrapolated traction for the
   // step in which the implicit update breaks it; the contact law takes over next step.
   const double k = law.stiffness;

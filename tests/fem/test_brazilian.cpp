@@ -161,10 +161,11 @@ TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
   ASSERT_NE(exe, nullptr);
   const fs::path dir = fresh_directory("divergence");
   meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
-  // Two Newton iterations and no step cut: a step that needs more (IMPL-EX: at step 189, a
-  // contact or platen stick/slip switch while about 50 interfaces yield) cannot converge.
+  // One Newton iteration and no step cut: a step that needs two (IMPL-EX: at step 23 a
+  // new boundary point touches a platen, the one contact switch left inside a step) cannot
+  // converge.
   const Command c = run(std::string(exe) + " fem " + (dir / "s.json").string() + " -o " +
-                        (dir / "out").string() + " --max-newton 2 --max-cuts 0 --output-every 0");
+                        (dir / "out").string() + " --max-newton 1 --max-cuts 0 --output-every 0");
   EXPECT_NE(c.status, 0) << c.output;
   EXPECT_NE(c.output.find("Newton failed"), std::string::npos) << c.output;
   const meshes::Result r = meshes::read_result(dir / "out" / "result.json");
@@ -219,6 +220,44 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerialThroughThePeak) {
   EXPECT_EQ(rp.peak.step, rs.peak.step);
   EXPECT_LE(worst, 1e-6);
   EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
+}
+
+// --solver cg-amg (CG + BoomerAMG, inexact solves inside Newton) follows the MUMPS load path
+// to the Newton tolerance: over 80 load steps (the elastic part and the first yielding
+// interfaces) F(lambda) within 1e-6 of the MUMPS curve, interpolated linearly at the same
+// platen displacement (the step sizes themselves differ by ~3e-6: they are set from the
+// probe step's force, which each solver gives to its Newton tolerance).
+TEST(BrazilianRun, CgAmgFollowsTheDirectSolverPath) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  const fs::path dir = fresh_directory("cg");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  const std::string args =
+      " fem " + (dir / "s.json").string() + " --max-steps 80 --output-every 0 -o ";
+  const Command direct = run(std::string(exe) + args + (dir / "mumps").string());
+  ASSERT_EQ(direct.status, 0) << direct.output;
+  const Command cg = run(std::string(exe) + args + (dir / "cg").string() + " --solver cg-amg");
+  ASSERT_EQ(cg.status, 0) << cg.output;
+  const auto a = read_csv(dir / "mumps" / "curve.csv");
+  const auto b = read_csv(dir / "cg" / "curve.csv");
+  ASSERT_EQ(a.size(), 81u);
+  ASSERT_EQ(b.size(), a.size());
+  double worst = 0.0;
+  for (std::size_t i = 2; i < b.size(); ++i) {
+    const double lambda = b[i][0];
+    std::size_t j = 2;
+    while (j + 1 < a.size() && a[j][0] < lambda) ++j;
+    const double t = (lambda - a[j - 1][0]) / (a[j][0] - a[j - 1][0]);
+    const double f = a[j - 1][2] + t * (a[j][2] - a[j - 1][2]);
+    worst = std::max(worst, std::abs(b[i][2] - f) / f);
+  }
+  const meshes::Result r = meshes::read_result(dir / "cg" / "result.json");
+  std::printf("cg-amg: worst F(lambda) difference to MUMPS over 80 steps %.2e, %.1f CG its/solve\n",
+              worst,
+              static_cast<double>(r.solver_statistics.at("linear_iterations").get<long>()) /
+                  static_cast<double>(r.solver_statistics.at("linear_solves").get<long>()));
+  EXPECT_LE(worst, 1e-6);
+  EXPECT_GT(r.solver_statistics.at("linear_iterations").get<long>(), 0);
 }
 
 // The Brazilian test through its peak (issue 4) on the eta = 1, N0 = 100 sample, refine 0,

@@ -218,5 +218,46 @@ TEST(InterfaceLaw, ImplexExtrapolatesTheTractionAndCommitsTheImplicitState) {
   EXPECT_EQ(c.tau, ci.tau);
 }
 
+// IMPL-EX friction at a broken point: linear in the jump with the stick tangent K about the
+// friction slip of the last step, extrapolated while sliding; no friction if it was open;
+// ratio 0 (probe, restored state) is the implicit law; the state is always the implicit one.
+TEST(InterfaceLaw, ImplexFrictionIsLinearAboutTheExtrapolatedSlip) {
+  const InterfaceLaw law = default_law();
+  const double k = law.stiffness;
+  InterfacePointState broken;
+  broken.broken = true;
+  broken.w = law.gc;
+  // Two converged steps sliding along +t under the same compression: slip 1 um then 2 um.
+  const double dn = -1e-8;  // |sigma| = 1e-8 K, cap mu 1e-8 K
+  const double cap = law.mu * 1e-8;
+  const auto previous = evaluate_interface_point(law, broken, dn, 1e-6 + cap).state;
+  ASSERT_EQ(previous.contact, ContactRegime::kSliding);
+  const auto committed = evaluate_interface_point(law, previous, dn, 2e-6 + cap).state;
+  ASSERT_EQ(committed.contact, ContactRegime::kSliding);
+  ASSERT_NEAR(committed.plastic_t - previous.plastic_t, 1e-6, 1e-15);
+  // Half a step: extrapolated slip 2.5 um; the jump went back, so the implicit law sticks.
+  const double jt = 2e-6 + 0.5 * cap;
+  const auto r = evaluate_interface_point_implex(law, committed, previous, 0.5, dn, jt);
+  EXPECT_NEAR(r.sigma, k * dn, 1e-9 * law.cn);
+  EXPECT_NEAR(r.tau, k * (jt - committed.plastic_t - 0.5e-6), 1e-6 * law.cn);
+  EXPECT_EQ(r.tangent[0][0], k);
+  EXPECT_EQ(r.tangent[1][1], k);
+  EXPECT_EQ(r.tangent[1][0], 0.0);
+  const auto implicit = evaluate_interface_point(law, committed, dn, jt);
+  EXPECT_EQ(r.state.plastic_t, implicit.state.plastic_t);
+  EXPECT_EQ(r.state.contact, implicit.state.contact);
+  EXPECT_EQ(implicit.state.contact, ContactRegime::kStick);
+  // Open at the last step: no friction inside this one, even if it closes.
+  const auto open = evaluate_interface_point(law, committed, 1e-9, jt).state;
+  ASSERT_EQ(open.contact, ContactRegime::kOpen);
+  const auto closing = evaluate_interface_point_implex(law, open, committed, 1.0, dn, jt + 1e-7);
+  EXPECT_EQ(closing.tau, 0.0);
+  EXPECT_NEAR(closing.sigma, k * dn, 1e-9 * law.cn);
+  // ratio 0: the implicit contact law.
+  const auto zero = evaluate_interface_point_implex(law, committed, previous, 0.0, dn, jt);
+  EXPECT_EQ(zero.tau, implicit.tau);
+  EXPECT_EQ(zero.tangent, implicit.tangent);
+}
+
 }  // namespace
 }  // namespace cellbreak::fem

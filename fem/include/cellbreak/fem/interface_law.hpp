@@ -27,6 +27,9 @@ struct InterfaceLaw {
   double viscosity = 0.0;      // Gao-Bower: viscous traction viscosity * K * (jump increment)
 };
 
+// Contact regime of a broken point: closed and sticking, closed and sliding, open.
+enum class ContactRegime { kStick, kSliding, kOpen };
+
 // Converged state of one point (the committed state of the last load step).
 struct InterfacePointState {
   double plastic_n = 0.0;  // plastic opening, m
@@ -36,6 +39,8 @@ struct InterfacePointState {
   bool broken = false;
   double jump_n = 0.0;  // jump at the end of the step (viscous term)
   double jump_t = 0.0;
+  // Broken: contact regime of this state (IMPL-EX takes the next step's friction from it).
+  ContactRegime contact = ContactRegime::kStick;
 };
 
 enum class InterfaceMode { kElastic, kYielding, kBroken };
@@ -59,7 +64,10 @@ InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
 // ratio = (this step's pseudo-time increment) / (the last one's), so it is linear in the
 // jump with the constant elastic tangent K (no elastic/plateau switching inside a step);
 // `state` and `mode` are those of the implicit return mapping at the same jump (what is
-// committed, so w still reaches exactly Gc). Broken points keep the implicit contact law.
+// committed, so w still reaches exactly Gc). Broken points keep the implicit normal
+// contact; their friction is IMPL-EX too (ratio > 0): tau = K (jump_t - extrapolated slip)
+// with the stick tangent K, no friction if the point was open (the state is still the
+// implicit Coulomb return mapping). ratio = 0 gives the implicit law for broken points.
 InterfaceResponse evaluate_interface_point_implex(const InterfaceLaw& law,
                                                   const InterfacePointState& committed,
                                                   const InterfacePointState& previous, double ratio,
