@@ -260,6 +260,28 @@ TEST(BrazilianRun, CgAmgFollowsTheDirectSolverPath) {
   EXPECT_GT(r.solver_statistics.at("linear_iterations").get<long>(), 0);
 }
 
+// Mesh convergence (issue 4): one more global refinement (each quad into four, 2 948 ->
+// 8 444 DoFs) changes Fc by less than 5 % on the test sample; both runs pass the peak.
+// --steps-to-peak 160 keeps the refined run short (the control step moves Fc by ~5 % from
+// 160 to 320 steps, the same for both meshes, see docs/fem.md).
+TEST(BrazilianRun, OneMoreRefinementChangesFcByLessThanFivePercent) {
+  const auto& sample = testing::generated_sample(100, 1.0);
+  double fc[2] = {0.0, 0.0};
+  for (int refine = 0; refine < 2; ++refine) {
+    FemParameters p;
+    p.refine = refine;
+    p.steps_to_peak = 160;
+    const meshes::Result r = run_brazilian(sample, p, {}, "generated");
+    EXPECT_EQ(r.stop_reason, "peak-passed") << "refine " << refine;
+    fc[refine] = r.peak.force;
+    std::printf("refine %d: %d dofs, Fc = %.6g N, sigma_c/Cn = %.4f, %d steps\n", refine,
+                r.solver_statistics.at("dofs").get<int>(), r.peak.force, r.peak.sigma_c_over_cn,
+                r.solver_statistics.at("load_steps").get<int>());
+  }
+  std::printf("refine 0 -> 1: Fc changes by %+.2f %%\n", 100.0 * (fc[1] / fc[0] - 1.0));
+  EXPECT_LT(std::abs(fc[1] / fc[0] - 1.0), 0.05);
+}
+
 // The Brazilian test through its peak (issue 4) on the eta = 1, N0 = 100 sample, refine 0,
 // p = 1, default settings (IMPL-EX): strength sigma_c/Cn in [0.7, 1.4], the force falls below
 // 0.7 Fc after the peak, and the interfaces broken at the end lie near the loaded diameter
