@@ -6,6 +6,7 @@ add_library(cellbreak_fem
   src/interface_law.cpp
   src/fem_parameters.cpp
   src/cohesive_model.cpp
+  src/root_direct_solver.cpp
   src/fem_runs.cpp
   src/brazilian_run.cpp
 )

@@ -1,6 +1,6 @@
-// The one deal.II translation unit of the load path: triangulation with duplicated grain
-// vertices, face pairs matched geometrically, interface and platen terms, Newton-Raphson,
-// PETSc solves, stress evaluation and the .vtu writer. dim = 2 only.
+// The deal.II model of the load path: triangulation with duplicated grain vertices, face
+// pairs matched geometrically, interface and platen terms, Newton-Raphson, the linear solves
+// (the direct one in root_direct_solver.cpp), stress evaluation and the .vtu writer. dim = 2.
 #include "cohesive_model.hpp"
 
 #include <deal.II/base/index_set.h>
@@ -25,7 +25,6 @@
 #include <deal.II/lac/vector.h>
 #include <deal.II/numerics/data_out.h>
 #include <deal.II/numerics/data_postprocessor.h>
-#include <petscmat.h>
 
 #include <algorithm>
 #include <chrono>
@@ -37,6 +36,7 @@
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "root_direct_solver.hpp"
 
 namespace cellbreak::fem {
 
@@ -175,8 +175,6 @@ struct CohesiveModel::Impl {
   void compute_bulk_matrices();
   void assemble(bool with_matrix);
   void solve_linear(const Vector<double>& rhs_full, Vector<double>& solution_full);
-  void solve_direct(const Vector<double>& rhs_full, Vector<double>& solution_full);
-  void gather_tangent_on_root();
   void gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) const;
   void apply_edge_values();
   void rebuild_matrix();
@@ -220,15 +218,10 @@ struct CohesiveModel::Impl {
   double force_quantum = 1.0;      // assembly grid of the residuals (N)
   double stiffness_quantum = 1.0;  // assembly grid of the tangent (N/m)
 
-  // Direct solves are made on rank 0 with the tangent renumbered in an order that does not
-  // depend on the partition (first appearance over the cells in triangulation order), so
-  // that N ranks repeat the serial run bit for bit (see docs/fem.md, "Linear solves and MPI").
-  std::vector<types::global_dof_index> canonical;  // deal.II dof -> canonical index
-  std::vector<types::global_dof_index> dof_at;     // canonical index -> deal.II dof
-  PETScWrappers::SparseMatrix root_matrix;         // rank 0: the tangent, canonical numbering
-  bool root_matrix_stale = true;
-  SolverControl mumps_control{1, 0.0};
-  std::unique_ptr<PETScWrappers::SparseDirectMUMPS> mumps;    // rank 0, PETSC_COMM_SELF
+  // Partition-independent dof order (residual norm) and the rank-0 direct solver that uses
+  // it, so that N ranks repeat the serial run bit for bit.
+  std::vector<types::global_dof_index> dof_order;
+  std::unique_ptr<RootDirectSolver> direct;                   // --solver mumps
   std::unique_ptr<PETScWrappers::PreconditionBoomerAMG> amg;  // --solver cg-amg
 
   // Loading.
@@ -451,18 +444,8 @@ void CohesiveModel::Impl::setup_system() {
   residual_lambda.reinit(owned, comm);
   residual_full.reinit(dof_handler.n_dofs());
   residual_lambda_full.reinit(dof_handler.n_dofs());
-  const auto invalid = numbers::invalid_dof_index;
-  canonical.assign(dof_handler.n_dofs(), invalid);
-  dof_at.clear();
-  std::vector<types::global_dof_index> dofs(fe.n_dofs_per_cell());
-  for (const auto& cell : dof_handler.active_cell_iterators()) {
-    cell->get_dof_indices(dofs);
-    for (const auto d : dofs)
-      if (canonical[d] == invalid) {
-        canonical[d] = dof_at.size();
-        dof_at.push_back(d);
-      }
-  }
+  dof_order = partition_independent_order(dof_handler);
+  if (parameters.solver == "mumps") direct = std::make_unique<RootDirectSolver>(dof_order, comm);
 }
 
 void CohesiveModel::Impl::compute_bulk_matrices() {
@@ -505,16 +488,9 @@ void CohesiveModel::Impl::rebuild_matrix() {
     std::copy(dofs.begin(), dofs.end(), both.begin() + n);
     m.constraints.add_entries_local_to_global(both, pattern, false);
   }
-  m.mumps.reset();  // a new matrix object: a new factorisation
   m.amg.reset();
   m.matrix.reinit(m.owned, m.owned, pattern, m.comm);
-  m.root_matrix_stale = true;
-  if (m.parameters.solver == "mumps" && Utilities::MPI::this_mpi_process(m.comm) == 0) {
-    DynamicSparsityPattern renumbered(m.dof_handler.n_dofs());
-    for (auto entry = pattern.begin(); entry != pattern.end(); ++entry)
-      renumbered.add(m.canonical[entry->row()], m.canonical[entry->column()]);
-    m.root_matrix.reinit(renumbered);
-  }
+  if (m.direct) m.direct->reinit(pattern);
 }
 
 void CohesiveModel::Impl::apply_edge_values() {
@@ -539,7 +515,7 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
   force_quantum = grid_quantum(force_scale);
   if (with_matrix) {
     matrix = 0.0;
-    root_matrix_stale = true;
+    if (direct) direct->tangent_changed();
     amg.reset();
   }
   residual = 0.0;
@@ -761,7 +737,7 @@ void CohesiveModel::Impl::gather(const PETScWrappers::MPI::Vector& v, Vector<dou
 // In the partition-independent order, so that every rank count takes the same decisions.
 double CohesiveModel::Impl::residual_norm() const {
   double sum = 0.0;
-  for (const auto d : dof_at) sum += residual_full[d] * residual_full[d];
+  for (const auto d : dof_order) sum += residual_full[d] * residual_full[d];
   return std::sqrt(sum);
 }
 
@@ -794,88 +770,11 @@ void CohesiveModel::Impl::solve_linear(const Vector<double>& rhs_full,
     statistics.linear_iterations += control.last_step();
     gather(x, solution_full);
   } else {
-    solve_direct(rhs_full, solution_full);
+    direct->solve(matrix, constraints, material.young, rhs_full, solution_full);
   }
   ++statistics.linear_solves;
   constraints.set_zero(solution_full);
   statistics.solve_seconds += seconds_since(start);
-}
-
-// The assembled tangent, whole, on rank 0 in the canonical numbering (collective). Rows of
-// constrained dofs get a fixed diagonal: deal.II puts a local average there, which is not on
-// the assembly grid.
-void CohesiveModel::Impl::gather_tangent_on_root() {
-  const bool root = Utilities::MPI::this_mpi_process(comm) == 0;
-  const PetscInt n = static_cast<PetscInt>(dof_handler.n_dofs());
-  IS rows = nullptr;
-  ISCreateStride(PETSC_COMM_SELF, root ? n : 0, 0, 1, &rows);
-  Mat* whole = nullptr;
-  const PetscInt count = root ? 1 : 0;
-  PetscErrorCode error =
-      MatCreateSubMatrices(matrix.petsc_matrix(), count, &rows, &rows, MAT_INITIAL_MATRIX, &whole);
-  ISDestroy(&rows);
-  if (error != 0) throw std::runtime_error("fem: PETSc could not gather the tangent on rank 0");
-  if (root) {
-    std::vector<types::global_dof_index> columns;
-    std::vector<PetscScalar> values;
-    for (PetscInt r = 0; r < n; ++r) {
-      PetscInt length = 0;
-      const PetscInt* cols = nullptr;
-      const PetscScalar* vals = nullptr;
-      MatGetRow(whole[0], r, &length, &cols, &vals);
-      columns.resize(static_cast<std::size_t>(length));
-      values.assign(vals, vals + length);
-      for (PetscInt j = 0; j < length; ++j)
-        columns[static_cast<std::size_t>(j)] = canonical[static_cast<std::size_t>(cols[j])];
-      MatRestoreRow(whole[0], r, &length, &cols, &vals);
-      root_matrix.set(canonical[static_cast<std::size_t>(r)], columns, values, false);
-    }
-    root_matrix.compress(VectorOperation::insert);
-    for (PetscInt r = 0; r < n; ++r)
-      if (constraints.is_constrained(static_cast<types::global_dof_index>(r))) {
-        const auto c = canonical[static_cast<std::size_t>(r)];
-        root_matrix.set(c, c, material.young);
-      }
-    root_matrix.compress(VectorOperation::insert);
-  }
-  MatDestroySubMatrices(count, &whole);
-  root_matrix_stale = false;
-}
-
-// MUMPS on rank 0 (PETSC_COMM_SELF); the solution is broadcast. PETSc refactors only when the
-// matrix changed, so the second (bordering) solve of a Newton iteration reuses the
-// factorisation.
-void CohesiveModel::Impl::solve_direct(const Vector<double>& rhs_full,
-                                       Vector<double>& solution_full) {
-  if (root_matrix_stale) gather_tangent_on_root();
-  const auto n = dof_handler.n_dofs();
-  std::vector<double> x_canonical(n, 0.0);
-  int failed = 0;
-  std::string message;
-  if (Utilities::MPI::this_mpi_process(comm) == 0) {
-    try {
-      if (!mumps)
-        mumps = std::make_unique<PETScWrappers::SparseDirectMUMPS>(mumps_control, PETSC_COMM_SELF);
-      PETScWrappers::MPI::Vector b(PETSC_COMM_SELF, n, n);
-      PETScWrappers::MPI::Vector x(PETSC_COMM_SELF, n, n);
-      for (types::global_dof_index c = 0; c < n; ++c) b(c) = rhs_full[dof_at[c]];
-      b.compress(VectorOperation::insert);
-      mumps->solve(root_matrix, x, b);
-      for (types::global_dof_index c = 0; c < n; ++c) x_canonical[c] = x(c);
-    } catch (const std::exception& e) {
-      failed = 1;
-      message = e.what();
-    }
-  }
-  MPI_Bcast(&failed, 1, MPI_INT, 0, comm);
-  if (failed != 0) {
-    const auto newline = message.find('\n');
-    throw std::runtime_error("fem: MUMPS failed on the tangent" +
-                             (message.empty() ? std::string() : ": " + message.substr(0, newline)));
-  }
-  MPI_Bcast(x_canonical.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm);
-  solution_full.reinit(n);
-  for (types::global_dof_index c = 0; c < n; ++c) solution_full[dof_at[c]] = x_canonical[c];
 }
 
 // ---------------------------------------------------------------------------------------
