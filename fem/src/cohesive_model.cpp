@@ -175,7 +175,7 @@ struct CohesiveModel::Impl {
   void compute_bulk_matrices();
   void assemble(bool with_matrix);
   void solve_linear(const Vector<double>& rhs_full, Vector<double>& solution_full);
-  void gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) const;
+  void gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full);
   void apply_edge_values();
   void rebuild_matrix();
   NewtonReport newton(bool lateral, double expansion);
@@ -215,8 +215,10 @@ struct CohesiveModel::Impl {
   PETScWrappers::MPI::Vector residual_lambda;
   Vector<double> residual_full;  // replicated on every rank, deal.II numbering
   Vector<double> residual_lambda_full;
-  double force_quantum = 1.0;      // assembly grid of the residuals (N)
-  double stiffness_quantum = 1.0;  // assembly grid of the tangent (N/m)
+  PETScWrappers::MPI::Vector ghosted;             // gather(): owned + all others as ghosts
+  std::vector<types::global_dof_index> all_dofs;  // 0 .. n_dofs - 1
+  double force_quantum = 1.0;                     // assembly grid of the residuals (N)
+  double stiffness_quantum = 1.0;                 // assembly grid of the tangent (N/m)
 
   // Partition-independent dof order (residual norm) and the rank-0 direct solver that uses
   // it, so that N ranks repeat the serial run bit for bit.
@@ -444,6 +446,9 @@ void CohesiveModel::Impl::setup_system() {
   residual_lambda.reinit(owned, comm);
   residual_full.reinit(dof_handler.n_dofs());
   residual_lambda_full.reinit(dof_handler.n_dofs());
+  ghosted.reinit(owned, ghosts, comm);
+  all_dofs.resize(dof_handler.n_dofs());
+  for (std::size_t i = 0; i < all_dofs.size(); ++i) all_dofs[i] = i;
   dof_order = partition_independent_order(dof_handler);
   if (parameters.solver == "mumps") direct = std::make_unique<RootDirectSolver>(dof_order, comm);
 }
@@ -724,14 +729,13 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
   statistics.assembly_seconds += seconds_since(start);
 }
 
-void CohesiveModel::Impl::gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) const {
-  PETScWrappers::MPI::Vector ghosted(owned, ghosts, comm);
+// Every entry on every rank (three times per Newton iteration: the ghosted buffer and its
+// scatter are made once).
+void CohesiveModel::Impl::gather(const PETScWrappers::MPI::Vector& v, Vector<double>& full) {
   ghosted = v;
   ghosted.update_ghost_values();
   full.reinit(dof_handler.n_dofs());
-  std::vector<types::global_dof_index> all(dof_handler.n_dofs());
-  for (std::size_t i = 0; i < all.size(); ++i) all[i] = i;
-  ghosted.extract_subvector_to(all.begin(), all.end(), full.begin());
+  ghosted.extract_subvector_to(all_dofs.begin(), all_dofs.end(), full.begin());
 }
 
 // In the partition-independent order, so that every rank count takes the same decisions.
