@@ -109,10 +109,10 @@ struct OuterFace {
 };
 
 struct PlatenPoint {
-  double slip = 0.0;      // friction reference position of u_x
-  double pressure = 0.0;  // normal force per unit length (compression > 0)
-  double shear = 0.0;     // f_x on the body per unit length
-  int regime = 2;         // 0 stick, 1 sliding, 2 no contact
+  double slip = 0.0;                            // friction reference position of u_x
+  double pressure = 0.0;                        // normal force per unit length (compression > 0)
+  double shear = 0.0;                           // f_x on the body per unit length
+  ContactRegime regime = ContactRegime::kOpen;  // kOpen: not touching the platen
 };
 
 SymmetricTensor<4, 2> plane_stress_tensor(double young, double poisson) {
@@ -646,13 +646,13 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
         // is linear in u_x with the stick stiffness K about the slip extrapolated from the
         // two last converged steps, or zero if the point was off the platen; what is
         // committed is the implicit update below (slip, pressure, regime).
-        const int frozen = friction_implex ? platen_committed[k].regime : -1;
+        const ContactRegime was = platen_committed[k].regime;  // used if friction_implex
         if (gap > 0.0) {
           point.slip = values[q][0];
           point.pressure = 0.0;
           point.shear = 0.0;
-          point.regime = 2;
-          if (frozen < 0 || frozen == 2) continue;
+          point.regime = ContactRegime::kOpen;
+          if (!friction_implex || was == ContactRegime::kOpen) continue;
         }
         any = true;
         const double s = static_cast<double>(face.platen);  // dp/du_y = s K (top: +, bottom: -)
@@ -663,25 +663,27 @@ void CohesiveModel::Impl::assemble(bool with_matrix) {
           const bool stick = std::abs(shear_trial) <= friction * point.pressure;
           if (stick) {
             point.shear = -shear_trial;
-            point.regime = 0;
+            point.regime = ContactRegime::kStick;
             dfx_dux = -penalty;
           } else {
             const double sign = shear_trial > 0.0 ? 1.0 : -1.0;
             point.shear = -friction * point.pressure * sign;
             point.slip = values[q][0] - friction * point.pressure * sign / penalty;
-            point.regime = 1;
+            point.regime = ContactRegime::kSliding;
             if (!symmetric_tangent) dfx_duy = -friction * sign * s * penalty;
             dfx_dl = face.platen > 0 ? -friction * sign * penalty : 0.0;
           }
         }
-        if (frozen >= 0) {
+        if (friction_implex) {
           const PlatenPoint& c = platen_committed[k];
           dfx_dux = dfx_duy = dfx_dl = 0.0;
           point.shear = 0.0;
-          if (frozen != 2) {
+          if (was != ContactRegime::kOpen) {
             const auto& before = platen_previous[k];
             const double drift =
-                frozen == 1 && before.regime != 2 ? ratio * (c.slip - before.slip) : 0.0;
+                was == ContactRegime::kSliding && before.regime != ContactRegime::kOpen
+                    ? ratio * (c.slip - before.slip)
+                    : 0.0;
             point.shear = -penalty * (values[q][0] - c.slip - drift);
             dfx_dux = -penalty;
           }
