@@ -9,6 +9,7 @@ add_library(cellbreak_meshes
   src/sample_validation.cpp
   src/result.cpp
   src/result_io.cpp
+  src/fragments.cpp
   src/vtk_output.cpp
   # generator and quad mesh (sample_generator.hpp, quad_mesh.hpp)
   src/sample_generator.cpp

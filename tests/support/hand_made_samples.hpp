@@ -1,8 +1,10 @@
 // Small samples built by hand for tests: a 2 x 2 grid of square cells inscribed in the
-// disk (corners on the circle), with its four bonds. Header-only, tests only.
+// disk (corners on the circle), with its four bonds, and a strip of rectangular cells side
+// by side along x. Header-only, tests only.
 #pragma once
 
 #include <cmath>
+#include <vector>
 
 #include "cellbreak/meshes/sample.hpp"
 
@@ -31,6 +33,29 @@ inline meshes::Sample two_by_two_sample(double diameter = 0.05) {
   s.generation.n_cells = 4;
   s.generation.total_bond_length = 4 * a;
   s.generation.reference_bond_length = 4 * a;
+  return s;
+}
+
+// Rectangular cells of the given widths side by side along x (height `height`, centred on
+// the origin), bonded along their shared vertical edges: bond k joins cells k and k + 1.
+inline meshes::Sample strip_sample(const std::vector<double>& widths, double height) {
+  meshes::Sample s;
+  double total = 0.0;
+  for (double w : widths) total += w;
+  s.diameter = std::hypot(total, height);  // the strip's corners lie on the circle
+  double x = -0.5 * total;
+  for (std::size_t k = 0; k <= widths.size(); ++k) {
+    s.vertices.push_back({x, -0.5 * height});  // vertex 2k: bottom
+    s.vertices.push_back({x, 0.5 * height});   // vertex 2k + 1: top
+    if (k < widths.size()) x += widths[k];
+  }
+  for (int k = 0; k < static_cast<int>(widths.size()); ++k) {
+    s.cells.push_back({2 * k, 2 * k + 2, 2 * k + 3, 2 * k + 1});
+    if (k > 0) s.bonds.push_back({k - 1, k, 2 * k, 2 * k + 1, height, {1.0, 0.0}});
+  }
+  s.generation.n_cells = static_cast<int>(widths.size());
+  s.generation.total_bond_length = height * static_cast<double>(s.bonds.size());
+  s.generation.reference_bond_length = s.generation.total_bond_length;
   return s;
 }
 
