@@ -1,8 +1,9 @@
 // `cellbreak compare DEMDIR FEMDIR`, `cellbreak campaign FILE|--preset NAME -o DIR -j N`
-// and `cellbreak validate`: argument parsing only; the work is in compare/.
+// and `cellbreak validate`: argument parsing and range checks only; the work is in
+// compare/.
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 
 #include <fmt/format.h>
@@ -11,8 +12,8 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_file.hpp"
 #include "cellbreak/compare/campaign_runner.hpp"
+#include "cellbreak/compare/pair_comparison.hpp"
 #include "cellbreak/compare/report_writer.hpp"
-#include "cellbreak/compare/run_analysis.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
@@ -23,17 +24,70 @@ namespace cellbreak::app {
 namespace {
 
 namespace fs = std::filesystem;
-using nlohmann::json;
 
-void print_verdicts(const json& verdicts) {
-  for (const auto& v : verdicts) {
-    const std::string value = v["value"].is_number()
-                                  ? fmt::format("{:.4g}", v["value"].get<double>())
-                                  : std::string("missing");
-    std::printf("%-32s %-20s %10s  target %g +- %g  %s\n", v["check"].get<std::string>().c_str(),
-                v["where"].get<std::string>().c_str(), value.c_str(), v["target"].get<double>(),
-                v["tolerance"].get<double>(), v["passed"].get<bool>() ? "pass" : "FAIL");
+constexpr int kMaxThreads = 1024;
+
+void print_verdicts(const std::vector<compare::Verdict>& verdicts) {
+  for (const compare::Verdict& v : verdicts) {
+    const std::string value =
+        std::isfinite(v.value) ? fmt::format("{:.4g}", v.value) : std::string("missing");
+    std::printf("%-32s %-20s %10s  target %g +- %g  %s\n", v.check.c_str(), v.where.c_str(),
+                value.c_str(), v.target, v.tolerance, v.passed ? "pass" : "FAIL");
   }
+}
+
+// OPTION: value (allowed range), unless lo <= value <= hi and finite.
+void check_range(const char* option, double value, double lo, double hi) {
+  if (!(std::isfinite(value) && value >= lo && value <= hi)) {
+    throw InputError(
+        fmt::format("{}: {} is out of range (allowed: finite, {} to {})", option, value, lo, hi));
+  }
+}
+
+void check_threads(int threads) {
+  if (threads < 1 || threads > kMaxThreads) {
+    throw InputError(
+        fmt::format("-j,--jobs: {} is out of range (allowed: 1 to {})", threads, kMaxThreads));
+  }
+}
+
+struct CompareOptions {
+  std::string dem, fem, output, csv_dir;
+  double bin_width_deg = 5.0;
+  compare::Tolerances tolerances;
+};
+
+void check_compare_options(const CompareOptions& o) {
+  check_range("--tolerance-ratio", o.tolerances.strength_ratio, 0, 1);
+  check_range("--tolerance-hiramatsu", o.tolerances.hiramatsu_eta1, 0, 1);
+  compare::check_bin_width("--bin-width", o.bin_width_deg);
+}
+
+int run_compare_command(const CompareOptions& o) {
+  check_compare_options(o);
+  const meshes::Result dem = meshes::read_result(fs::path(o.dem) / "result.json");
+  const meshes::Result fem = meshes::read_result(fs::path(o.fem) / "result.json");
+  compare::check_pair(o.dem, dem, o.fem, fem);
+  const compare::PairComparison c = compare::compare_pair(dem, fem, o.tolerances, o.bin_width_deg);
+  if (!o.csv_dir.empty()) {
+    fs::create_directories(o.csv_dir);
+    for (const auto& [name, a] : {std::pair{"dem", &c.dem}, std::pair{"fem", &c.fem}}) {
+      compare::write_angular_distribution_csv(
+          a->distribution, fs::path(o.csv_dir) / fmt::format("angular_{}.csv", name));
+    }
+  }
+  if (!o.output.empty()) write_file_atomically(o.output, compare::to_json(c).dump(2) + "\n");
+  for (const auto& [name, a] : {std::pair{"dem", &c.dem}, std::pair{"fem", &c.fem}}) {
+    const auto& an = a->anisotropies;
+    std::printf(
+        "%s: sigma_yy/Cn %.4g  sigma_c/Cn %.4g  Z* %.3g  a'c %.3g  a'l %.3g  a'fn %.3g  "
+        "a'ft %.3g  sigma_th/Cn %.4g  exact/Cn %.4g\n",
+        name, a->sigma_yy_over_cn, a->sigma_c_over_cn, a->coordination, an.contacts.a, an.length.a,
+        an.normal_force.a, an.tangential_force.a, a->sigma_th_yy_over_cn,
+        a->sigma_exact_yy_over_cn);
+  }
+  print_verdicts(c.verdicts);
+  return c.all_passed ? 0 : 1;
 }
 
 struct CampaignOptions {
@@ -45,6 +99,7 @@ struct CampaignOptions {
 };
 
 int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOptions& o) {
+  check_threads(o.threads);
   compare::RunnerOptions r;
   r.output = o.output;
   r.threads = o.threads;
@@ -54,9 +109,9 @@ int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOption
   if (r.rank != 0) return 0;
   std::fprintf(stderr, "campaign: %d jobs: %d found finished, %d run now ok, %d failed now\n",
                summary.jobs, summary.skipped, summary.succeeded, summary.failed);
-  const json analysis = compare::analyse_campaign(spec, r.output);
-  const bool passed = compare::write_report(spec, analysis, r.output);
-  print_verdicts(analysis["verdicts"]);
+  const compare::CampaignSummary analysis = compare::analyse_campaign(spec, r.output);
+  const bool passed = compare::write_report(analysis, r.output);
+  print_verdicts(analysis.verdicts);
   std::printf("report: %s\n", (fs::path(o.output) / "report" / "index.html").string().c_str());
   std::printf("verdict: %s\n", passed ? "all checks passed" : "some checks FAILED");
   return passed ? 0 : 1;
@@ -68,50 +123,21 @@ void add_compare_commands(CLI::App& app, int& status) {
   {
     auto* cmd = app.add_subcommand(
         "compare", "Analyse one DEM and one FEM run of the same sample and compare them");
-    auto dem = std::make_shared<std::string>();
-    auto fem = std::make_shared<std::string>();
-    auto out = std::make_shared<std::string>();
-    auto csv = std::make_shared<std::string>();
-    auto bin = std::make_shared<double>(5.0);
-    auto tol = std::make_shared<compare::Tolerances>();
-    cmd->add_option("DEMDIR", *dem, "Directory with the DEM result.json")->required();
-    cmd->add_option("FEMDIR", *fem, "Directory with the FEM result.json")->required();
-    cmd->add_option("-o,--output", *out, "Write the comparison as JSON to this file");
-    cmd->add_option("--csv-dir", *csv, "Write the binned angular distributions here");
-    cmd->add_option("--bin-width", *bin, "Angular bin width, degrees")->capture_default_str();
-    cmd->add_option("--tolerance-ratio", tol->strength_ratio, "Tolerance on |FEM/DEM - 1|")
+    auto o = std::make_shared<CompareOptions>();
+    cmd->add_option("DEMDIR", o->dem, "Directory with the DEM result.json")->required();
+    cmd->add_option("FEMDIR", o->fem, "Directory with the FEM result.json")->required();
+    cmd->add_option("-o,--output", o->output, "Write the comparison as JSON to this file");
+    cmd->add_option("--csv-dir", o->csv_dir, "Write the binned angular distributions here");
+    cmd->add_option("--bin-width", o->bin_width_deg,
+                    "Angular bin width, degrees (180 / width a whole number of 4 to 1800 bins)")
         ->capture_default_str();
-    cmd->add_option("--tolerance-hiramatsu", tol->hiramatsu_eta1,
-                    "Tolerance on |sigma_c/Cn - 1| at eta = 1")
+    cmd->add_option("--tolerance-ratio", o->tolerances.strength_ratio,
+                    "Tolerance on |FEM/DEM - 1| (0 to 1)")
         ->capture_default_str();
-    cmd->callback([=, &status] {
-      if (tol->strength_ratio < 0 || tol->hiramatsu_eta1 < 0) {
-        throw InputError("--tolerance-*: must be >= 0");
-      }
-      const json j = compare::compare_pair(*dem, *fem, *tol, *bin);
-      if (!csv->empty()) {
-        fs::create_directories(*csv);
-        for (const auto& [name, dir] : {std::pair{"dem", *dem}, std::pair{"fem", *fem}}) {
-          const auto result = meshes::read_result(fs::path(dir) / "result.json");
-          const auto a = compare::analyse_run(result, *bin);
-          compare::write_angular_distribution_csv(
-              a.distribution, fs::path(*csv) / fmt::format("angular_{}.csv", name));
-        }
-      }
-      if (!out->empty()) write_file_atomically(*out, j.dump(2) + "\n");
-      for (const char* m : {"dem", "fem"}) {
-        const auto& a = j[m];
-        std::printf(
-            "%s: sigma_yy/Cn %.4g  sigma_c/Cn %.4g  Z* %.3g  a'c %.3g  a'l %.3g  a'fn %.3g  "
-            "a'ft %.3g  sigma_th/Cn %.4g  exact/Cn %.4g\n",
-            m, a["sigma_yy_over_cn"].get<double>(), a["sigma_c_over_cn"].get<double>(),
-            a["z_star"].get<double>(), a["a_c"].get<double>(), a["a_l"].get<double>(),
-            a["a_fn"].get<double>(), a["a_ft"].get<double>(),
-            a["sigma_th_yy_over_cn"].get<double>(), a["sigma_exact_yy_over_cn"].get<double>());
-      }
-      print_verdicts(j["verdicts"]);
-      status = j["all_passed"].get<bool>() ? 0 : 1;
-    });
+    cmd->add_option("--tolerance-hiramatsu", o->tolerances.hiramatsu_eta1,
+                    "Tolerance on |sigma_c/Cn - 1| at eta = 1 (0 to 1)")
+        ->capture_default_str();
+    cmd->callback([o, &status] { status = run_compare_command(*o); });
   }
   {
     auto* cmd = app.add_subcommand(
@@ -120,12 +146,13 @@ void add_compare_commands(CLI::App& app, int& status) {
     cmd->add_option("FILE", o->file, "Campaign file (JSON, docs/campaign-file.md)");
     cmd->add_option("--preset", o->preset, "Built-in campaign: quick or paper");
     cmd->add_option("-o,--output", o->output, "Campaign directory")->required();
-    cmd->add_option("-j,--jobs", o->threads, "Runs at a time")->capture_default_str();
+    cmd->add_option("-j,--jobs", o->threads, "Runs at a time (1 to 1024)")->capture_default_str();
     cmd->add_flag("--retry-failed", o->retry_failed, "Run again the jobs recorded as failed");
     cmd->callback([o, &status] {
       if (o->file.empty() == o->preset.empty()) {
         throw InputError("campaign: give exactly one of FILE and --preset NAME");
       }
+      check_threads(o->threads);
       const auto spec = o->file.empty() ? compare::campaign_preset(o->preset)
                                         : compare::read_campaign_file(o->file);
       status = run_campaign_command(spec, *o);
@@ -138,7 +165,7 @@ void add_compare_commands(CLI::App& app, int& status) {
     o->output = "cellbreak-validation";
     o->threads = 2;
     cmd->add_option("-o,--output", o->output, "Campaign directory")->capture_default_str();
-    cmd->add_option("-j,--jobs", o->threads, "Runs at a time")->capture_default_str();
+    cmd->add_option("-j,--jobs", o->threads, "Runs at a time (1 to 1024)")->capture_default_str();
     cmd->callback(
         [o, &status] { status = run_campaign_command(compare::campaign_preset("quick"), *o); });
   }

@@ -14,8 +14,16 @@ add_library(cellbreak_compare
   src/child_process.cpp
   src/progress_display.cpp
   src/campaign_analysis.cpp
+  src/campaign_curves.cpp
+  src/campaign_verdicts.cpp
+  src/paper_observations.cpp
+  src/summary_json.cpp
+  src/pair_comparison.cpp
   src/gnuplot_figure.cpp
   src/crack_pattern_svg.cpp
+  src/force_curves.cpp
+  src/report_figures.cpp
+  src/report_tables.cpp
   src/report_writer.cpp
 )
 target_include_directories(cellbreak_compare PUBLIC include PRIVATE src)

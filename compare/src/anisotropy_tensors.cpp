@@ -36,25 +36,35 @@ namespace {
 
 // Values of a binned conditional mean with empty bins filled by periodic linear
 // interpolation between the nearest non-empty bins (all NaN when every bin is empty).
+// Two sweeps find each bin's nearest non-empty neighbours, so the cost is linear.
 std::vector<double> filled(const AngularDistribution& d, double AngularBin::*member) {
   const int n = static_cast<int>(d.bins.size());
   std::vector<double> v(n);
-  std::vector<int> full;
+  int last_full = -1;
   for (int k = 0; k < n; ++k) {
     v[k] = d.bins[k].*member;
-    if (d.bins[k].count > 0) full.push_back(k);
+    if (d.bins[k].count > 0) last_full = k;
   }
-  if (full.empty()) return v;
+  if (last_full < 0) return v;
+  // before[k]: distance back to the nearest non-empty bin (periodic); after[k]: forward.
+  std::vector<int> before(n), after(n);
+  int previous = last_full - n;
+  for (int k = 0; k < n; ++k) {
+    if (d.bins[k].count > 0) previous = k;
+    before[k] = k - previous;
+  }
+  int first_full = 0;
+  while (d.bins[first_full].count == 0) ++first_full;
+  int next = first_full + n;
+  for (int k = n - 1; k >= 0; --k) {
+    if (d.bins[k].count > 0) next = k;
+    after[k] = next - k;
+  }
   for (int k = 0; k < n; ++k) {
     if (d.bins[k].count > 0) continue;
-    int before = -1, after = -1;
-    for (int step = 1; step < n && (before < 0 || after < 0); ++step) {
-      if (before < 0 && d.bins[(k - step + n) % n].count > 0) before = step;
-      if (after < 0 && d.bins[(k + step) % n].count > 0) after = step;
-    }
-    const double vb = d.bins[(k - before + n) % n].*member;
-    const double va = d.bins[(k + after) % n].*member;
-    v[k] = vb + (va - vb) * before / static_cast<double>(before + after);
+    const double vb = d.bins[(k - before[k] + n) % n].*member;
+    const double va = d.bins[(k + after[k]) % n].*member;
+    v[k] = vb + (va - vb) * before[k] / static_cast<double>(before[k] + after[k]);
   }
   return v;
 }

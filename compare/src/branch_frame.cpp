@@ -54,13 +54,22 @@ std::vector<Branch> loaded_branches(const meshes::Result& result) {
   return branches_where(result, true);
 }
 
-AngularDistribution bin_branches(const std::vector<Branch>& branches, double bin_width_deg) {
+void check_bin_width(const std::string& what, double bin_width_deg) {
   const double n_real = 180.0 / bin_width_deg;
-  const int n_bins = static_cast<int>(std::lround(n_real));
-  if (!(bin_width_deg > 0) || std::abs(n_real - n_bins) > 1e-9 || n_bins < 4) {
+  const bool finite = std::isfinite(bin_width_deg) && bin_width_deg > 0;
+  if (!finite || n_real < kMinAngularBins - 1e-9 || n_real > kMaxAngularBins + 1e-9 ||
+      std::abs(n_real - std::round(n_real)) > 1e-9) {
     throw InputError(fmt::format(
-        "bin width {} deg: 180 deg must hold a whole number (>= 4) of bins", bin_width_deg));
+        "{}: {} deg gives {} bins over 180 deg (allowed: a whole number of {} to {} bins, "
+        "i.e. a width of {} to {} deg dividing 180)",
+        what, bin_width_deg, finite ? fmt::format("{:.6g}", n_real) : std::string("no"),
+        kMinAngularBins, kMaxAngularBins, 180.0 / kMaxAngularBins, 180.0 / kMinAngularBins));
   }
+}
+
+AngularDistribution bin_branches(const std::vector<Branch>& branches, double bin_width_deg) {
+  check_bin_width("bin width", bin_width_deg);
+  const int n_bins = static_cast<int>(std::lround(180.0 / bin_width_deg));
   AngularDistribution d;
   d.bin_width = std::numbers::pi / n_bins;
   d.bins.resize(n_bins);

@@ -4,8 +4,8 @@
 
 namespace cellbreak::compare {
 
-std::string crack_pattern_svg(const meshes::Sample& sample, const meshes::Result& result,
-                              int size_px) {
+std::string crack_pattern_svg(const meshes::Sample& sample,
+                              const std::vector<meshes::BondStateKind>& bond_states, int size_px) {
   const double r = 0.5 * sample.diameter;
   const double scale = 0.5 * size_px / (1.04 * r);
   const auto px = [&](meshes::Vec2 p) {
@@ -22,9 +22,9 @@ std::string crack_pattern_svg(const meshes::Sample& sample, const meshes::Result
     svg += "\"/>";
   }
   svg += "</g><g stroke-linecap=\"round\">";
-  const std::size_t n = std::min(result.bonds.size(), sample.bonds.size());
+  const std::size_t n = std::min(bond_states.size(), sample.bonds.size());
   for (std::size_t b = 0; b < n; ++b) {
-    const auto state = result.bonds[b].state;
+    const auto state = bond_states[b];
     if (state == meshes::BondStateKind::kIntact) continue;
     const auto& bond = sample.bonds[b];
     const bool broken = state == meshes::BondStateKind::kBroken;

@@ -16,7 +16,9 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_layout.hpp"
 #include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/compare/report_figures.hpp"
 #include "cellbreak/compare/report_writer.hpp"
+#include "cellbreak/compare/summary_json.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
@@ -95,22 +97,26 @@ class Report : public ::testing::Test {
   static void SetUpTestSuite() {
     spec_ = new CampaignSpec(synthetic_spec());
     root_ = new fs::path(make_synthetic_campaign(*spec_));
-    summary_ = new json(analyse_campaign(*spec_, *root_));
-    passed_ = write_report(*spec_, *summary_, *root_);
+    typed_ = new CampaignSummary(analyse_campaign(*spec_, *root_));
+    summary_ = new json(summary_to_json(*typed_));
+    passed_ = write_report(*typed_, *root_);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete spec_;
     delete root_;
     delete summary_;
+    delete typed_;
   }
   static CampaignSpec* spec_;
   static fs::path* root_;
+  static CampaignSummary* typed_;
   static json* summary_;
   static bool passed_;
 };
 CampaignSpec* Report::spec_ = nullptr;
 fs::path* Report::root_ = nullptr;
+CampaignSummary* Report::typed_ = nullptr;
 json* Report::summary_ = nullptr;
 bool Report::passed_ = false;
 
@@ -148,7 +154,7 @@ TEST_F(Report, SummaryNumbersFollowTheSyntheticRuns) {
 TEST_F(Report, EveryFigureIsPresentWithItsData) {
   const fs::path dir = *root_ / "report";
   const std::string html = read_text(dir / "index.html");
-  for (const auto& name : report_figure_names(*spec_)) {
+  for (const auto& name : report_figure_names(*typed_)) {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir / (name + ".svg"))) << name;
     const std::string csv = read_text(dir / (name + ".csv"));
@@ -160,7 +166,7 @@ TEST_F(Report, EveryFigureIsPresentWithItsData) {
        at = html.find("<svg", at + 1)) {
     ++svgs;
   }
-  EXPECT_GE(svgs, report_figure_names(*spec_).size() + 28);
+  EXPECT_GE(svgs, report_figure_names(*typed_).size() + 28);
   EXPECT_NE(html.find("The paper's observations"), std::string::npos);
   EXPECT_TRUE(json::parse(read_text(dir / "summary.json")) == *summary_);
 }
@@ -207,7 +213,7 @@ TEST_F(Report, RendersInHeadlessChromium) {
       dir, {"--dump-dom", "file://" + (*root_ / "report" / "index.html").string()});
   ASSERT_TRUE(run_child_process(dump, dir / "dom.html", dir / "err.txt", 120).ok());
   const std::string dom = read_text(dir / "dom.html");
-  for (const auto& name : report_figure_names(*spec_)) {
+  for (const auto& name : report_figure_names(*typed_)) {
     EXPECT_NE(dom.find("id=\"fig-" + name + "\""), std::string::npos) << name;
   }
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "cellbreak/meshes/result.hpp"
@@ -47,7 +48,16 @@ struct AngularDistribution {
   std::vector<AngularBin> bins;
 };
 
-// Throws InputError unless 180 / bin_width_deg is a whole number of at least 4 bins.
+// Bounds on the number of angular bins over 180 deg (widths 45 to 0.1 deg): beyond a few
+// thousand bins a run's few thousand branches leave almost every bin empty.
+inline constexpr int kMinAngularBins = 4;
+inline constexpr int kMaxAngularBins = 1800;
+
+// Throws InputError naming `what` unless bin_width_deg is finite and 180 / bin_width_deg
+// is a whole number of kMinAngularBins to kMaxAngularBins bins.
+void check_bin_width(const std::string& what, double bin_width_deg);
+
+// Throws InputError on a bin width check_bin_width refuses. Linear in the branches and bins.
 AngularDistribution bin_branches(const std::vector<Branch>& branches, double bin_width_deg);
 
 // Columns: theta_deg (bin centre), count, p_c, mean_length, mean_f_n, mean_f_t.

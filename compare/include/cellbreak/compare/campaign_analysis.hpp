@@ -1,29 +1,34 @@
-// Campaign analysis (DESIGN.md, compare/ "Per campaign" and "Cross-method"): reads every
-// finished job's result.json, analyses each run (run_analysis.hpp) and aggregates: per
-// eta and method the mean and spread of sigma_yy/Cn against theta, theta_c with its
-// bootstrap interval, Weibull fits (least squares and MLE) per eta and pooled, Hiramatsu
-// sigma_c/Cn; per (eta, theta) the FEM/DEM strength ratio; per eta the theta_c
-// difference; the FEM E/Cn sweep; the paper's observations beside ours; and the verdict
-// table against the campaign's tolerances. The result is one JSON document (summary.json)
-// built from the files alone: no paths outside the campaign, no timings, so a resumed or
-// differently parallelised campaign gives the same bytes.
+// Campaign analysis: from the campaign directory to the typed CampaignSummary
+// (campaign_summary.hpp), stage by stage: load every job's result.json and analyse the
+// run (run_analysis.hpp); per eta and method the mean and spread of every per-run
+// quantity against theta, theta_c with its bootstrap interval, Weibull fits (least squares
+// and MLE) per eta and pooled, Hiramatsu sigma_c/Cn; the FEM E/Cn sweep; per (eta, theta)
+// the FEM/DEM strength ratio and per eta the theta_c difference; the verdicts against the
+// campaign's tolerances; the paper's observations beside ours. Built from the files alone
+// (no paths outside the campaign, no timings), so a resumed or differently parallelised
+// campaign gives the same summary.
 #pragma once
 
 #include <filesystem>
+#include <vector>
 
-#include <nlohmann/json.hpp>
-
-#include "cellbreak/compare/campaign_file.hpp"
+#include "cellbreak/compare/campaign_summary.hpp"
 
 namespace cellbreak::compare {
 
-nlohmann::json analyse_campaign(const CampaignSpec& spec, const std::filesystem::path& root);
+// Every stage in order.
+CampaignSummary analyse_campaign(const CampaignSpec& spec, const std::filesystem::path& root);
 
-// Verdicts of one directory pair (`cellbreak compare DEMDIR FEMDIR`): the per-run
-// analysis of both, the strength ratio and both Hiramatsu estimates.
-nlohmann::json compare_pair(const std::filesystem::path& dem_dir,
-                            const std::filesystem::path& fem_dir, const Tolerances& tolerances,
-                            double bin_width_deg = 5.0);
+// The stages, each reading only what the previous ones produced.
+std::vector<LoadedRun> load_runs(const CampaignSpec& spec, const std::filesystem::path& root);
+std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
+WeibullSummary weibull_summary(const std::vector<double>& strengths);
+std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
+// Fills strength_ratio and theta_c_difference (both methods only).
+void add_cross_method_metrics(CampaignSummary& summary);
+// Fills verdicts and all_passed from the curves, the cross-method metrics and the runs.
+void add_verdicts(CampaignSummary& summary);
+std::vector<Observation> paper_observations(const CampaignSummary& summary);
 
 inline constexpr const char* kSummaryFormat = "cellbreak-campaign-summary";
 

@@ -1,0 +1,157 @@
+// The typed summary of a campaign, in the order it is built: the loaded runs (one per
+// job, with its per-run analysis), the per-eta curves against theta (mean and spread per
+// method, theta_c, Weibull, Hiramatsu), the cross-method metrics, the verdicts and the
+// paper's observations beside ours. campaign_analysis.hpp builds it from the campaign
+// directory; summary_json.hpp serialises it once (summary.json); the report writer reads
+// the structs. Nothing in it depends on paths outside the campaign or on timings.
+#pragma once
+
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cellbreak/compare/campaign_file.hpp"
+#include "cellbreak/compare/campaign_layout.hpp"
+#include "cellbreak/compare/critical_angle.hpp"
+#include "cellbreak/compare/run_analysis.hpp"
+#include "cellbreak/compare/weibull_fit.hpp"
+#include "cellbreak/meshes/result.hpp"
+
+namespace cellbreak::compare {
+
+inline constexpr double kMissing = std::numeric_limits<double>::quiet_NaN();
+
+struct Stats {
+  double mean = kMissing;
+  double std = kMissing;  // sample standard deviation (0 for one value)
+  int n = 0;
+};
+
+// Over the finite values only.
+Stats stats_of(const std::vector<double>& values);
+
+// One job of the campaign as found on disk.
+struct LoadedRun {
+  Job job;
+  std::string label;  // "eta_2/config_0/theta_30/dem"
+  bool ok = false;    // finished and its result.json analysed
+  std::string error;  // why not ok
+  RunAnalysis analysis;
+  std::string criterion;    // peak.criterion: "split", "equilibrium-lost" or "none"
+  std::string stop_reason;  // why the run stopped (result.json's stop_reason)
+  int failure_step = -1;    // step at which failure was detected, -1 when none
+  double diameter = 0;      // m, for F / (Cn d)
+  std::string pvd;          // relative to the campaign directory, "" if none
+  std::string curve_csv;    // likewise
+  // Bond states at the onset of failure (result.json's bonds), for the crack patterns.
+  std::vector<meshes::BondStateKind> bond_states;
+};
+
+// One loading angle of one (eta, method) curve: the spread over configurations of every
+// per-run quantity (runs with a failure only) and the axial means of the directions.
+struct ThetaPoint {
+  double theta_deg = 0;
+  int runs_without_failure = 0;  // counted, not averaged: a lower bound only
+  Stats sigma_yy_over_cn, sigma_c_over_cn, z_star;
+  Stats a_c, a_l, a_fn, a_ft, anisotropy_term;
+  Stats sigma_th_yy_over_cn, sigma_exact_yy_over_cn, fragmentation_energy_over_gc_b;
+  Stats mean_f_n, mean_branch_length;
+  double theta_c_deg = kMissing, theta_l_deg = kMissing;  // deg, in [0, 180)
+  double theta_fn_deg = kMissing, theta_ft_deg = kMissing;
+};
+
+// The per-run scalars a ThetaPoint aggregates: one list for aggregation and output.
+struct PointQuantity {
+  const char* key;  // summary.json key, as in run_analysis_to_json
+  Stats ThetaPoint::*stats;
+  double (*of)(const RunAnalysis&);
+};
+struct PointDirection {
+  const char* key;
+  double ThetaPoint::*mean_deg;
+  double (*of_deg)(const RunAnalysis&);
+};
+const std::vector<PointQuantity>& point_quantities();
+const std::vector<PointDirection>& point_directions();
+
+struct WeibullSummary {
+  int n = 0;                                // strengths > 0 used
+  std::optional<WeibullFit> least_squares;  // absent below 2 strengths
+  std::optional<WeibullFit> maximum_likelihood;
+  std::vector<double> sorted_strengths;  // sigma_yy/Cn
+  std::vector<double> survival;          // Ps of each sorted strength
+};
+
+struct MethodCurve {
+  std::string method;
+  std::vector<ThetaPoint> curve;  // in the campaign's theta order
+  int runs_without_failure = 0;
+  CriticalAngleEstimate theta_c;
+  WeibullSummary weibull;
+  Stats hiramatsu_sigma_c_over_cn;
+  std::vector<double> strengths;  // every sigma_yy/Cn of the curve, for the pooled fit
+};
+
+struct EtaCurves {
+  double eta = 1;
+  std::vector<MethodCurve> methods;  // the campaign's method order
+  // nullptr when the campaign does not run `method`.
+  const MethodCurve* find(const std::string& method) const;
+};
+
+struct SweepPoint {
+  double young_over_cn = 0;
+  double eta = 1;
+  double theta_deg = 0;
+  Stats sigma_yy_over_cn;
+};
+
+struct StrengthRatio {
+  double eta = 1;
+  double theta_deg = 0;
+  double ratio = kMissing;  // mean FEM / mean DEM sigma_yy
+};
+
+struct ThetaCDifference {
+  double eta = 1;
+  double dem = kMissing, fem = kMissing, difference = kMissing;  // deg
+};
+
+struct Verdict {
+  std::string check;
+  std::string where;
+  double value = kMissing;
+  double target = 0;
+  double tolerance = 0;
+  bool passed = false;
+};
+
+// The only way a verdict is made: passed when value is finite and within tolerance.
+Verdict verdict(const std::string& check, const std::string& where, double value, double target,
+                double tolerance);
+
+struct Observation {
+  std::string observation;
+  std::string method;
+  std::string paper;
+  double ours = kMissing;
+  std::string ours_where;
+};
+
+struct CampaignSummary {
+  CampaignSpec spec;
+  std::vector<LoadedRun> runs;  // every job, in job order
+  int failed = 0;               // jobs not ok
+  std::vector<EtaCurves> per_eta;
+  std::map<std::string, WeibullSummary> pooled_weibull;  // per method
+  std::vector<SweepPoint> fem_sweep;
+  std::vector<StrengthRatio> strength_ratio;         // both methods only
+  std::vector<ThetaCDifference> theta_c_difference;  // likewise
+  std::vector<Verdict> verdicts;
+  bool all_passed = false;
+  std::vector<Observation> observations;
+};
+
+}  // namespace cellbreak::compare

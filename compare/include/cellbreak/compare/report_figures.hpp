@@ -1,0 +1,21 @@
+// The report's figures of a campaign summary, as PlotFigure data (gnuplot_figure.hpp):
+// the strength and every per-run quantity against theta, theta_c, Weibull plots and
+// moduli, Hiramatsu, the FEM/DEM ratio with its tolerance band, Pc(Theta') insets and
+// eq:micro_model against Fc/d. The one list of figures: the report renders it, and its
+// names are the figure ids of index.html.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "cellbreak/compare/campaign_summary.hpp"
+#include "cellbreak/compare/gnuplot_figure.hpp"
+
+namespace cellbreak::compare {
+
+std::vector<PlotFigure> report_figures(const CampaignSummary& summary);
+
+// The names of report_figures(summary), in order.
+std::vector<std::string> report_figure_names(const CampaignSummary& summary);
+
+}  // namespace cellbreak::compare

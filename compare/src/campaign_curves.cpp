@@ -1,0 +1,203 @@
+// Per eta and method: the curves against theta, theta_c, Weibull and Hiramatsu; the FEM
+// E/Cn sweep.
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "cellbreak/compare/campaign_analysis.hpp"
+
+namespace cellbreak::compare {
+
+namespace {
+
+double deg(double rad) {
+  return rad * 180.0 / std::numbers::pi;
+}
+
+// Axial mean of directions in degrees (period 180), in [0, 180).
+double axial_mean_deg(const std::vector<double>& directions) {
+  double c = 0, s = 0;
+  int n = 0;
+  for (double d : directions) {
+    if (!std::isfinite(d)) continue;
+    c += std::cos(2 * d * std::numbers::pi / 180);
+    s += std::sin(2 * d * std::numbers::pi / 180);
+    ++n;
+  }
+  if (n == 0) return kMissing;
+  double m = 0.5 * std::atan2(s, c) * 180 / std::numbers::pi;
+  if (m < 0) m += 180;
+  return m;
+}
+
+bool is_point_run(const LoadedRun& r, const std::string& method, double eta, double theta) {
+  return r.ok && r.job.method == method && r.job.primary && r.job.run.eta == eta &&
+         r.job.run.theta_deg == theta;
+}
+
+ThetaPoint theta_point(const std::vector<const RunAnalysis*>& failed, double theta,
+                       int without_failure) {
+  ThetaPoint p;
+  p.theta_deg = theta;
+  p.runs_without_failure = without_failure;
+  std::vector<double> values;
+  for (const PointQuantity& q : point_quantities()) {
+    values.clear();
+    for (const RunAnalysis* a : failed) values.push_back(q.of(*a));
+    p.*q.stats = stats_of(values);
+  }
+  for (const PointDirection& q : point_directions()) {
+    values.clear();
+    for (const RunAnalysis* a : failed) values.push_back(q.of_deg(*a));
+    p.*q.mean_deg = axial_mean_deg(values);
+  }
+  return p;
+}
+
+MethodCurve method_curve(const CampaignSpec& spec, const std::vector<LoadedRun>& runs,
+                         const std::string& method, double eta) {
+  MethodCurve m;
+  m.method = method;
+  // strengths[configuration][theta index], for the bootstrap of theta_c.
+  std::vector<std::vector<double>> table(spec.configurations,
+                                         std::vector<double>(spec.theta_deg.size(), kMissing));
+  std::vector<double> sigma_c;
+  for (std::size_t k = 0; k < spec.theta_deg.size(); ++k) {
+    const double theta = spec.theta_deg[k];
+    std::vector<const RunAnalysis*> failed;
+    int without_failure = 0;
+    for (const LoadedRun& r : runs) {
+      if (!is_point_run(r, method, eta, theta)) continue;
+      // A run that never failed has no strength, only a lower bound: counted, not averaged.
+      if (!r.analysis.peak_found) {
+        ++without_failure;
+        continue;
+      }
+      failed.push_back(&r.analysis);
+      table[r.job.run.configuration][k] = r.analysis.sigma_yy_over_cn;
+      m.strengths.push_back(r.analysis.sigma_yy_over_cn);
+      sigma_c.push_back(r.analysis.sigma_c_over_cn);
+    }
+    m.curve.push_back(theta_point(failed, theta, without_failure));
+    m.runs_without_failure += without_failure;
+  }
+  m.theta_c = critical_angle_with_bootstrap(spec.theta_deg, table);
+  m.weibull = weibull_summary(m.strengths);
+  m.hiramatsu_sigma_c_over_cn = stats_of(sigma_c);
+  return m;
+}
+
+}  // namespace
+
+Stats stats_of(const std::vector<double>& values) {
+  Stats s;
+  std::vector<double> x;
+  for (double e : values) {
+    if (std::isfinite(e)) x.push_back(e);
+  }
+  s.n = static_cast<int>(x.size());
+  if (x.empty()) return s;
+  double sum = 0;
+  for (double e : x) sum += e;
+  s.mean = sum / s.n;
+  double ss = 0;
+  for (double e : x) ss += (e - s.mean) * (e - s.mean);
+  s.std = s.n > 1 ? std::sqrt(ss / (s.n - 1)) : 0.0;
+  return s;
+}
+
+const std::vector<PointQuantity>& point_quantities() {
+  using A = const RunAnalysis&;
+  static const std::vector<PointQuantity> list{
+      {"sigma_yy_over_cn", &ThetaPoint::sigma_yy_over_cn, [](A a) { return a.sigma_yy_over_cn; }},
+      {"sigma_c_over_cn", &ThetaPoint::sigma_c_over_cn, [](A a) { return a.sigma_c_over_cn; }},
+      {"z_star", &ThetaPoint::z_star, [](A a) { return a.coordination; }},
+      {"a_c", &ThetaPoint::a_c, [](A a) { return a.anisotropies.contacts.a; }},
+      {"a_l", &ThetaPoint::a_l, [](A a) { return a.anisotropies.length.a; }},
+      {"a_fn", &ThetaPoint::a_fn, [](A a) { return a.anisotropies.normal_force.a; }},
+      {"a_ft", &ThetaPoint::a_ft, [](A a) { return a.anisotropies.tangential_force.a; }},
+      {"anisotropy_term", &ThetaPoint::anisotropy_term,
+       [](A a) { return a.model.anisotropy_term; }},
+      {"sigma_th_yy_over_cn", &ThetaPoint::sigma_th_yy_over_cn,
+       [](A a) { return a.sigma_th_yy_over_cn; }},
+      {"sigma_exact_yy_over_cn", &ThetaPoint::sigma_exact_yy_over_cn,
+       [](A a) { return a.sigma_exact_yy_over_cn; }},
+      {"fragmentation_energy_over_gc_b", &ThetaPoint::fragmentation_energy_over_gc_b,
+       [](A a) { return a.fragmentation_energy_over_gc_b; }},
+      {"mean_f_n", &ThetaPoint::mean_f_n, [](A a) { return a.anisotropies.mean_f_n; }},
+      {"mean_branch_length", &ThetaPoint::mean_branch_length,
+       [](A a) { return a.anisotropies.mean_length; }}};
+  return list;
+}
+
+const std::vector<PointDirection>& point_directions() {
+  using A = const RunAnalysis&;
+  static const std::vector<PointDirection> list{
+      {"theta_c_deg", &ThetaPoint::theta_c_deg,
+       [](A a) { return deg(a.anisotropies.contacts.direction); }},
+      {"theta_l_deg", &ThetaPoint::theta_l_deg,
+       [](A a) { return deg(a.anisotropies.length.direction); }},
+      {"theta_fn_deg", &ThetaPoint::theta_fn_deg,
+       [](A a) { return deg(a.anisotropies.normal_force.direction); }},
+      {"theta_ft_deg", &ThetaPoint::theta_ft_deg,
+       [](A a) { return deg(a.anisotropies.tangential_force.direction); }}};
+  return list;
+}
+
+const MethodCurve* EtaCurves::find(const std::string& method) const {
+  for (const MethodCurve& m : methods) {
+    if (m.method == method) return &m;
+  }
+  return nullptr;
+}
+
+WeibullSummary weibull_summary(const std::vector<double>& strengths) {
+  WeibullSummary w;
+  for (double v : strengths) {
+    if (std::isfinite(v) && v > 0) w.sorted_strengths.push_back(v);
+  }
+  w.n = static_cast<int>(w.sorted_strengths.size());
+  if (w.n < 2) {
+    w.sorted_strengths.clear();
+    return w;
+  }
+  std::sort(w.sorted_strengths.begin(), w.sorted_strengths.end());
+  w.least_squares = weibull_least_squares(w.sorted_strengths);
+  w.maximum_likelihood = weibull_maximum_likelihood(w.sorted_strengths);
+  w.survival = weibull_survival_estimates(w.n);
+  return w;
+}
+
+std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<LoadedRun>& runs) {
+  std::vector<EtaCurves> out;
+  for (double eta : spec.eta) {
+    EtaCurves e;
+    e.eta = eta;
+    for (const std::string& method : spec.methods) {
+      e.methods.push_back(method_curve(spec, runs, method, eta));
+    }
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs) {
+  std::vector<SweepPoint> out;
+  for (double v : spec.fem_young_over_cn) {
+    for (double eta : spec.eta) {
+      for (double theta : spec.theta_deg) {
+        std::vector<double> s;
+        for (const LoadedRun& r : runs) {
+          if (r.ok && r.job.method == "fem" && r.job.young_over_cn == v && r.job.run.eta == eta &&
+              r.job.run.theta_deg == theta) {
+            s.push_back(r.analysis.sigma_yy_over_cn);
+          }
+        }
+        out.push_back({v, eta, theta, stats_of(s)});
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace cellbreak::compare

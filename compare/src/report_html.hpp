@@ -1,0 +1,30 @@
+// The HTML pieces of the report (private to compare/): escaping, number formatting and
+// the tables, each built from the typed CampaignSummary.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+#include "cellbreak/compare/campaign_summary.hpp"
+
+namespace cellbreak::compare::report_html {
+
+std::string escape(const std::string& text);
+// "&ndash;" when not finite; integers without a decimal point.
+std::string number(double value, int digits = 3);
+std::string link(const std::string& href, const std::string& text);
+// "eta_2/config_0/theta_30/dem" -> "eta_2_config_0_theta_30_dem"
+std::string flat_name(const std::string& label);
+
+std::string verdict_table(const CampaignSummary& summary);
+std::string observations_table(const CampaignSummary& summary);
+std::string ratio_map(const CampaignSummary& summary);
+std::string sweep_table(const CampaignSummary& summary);
+// Thumbnails of configuration 0 at the failure state, DEM and FEM side by side.
+std::string crack_patterns(const CampaignSummary& summary, const std::filesystem::path& root);
+// Every run with its failure criterion, stop reason, numbers and links; a sample's force
+// curves are linked when force_curve_dir/<sample>.svg exists (relative to the report).
+std::string runs_table(const CampaignSummary& summary, const std::string& force_curve_dir,
+                       const std::filesystem::path& report_dir);
+
+}  // namespace cellbreak::compare::report_html

@@ -1,0 +1,190 @@
+#include <cmath>
+#include <optional>
+
+#include <fmt/format.h>
+
+#include "cellbreak/compare/crack_pattern_svg.hpp"
+#include "cellbreak/compare/force_curves.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+#include "report_html.hpp"
+
+namespace cellbreak::compare::report_html {
+
+namespace fs = std::filesystem;
+
+std::string escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '&':
+        o += "&amp;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string number(double v, int digits) {
+  if (!std::isfinite(v)) return "&ndash;";
+  return fmt::format("{:.{}g}", v, digits);
+}
+
+std::string link(const std::string& href, const std::string& text) {
+  return fmt::format("<a href=\"{}\">{}</a>", escape(href), escape(text));
+}
+
+std::string flat_name(const std::string& label) {
+  std::string flat = label;
+  for (char& c : flat) {
+    if (c == '/') c = '_';
+  }
+  return flat;
+}
+
+std::string verdict_table(const CampaignSummary& s) {
+  std::string h =
+      "<table class=\"verdicts\"><tr><th>check</th><th>where</th><th>value</th>"
+      "<th>target</th><th>tolerance</th><th>verdict</th></tr>\n";
+  for (const Verdict& v : s.verdicts) {
+    h += fmt::format(
+        "<tr "
+        "class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        v.passed ? "pass" : "fail", escape(v.check), escape(v.where), number(v.value),
+        number(v.target), number(v.tolerance), v.passed ? "pass" : "FAIL");
+  }
+  return h + "</table>\n";
+}
+
+std::string observations_table(const CampaignSummary& s) {
+  std::string h =
+      "<table><tr><th>observation</th><th>method</th><th>paper</th><th>ours</th>"
+      "<th>over</th></tr>\n";
+  for (const Observation& o : s.observations) {
+    h += fmt::format("<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+                     escape(o.observation), escape(o.method), escape(o.paper), number(o.ours),
+                     escape(o.ours_where));
+  }
+  return h + "</table>\n";
+}
+
+std::string ratio_map(const CampaignSummary& s) {
+  if (s.spec.methods.size() < 2) return "<p>one method only</p>\n";
+  std::string h = "<table class=\"ratio\"><tr><th>eta \\ theta</th>";
+  for (double t : s.spec.theta_deg) h += fmt::format("<th>{}</th>", t);
+  h += "</tr>\n";
+  for (double eta : s.spec.eta) {
+    h += fmt::format("<tr><th>{}</th>", eta);
+    for (const StrengthRatio& r : s.strength_ratio) {
+      if (r.eta != eta) continue;
+      // The cell's colour is the verdict's, made by the one verdict function.
+      const bool ok = verdict("", "", r.ratio, 1.0, s.spec.tolerances.strength_ratio).passed;
+      h += fmt::format("<td class=\"{}\">{}</td>", ok ? "in" : "out",
+                       std::isfinite(r.ratio) ? fmt::format("{:.3f}", r.ratio) : "&ndash;");
+    }
+    h += "</tr>\n";
+  }
+  return h + "</table>\n";
+}
+
+std::string sweep_table(const CampaignSummary& s) {
+  std::string h = "<table><tr><th>eta</th><th>theta</th>";
+  for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>E/Cn = {}</th>", v);
+  h += "</tr>\n";
+  for (double eta : s.spec.eta) {
+    for (double t : s.spec.theta_deg) {
+      h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, t);
+      for (double v : s.spec.fem_young_over_cn) {
+        std::string cell = "&ndash;";
+        for (const SweepPoint& p : s.fem_sweep) {
+          if (p.eta == eta && p.theta_deg == t && p.young_over_cn == v) {
+            cell = number(p.sigma_yy_over_cn.mean, 4);
+          }
+        }
+        h += "<td>" + cell + "</td>";
+      }
+      h += "</tr>\n";
+    }
+  }
+  return h + "</table>\n";
+}
+
+std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
+  std::string h = "<table class=\"cracks\"><tr><th>eta</th><th>theta</th>";
+  for (const auto& m : s.spec.methods) h += "<th>" + m + "</th>";
+  h += "</tr>\n";
+  for (double eta : s.spec.eta) {
+    for (double theta : s.spec.theta_deg) {
+      const RunKey key{eta, 0, theta};
+      h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, theta);
+      std::optional<meshes::Sample> sample;
+      try {
+        sample = meshes::read_sample(run_directory(root, key) / "sample.json");
+      } catch (const std::exception&) {
+      }
+      for (const auto& method : s.spec.methods) {
+        const std::string label = run_label(key) + "/" + method;
+        const LoadedRun* run = nullptr;
+        for (const LoadedRun& r : s.runs) {
+          if (r.label == label) run = &r;
+        }
+        h += "<td>";
+        if (sample && run != nullptr && run->ok) {
+          h += crack_pattern_svg(*sample, run->bond_states);
+          h += "<br>" + (run->pvd.empty() ? std::string("no .pvd")
+                                          : link("../" + run->pvd, "ParaView .pvd"));
+        } else {
+          h += "no result";
+        }
+        h += "</td>";
+      }
+      h += "</tr>\n";
+    }
+  }
+  return h + "</table>\n";
+}
+
+std::string runs_table(const CampaignSummary& s, const std::string& force_curve_dir,
+                       const fs::path& report_dir) {
+  std::string h =
+      "<table><tr><th>job</th><th>failure</th><th>sigma_yy/Cn</th><th>sigma_c/Cn</th><th>Z*</th>"
+      "<th>a'_c</th><th>a'_l</th><th>a'_fn</th><th>a'_ft</th><th>A</th><th>sigma^th/Cn</th>"
+      "<th>(1/V) sum f l / Cn</th><th>energy/(2 gamma B)</th><th>files</th></tr>\n";
+  for (const LoadedRun& r : s.runs) {
+    if (!r.ok) {
+      h += fmt::format("<tr class=\"fail\"><td>{}</td><td colspan=\"13\">failed</td></tr>\n",
+                       escape(r.label));
+      continue;
+    }
+    const RunAnalysis& a = r.analysis;
+    std::string files =
+        fmt::format("{} {}", link(fmt::format("../{}/result.json", r.label), "result"),
+                    link(fmt::format("angular/{}.csv", flat_name(r.label)), "angular"));
+    const std::string curves =
+        fmt::format("{}/{}.svg", force_curve_dir, force_curve_figure_name(r.job.run));
+    if (fs::exists(report_dir / curves)) files += fmt::format(" {}", link(curves, "F(t)"));
+    if (!r.pvd.empty()) files += fmt::format(" {}", link(fmt::format("../{}", r.pvd), ".pvd"));
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        escape(r.label), escape(r.criterion + " (" + r.stop_reason + ")"),
+        number(a.sigma_yy_over_cn), number(a.sigma_c_over_cn), number(a.coordination),
+        number(a.anisotropies.contacts.a), number(a.anisotropies.length.a),
+        number(a.anisotropies.normal_force.a), number(a.anisotropies.tangential_force.a),
+        number(a.model.anisotropy_term), number(a.sigma_th_yy_over_cn),
+        number(a.sigma_exact_yy_over_cn), number(a.fragmentation_energy_over_gc_b), files);
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace cellbreak::compare::report_html

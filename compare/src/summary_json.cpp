@@ -1,0 +1,150 @@
+#include "cellbreak/compare/summary_json.hpp"
+
+#include <cmath>
+
+#include "cellbreak/compare/campaign_analysis.hpp"
+
+namespace cellbreak::compare {
+
+using nlohmann::json;
+
+namespace {
+
+json to_json(const WeibullSummary& w) {
+  json j{{"n", w.n}, {"least_squares", nullptr}, {"maximum_likelihood", nullptr}};
+  if (!w.least_squares || !w.maximum_likelihood) return j;
+  const WeibullFit& ls = *w.least_squares;
+  const WeibullFit& ml = *w.maximum_likelihood;
+  j["least_squares"] = {{"m", number_or_null(ls.m)},
+                        {"sigma0_over_cn", number_or_null(ls.sigma0)},
+                        {"r_squared", number_or_null(ls.r_squared)}};
+  j["maximum_likelihood"] = {{"m", number_or_null(ml.m)},
+                             {"m_unbiased", number_or_null(ml.m_unbiased)},
+                             {"sigma0_over_cn", number_or_null(ml.sigma0)}};
+  j["sorted_strengths"] = w.sorted_strengths;
+  j["survival"] = w.survival;
+  return j;
+}
+
+json to_json(const ThetaPoint& p) {
+  json j{{"theta_deg", p.theta_deg}, {"runs_without_failure", p.runs_without_failure}};
+  for (const PointQuantity& q : point_quantities()) j[q.key] = to_json(p.*q.stats);
+  for (const PointDirection& q : point_directions()) j[q.key] = number_or_null(p.*q.mean_deg);
+  return j;
+}
+
+json to_json(const MethodCurve& m) {
+  json curve = json::array();
+  for (const ThetaPoint& p : m.curve) curve.push_back(to_json(p));
+  return {{"curve", curve},
+          {"runs_without_failure", m.runs_without_failure},
+          {"theta_c",
+           {{"value", number_or_null(m.theta_c.theta_c)},
+            {"low", number_or_null(m.theta_c.low)},
+            {"high", number_or_null(m.theta_c.high)},
+            {"configurations", m.theta_c.configurations}}},
+          {"weibull", to_json(m.weibull)},
+          {"hiramatsu_sigma_c_over_cn", to_json(m.hiramatsu_sigma_c_over_cn)}};
+}
+
+json to_json(const LoadedRun& r) {
+  json j{{"job", r.label},
+         {"run", run_label(r.job.run)},
+         {"eta", r.job.run.eta},
+         {"configuration", r.job.run.configuration},
+         {"theta_deg", r.job.run.theta_deg},
+         {"method", r.job.method},
+         {"primary", r.job.primary},
+         {"young_over_cn", r.job.young_over_cn},
+         {"ok", r.ok},
+         {"pvd", r.pvd}};
+  if (r.ok) j["analysis"] = run_analysis_to_json(r.analysis);
+  return j;
+}
+
+json to_json(const Observation& o) {
+  return {{"observation", o.observation},
+          {"method", o.method},
+          {"paper", o.paper},
+          {"ours", number_or_null(o.ours)},
+          {"ours_where", o.ours_where}};
+}
+
+json runs_json(const CampaignSummary& s, json& failed) {
+  json runs = json::array();
+  for (const LoadedRun& r : s.runs) {
+    if (!r.ok) failed.push_back({{"job", r.label}, {"error", r.error}});
+    runs.push_back(to_json(r));
+  }
+  return runs;
+}
+
+json curves_json(const CampaignSummary& s) {
+  json per_eta = json::array();
+  for (const EtaCurves& e : s.per_eta) {
+    json j{{"eta", e.eta}};
+    for (const MethodCurve& m : e.methods) j[m.method] = to_json(m);
+    per_eta.push_back(j);
+  }
+  return per_eta;
+}
+
+}  // namespace
+
+json number_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+
+json to_json(const Stats& s) {
+  return {{"mean", number_or_null(s.mean)}, {"std", number_or_null(s.std)}, {"n", s.n}};
+}
+
+json to_json(const Verdict& v) {
+  return {{"check", v.check},   {"where", v.where},         {"value", number_or_null(v.value)},
+          {"target", v.target}, {"tolerance", v.tolerance}, {"passed", v.passed}};
+}
+
+json summary_to_json(const CampaignSummary& s) {
+  json j;
+  j["format"] = kSummaryFormat;
+  j["version"] = 1;
+  j["campaign"] = campaign_to_json(s.spec);
+  const int jobs = static_cast<int>(s.runs.size());
+  j["counts"] = {{"jobs", jobs}, {"ok", jobs - s.failed}, {"failed", s.failed}};
+  json failed = json::array();
+  j["runs"] = runs_json(s, failed);
+  j["failed_runs"] = failed;
+  j["per_eta"] = curves_json(s);
+  json pooled;
+  for (const auto& [method, w] : s.pooled_weibull) pooled[method] = to_json(w);
+  j["pooled_weibull"] = pooled;
+  json sweep = json::array();
+  for (const SweepPoint& p : s.fem_sweep) {
+    sweep.push_back({{"young_over_cn", p.young_over_cn},
+                     {"eta", p.eta},
+                     {"theta_deg", p.theta_deg},
+                     {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)}});
+  }
+  j["fem_sweep"] = sweep;
+  json ratios = json::array(), differences = json::array();
+  for (const StrengthRatio& r : s.strength_ratio) {
+    ratios.push_back(
+        {{"eta", r.eta}, {"theta_deg", r.theta_deg}, {"ratio", number_or_null(r.ratio)}});
+  }
+  for (const ThetaCDifference& d : s.theta_c_difference) {
+    differences.push_back({{"eta", d.eta},
+                           {"dem", number_or_null(d.dem)},
+                           {"fem", number_or_null(d.fem)},
+                           {"difference", number_or_null(d.difference)}});
+  }
+  j["strength_ratio"] = ratios;
+  j["theta_c_difference"] = differences;
+  j["verdicts"] = json::array();
+  for (const Verdict& v : s.verdicts) j["verdicts"].push_back(to_json(v));
+  j["all_passed"] = s.all_passed;
+  j["observations"] = json::array();
+  for (const Observation& o : s.observations) j["observations"].push_back(to_json(o));
+  return j;
+}
+
+}  // namespace cellbreak::compare
