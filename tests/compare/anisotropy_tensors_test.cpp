@@ -104,6 +104,40 @@ TEST(AnisotropyTensors, BinWidthMustDivideHalfTurn) {
   EXPECT_EQ(bin_branches({}, 10.0).bins.size(), 18u);
 }
 
+TEST(AnisotropyTensors, BinCountIsCappedWithAMessageNamingTheRange) {
+  // 0.00018 deg would be 10^6 bins: refused, the message names the option and the range.
+  try {
+    check_bin_width("--bin-width", 0.00018);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--bin-width: 0.00018 deg gives 1e+06 bins"), std::string::npos) << m;
+    EXPECT_NE(m.find("4 to 1800 bins"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  EXPECT_THROW(check_bin_width("w", std::nan("")), InputError);
+  EXPECT_THROW(check_bin_width("w", INFINITY), InputError);
+  EXPECT_THROW(check_bin_width("w", -5.0), InputError);
+  EXPECT_THROW(check_bin_width("w", 90.0), InputError);  // 2 bins
+  EXPECT_NO_THROW(check_bin_width("w", 45.0));
+  EXPECT_EQ(bin_branches({}, 0.1).bins.size(), 1800u);
+}
+
+TEST(AnisotropyTensors, SparseBinsAreInterpolatedAcrossTheWrapAround) {
+  // Two branches at 30 and 120 deg with lengths 1 and 3, 1800 bins of 0.1 deg: the filled
+  // <l>(Theta) is the periodic piecewise-linear function through both, whose mean over the
+  // half turn is 2 (trapezoids), so tr H^l = 2. Between them (90 deg apart both ways) the
+  // interpolation is symmetric: H^l is isotropic up to the bin discretisation.
+  const std::vector<Branch> branches{testing::branch_at(30 * kDeg, 1.0, 1.0, 0.0),
+                                     testing::branch_at(120 * kDeg, 3.0, 1.0, 0.0)};
+  const auto an = branch_frame_anisotropies(branches, bin_branches(branches, 0.1));
+  EXPECT_NEAR(an.mean_length, 2.0, 1e-3);
+  // l = 2 + a triangle wave of amplitude 1 peaking at 120 deg; its cos 2(Theta - 120 deg)
+  // component is 8/pi^2, so a'_l = (8/pi^2) / 2 (the nodes sit at bin centres, +0.05 deg).
+  EXPECT_NEAR(an.length.a, 8.0 / (std::numbers::pi * std::numbers::pi) / 2, 2e-3);
+  EXPECT_NEAR(an.length.direction, 120 * kDeg, 2e-3);
+}
+
 TEST(AnisotropyTensors, EmptyBinsAreInterpolated) {
   // Lengths l = 1 + 0.5 cos 2(Theta - 0) at every bin centre except a gap of empty bins:
   // interpolation keeps a'_l close to 0.5 (a gap of 3 bins of 10 deg costs < 0.02).

@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -16,6 +17,7 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_layout.hpp"
 #include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/compare/force_curves.hpp"
 #include "cellbreak/compare/report_figures.hpp"
 #include "cellbreak/compare/report_writer.hpp"
 #include "cellbreak/compare/summary_json.hpp"
@@ -187,6 +189,64 @@ TEST_F(Report, NoBrokenLocalLink) {
   }
   EXPECT_GT(local, 40);
   EXPECT_EQ(pvd, 56 + 28);  // runs table (every run) + thumbnails (configuration 0)
+}
+
+// Splits one data line of a figure CSV (series_id, series, x, y, err, low, high).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream in(line);
+  for (std::string x; std::getline(in, x, ',');) f.push_back(x);
+  return f;
+}
+
+TEST_F(Report, ForceCurvesOfBothMethodsPerSampleAreNormalisedAtFailure) {
+  const fs::path dir = *root_ / "report";
+  const std::string html = read_text(dir / "index.html");
+  int samples = 0;
+  for (const RunKey& key : campaign_runs(*spec_)) {
+    const fs::path csv = dir / kForceCurveDir / (force_curve_figure_name(key) + ".csv");
+    ASSERT_TRUE(fs::exists(dir / kForceCurveDir / (force_curve_figure_name(key) + ".svg")));
+    const double dem = testing::synthetic_strength(key.eta, key.theta_deg, key.configuration, 1.0);
+    std::map<int, std::vector<std::pair<double, double>>> series;
+    std::map<int, std::string> titles;
+    std::stringstream in(read_text(csv));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const auto f = csv_fields(line);
+      series[std::stoi(f[0])].push_back({std::stod(f[2]), std::stod(f[3])});
+      titles[std::stoi(f[0])] = f[1];
+    }
+    // dem curve, dem failure, fem curve, fem failure.
+    ASSERT_EQ(series.size(), 4u) << csv;
+    EXPECT_EQ(titles[1], "dem failure  step 2");
+    // F / (Cn d) at failure is sigma_yy/Cn (F = Fc there): 1 x for DEM, 0.9 x for FEM.
+    EXPECT_NEAR(series[1][0].first, 1.0, 0);
+    EXPECT_NEAR(series[1][0].second, dem, 1e-6 * dem);
+    EXPECT_NEAR(series[3][0].second, 0.9 * dem, 1e-6 * dem);
+    // DEM t = time (1e-5 (step + 1)), FEM t = step: the last rows are at 5/3 and 2.
+    EXPECT_NEAR(series[0].back().first, 5.0 / 3.0, 1e-6);
+    EXPECT_NEAR(series[2].back().first, 2.0, 1e-12);
+    ++samples;
+  }
+  EXPECT_EQ(samples, 28);
+  // Linked from every run of the table (56 runs), and the first one is inline.
+  std::size_t links = 0;
+  for (std::size_t at = html.find(">F(t)</a>"); at != std::string::npos;
+       at = html.find(">F(t)</a>", at + 1)) {
+    ++links;
+  }
+  EXPECT_EQ(links, 56u);
+  EXPECT_NE(html.find("id=\"fig-force_eta_1_config_0_theta_0\""), std::string::npos);
+}
+
+TEST_F(Report, RunTableShowsEachRunsFailureCriterionAndStopReason) {
+  const std::string html = read_text(*root_ / "report" / "index.html");
+  for (const LoadedRun& r : typed_->runs) {
+    EXPECT_NE(html.find("<td>" + r.label + "</td><td>equilibrium-lost (fake)</td>"),
+              std::string::npos)
+        << r.label;
+  }
 }
 
 TEST_F(Report, RendersInHeadlessChromium) {

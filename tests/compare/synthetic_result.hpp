@@ -25,6 +25,26 @@ inline double synthetic_strength(double eta, double theta_deg, int configuration
           0.01 * configuration);
 }
 
+// The force curve: steps 0..4, F = (0, 0.5, 1, 0.4, 0.3) x the peak force, failure at step
+// 2, in each solver's curve.csv layout (columns in their order, with some of the others).
+// DEM: t = time = 1e-5 (step + 1) s, F = bottom_force. FEM: F = force_top, and a `time`
+// column (load parameter 0, 0.5, 1, 0.9, 0.8) that is not monotonic past the peak.
+inline constexpr int kSyntheticFailureStep = 2;
+inline std::string synthetic_curve_csv(const std::string& method, double peak_force) {
+  const double shape[5] = {0.0, 0.5, 1.0, 0.4, 0.3};
+  const double load[5] = {0.0, 0.5, 1.0, 0.9, 0.8};
+  std::string csv = method == "dem" ? "step,time,platen_displacement,top_force,bottom_force\n"
+                                    : "time,platen_displacement,force_top,force_bottom,step\n";
+  for (int k = 0; k < 5; ++k) {
+    const double f = shape[k] * peak_force;
+    csv += method == "dem" ? std::to_string(k) + "," + std::to_string(1e-5 * (k + 1)) + ",0," +
+                                 std::to_string(1.01 * f) + "," + std::to_string(f) + "\n"
+                           : std::to_string(load[k]) + ",0," + std::to_string(f) + "," +
+                                 std::to_string(0.99 * f) + "," + std::to_string(k) + "\n";
+  }
+  return csv;
+}
+
 // Writes DIR/result.json and its companions for `sample` (read from `sample_path`).
 inline void write_synthetic_run(const meshes::Sample& sample,
                                 const std::filesystem::path& sample_path, const std::string& method,
@@ -38,6 +58,7 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   r.stop_reason = "fake";
   r.sample = summarise_sample(sample, sample_path.string());
   r.peak.found = true;
+  r.peak.step = kSyntheticFailureStep;
   r.peak.force = s * sample.material.cn * sample.diameter;
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);
   std::vector<InterfaceSegment> segments;
@@ -73,8 +94,7 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   std::filesystem::create_directories(dir / "vtk");
   write_interfaces_vtp(segments, dir / "vtk" / "interfaces_0000.vtp");
   write_pvd({{0.0, "interfaces_0000.vtp", 0}}, dir / "vtk" / "run.pvd");
-  write_file_atomically(dir / "curve.csv",
-                        "time,force\n0,0\n1," + std::to_string(r.peak.force) + "\n");
+  write_file_atomically(dir / "curve.csv", synthetic_curve_csv(method, r.peak.force));
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/run.pvd";
   write_result(r, dir / "result.json");
