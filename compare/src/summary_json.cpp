@@ -58,7 +58,12 @@ json to_json(const LoadedRun& r) {
          {"young_over_cn", r.job.young_over_cn},
          {"ok", r.ok},
          {"pvd", r.pvd}};
-  if (r.ok) j["analysis"] = run_analysis_to_json(r.analysis);
+  if (r.ok) {
+    j["criterion"] = r.criterion;
+    j["stop_reason"] = r.stop_reason;
+    j["failure_step"] = r.failure_step;
+    j["analysis"] = run_analysis_to_json(r.analysis);
+  }
   return j;
 }
 
