@@ -132,7 +132,7 @@ PlotFigure sample_figure(const CampaignSummary& s, const RunKey& key, const fs::
                           : fmt::format("{} (no failure: t_c = end of run)", r.job.method);
       f.series.push_back({legend, "lines", c.t_over_tc, c.force_over_cn_d, {}, {}, {}});
       if (c.tc_at_failure) {
-        f.series.push_back({fmt::format("{} failure, step {}", r.job.method, r.failure_step),
+        f.series.push_back({fmt::format("{} failure at step {}", r.job.method, r.failure_step),
                             "points",
                             {1.0},
                             {c.failure_force_over_cn_d},

@@ -219,7 +219,7 @@ TEST_F(Report, ForceCurvesOfBothMethodsPerSampleAreNormalisedAtFailure) {
     }
     // dem curve, dem failure, fem curve, fem failure.
     ASSERT_EQ(series.size(), 4u) << csv;
-    EXPECT_EQ(titles[1], "dem failure  step 2");
+    EXPECT_EQ(titles[1], "dem failure at step 2");
     // F / (Cn d) at failure is sigma_yy/Cn (F = Fc there): 1 x for DEM, 0.9 x for FEM.
     EXPECT_NEAR(series[1][0].first, 1.0, 0);
     EXPECT_NEAR(series[1][0].second, dem, 1e-6 * dem);
