@@ -33,7 +33,9 @@ struct DemOptions {
   bool unscaled_warm_start = false;
   double platen_mass = 0.0;
   double equilibrium_tolerance = 0.02;
-  double stop_fraction = 0.5;
+  int lost_equilibrium_steps = 10;
+  double split_fraction = 0.1;
+  int steps_after_failure = 200;
   double travel_fraction = 0.01;
   std::int64_t max_steps = 1000000;
   int output_every = 2000;
@@ -64,7 +66,9 @@ void run(const DemOptions& o, int& status) {
   s.simulation.scale_warm_start = !o.unscaled_warm_start;
   s.simulation.platen_mass = o.platen_mass;
   s.equilibrium_tolerance = o.equilibrium_tolerance;
-  s.stop_reaction_fraction = o.stop_fraction;
+  s.lost_equilibrium_steps = o.lost_equilibrium_steps;
+  s.failure.split_fraction = o.split_fraction;
+  s.failure.steps_after_failure = o.steps_after_failure;
   s.travel_fraction = o.travel_fraction;
   s.max_steps = o.max_steps;
   s.output_every = o.output_every;
@@ -75,13 +79,21 @@ void run(const DemOptions& o, int& status) {
   const meshes::Result r = dem::run_brazilian_test(sample, o.sample, s, o.output, &info);
   if (!o.quiet) {
     std::printf(
-        "dem (%s): Fc = %.6g N, sigma_c/Cn = %.4f, peak at step %d; %lld steps, %.1f mean "
-        "iterations, %lld unconverged; stop: %s\n",
+        "dem (%s): Fc = %.6g N, sigma_c/Cn = %.4f, peak at step %d, failure: %s at step %d; "
+        "%lld steps, %.1f mean iterations, %lld unconverged; stop: %s\n",
         r.law.c_str(), r.peak.force, r.peak.sigma_c_over_cn, r.peak.step,
+        meshes::to_string(r.peak.criterion), r.peak.failure_step,
         static_cast<long long>(info.steps), info.mean_iterations,
-        static_cast<long long>(info.unconverged_steps), r.stop_reason.c_str());
+        static_cast<long long>(info.unconverged_steps), meshes::to_string(r.stop_reason));
   }
   status = 0;
+  if (meshes::is_solver_failure(r.stop_reason)) {
+    std::fprintf(stderr,
+                 "cellbreak: dem: %s: a non-finite number in the solution; the result "
+                 "holds the last state that counted\n",
+                 o.sample.c_str());
+    status = 3;
+  }
 }
 
 }  // namespace
@@ -120,13 +132,20 @@ void add_dem_command(CLI::App& app, int& status) {
   cmd->add_option("--platen-mass", o->platen_mass, "Top platen mass, kg/m (0: the cells' mass)")
       ->capture_default_str();
   cmd->add_option("--equilibrium-tolerance", o->equilibrium_tolerance,
-                  "Peak: bottom reaction equals the applied force within this fraction")
+                  "Equilibrium: bottom reaction equals the applied force within this fraction")
       ->capture_default_str();
-  cmd->add_option("--stop-fraction", o->stop_fraction,
-                  "Stop when the reaction falls below this fraction of Fc after the peak")
+  cmd->add_option("--lost-equilibrium-steps", o->lost_equilibrium_steps,
+                  "Failure: this many consecutive converged steps out of equilibrium")
       ->capture_default_str();
-  cmd->add_option("--travel-fraction", o->travel_fraction,
-                  "Stop when the platen has travelled this fraction of d")
+  cmd->add_option("--split-fraction", o->split_fraction,
+                  "Failure: two cohesive fragments of at least this fraction of the disk area")
+      ->capture_default_str();
+  cmd->add_option("--steps-after-failure", o->steps_after_failure,
+                  "Steps run after failure (crack pattern), then stop")
+      ->capture_default_str();
+  cmd->add_option(
+         "--travel-fraction", o->travel_fraction,
+         "Failure (or stop, after failure) when the platen has travelled this fraction of d")
       ->capture_default_str();
   cmd->add_option("--max-steps", o->max_steps, "Step budget")->capture_default_str();
   cmd->add_option("--output-every", o->output_every, "VTK frame every k steps (0: peak only)")

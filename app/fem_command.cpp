@@ -6,6 +6,7 @@
 #include <string>
 
 #include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
 
@@ -53,7 +54,13 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_option("--newton-tolerance", p.newton_tolerance, "Residual tolerance / (Cn d)")
       ->capture_default_str();
   cmd->add_option("--stop-fraction", p.stop_fraction,
-                  "Stop when the force fell below this fraction of the peak")
+                  "Failure: the force fell below this fraction of its maximum")
+      ->capture_default_str();
+  cmd->add_option("--split-fraction", p.split_fraction,
+                  "Failure: two cohesive fragments of at least this fraction of the disk area")
+      ->capture_default_str();
+  cmd->add_option("--steps-after-failure", p.steps_after_failure,
+                  "Load steps run after failure (crack pattern), then stop")
       ->capture_default_str();
   cmd->add_option("--output-every", p.output_every,
                   "VTK output every this many steps (0: peak and end)")
@@ -66,13 +73,15 @@ void add_fem_command(CLI::App& app, int& status) {
         fem::run_brazilian(sample, options->parameters, options->output, options->sample);
     if (mpi.rank() == 0)
       std::printf("fem: %s, Fc = %.6g N, sigma_c/Cn = %.4f at step %d; %s\n",
-                  result.stop_reason.c_str(), result.peak.force, result.peak.sigma_c_over_cn,
-                  result.peak.step,
+                  meshes::to_string(result.stop_reason), result.peak.force,
+                  result.peak.sigma_c_over_cn, result.peak.step,
                   (std::filesystem::path(options->output) / "result.json").c_str());
-    if (result.stop_reason == "newton-failed") {
-      std::fprintf(stderr,
-                   "cellbreak: fem: Newton failed at the smallest load step; the result "
-                   "holds the last converged state\n");
+    if (meshes::is_solver_failure(result.stop_reason)) {
+      const bool newton = result.stop_reason == meshes::StopReason::kNewtonFailed;
+      std::fprintf(stderr, "cellbreak: fem: %s: %s; the result holds the last converged state\n",
+                   options->sample.c_str(),
+                   newton ? "Newton failed at the smallest load step"
+                          : "a non-finite number in the solution");
       status = 3;
     }
   });

@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
           static_cast<long long>(info.steps), info.mean_iterations,
           static_cast<long long>(info.unconverged_steps),
           1e-6 * static_cast<double>(info.local_solves) / cpu, r.peak.sigma_c_over_cn,
-          r.stop_reason.c_str());
+          meshes::to_string(r.stop_reason));
       std::fflush(stdout);
     }
   }

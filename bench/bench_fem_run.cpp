@@ -36,8 +36,9 @@ int main(int argc, char** argv) {
             "sigma_c/Cn %.3f\n",
             n0, eta, sample.cells.size(), wall, s.at("dofs").get<int>(), steps,
             static_cast<double>(s.at("newton_iterations").get<long>()) / steps,
-            s.at("assembly_seconds").get<double>(), s.at("solve_seconds").get<double>(),
-            s.at("linear_solves").get<long>(), r.stop_reason.c_str(), r.peak.force,
+            r.timings.at("assembly_seconds").get<double>(),
+            r.timings.at("solve_seconds").get<double>(),
+            s.at("linear_solves").get<long>(), cellbreak::meshes::to_string(r.stop_reason), r.peak.force,
             r.peak.sigma_c_over_cn);
     }
   return 0;

@@ -10,6 +10,8 @@ add_library(cellbreak_meshes
   src/result.cpp
   src/result_io.cpp
   src/fragments.cpp
+  src/failure_monitor.cpp
+  src/sample_fingerprint.cpp
   src/vtk_output.cpp
   # generator and quad mesh (sample_generator.hpp, quad_mesh.hpp)
   src/sample_generator.cpp

@@ -11,6 +11,7 @@
 #include "cellbreak/dem/vtk_frames.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
 
@@ -36,7 +37,6 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   positive(s.simulation.nlgs.tolerance, "NLGS tolerance");
   positive(s.load_increment, "load increment");
   positive(s.equilibrium_tolerance, "equilibrium tolerance");
-  positive(s.stop_reaction_fraction, "stop reaction fraction");
   positive(s.travel_fraction, "travel fraction");
   if (!(s.simulation.theta >= 0.5 && s.simulation.theta <= 1.0)) {
     throw InputError(
@@ -46,6 +46,10 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
     throw InputError(source + ": max iterations must be at least 1");
   }
   if (s.max_steps < 1) throw InputError(source + ": max steps must be at least 1");
+  if (s.lost_equilibrium_steps < 1) {
+    throw InputError(source + ": lost-equilibrium steps must be at least 1");
+  }
+  meshes::validate_failure_settings(s.failure, source);
   if (s.output_every < 0) throw InputError(source + ": output-every must be >= 0");
   if (s.simulation.alert_distance < 0.0 || s.simulation.platen_mass < 0.0 ||
       s.simulation.viability_gap < 0.0 ||
@@ -70,7 +74,9 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["scale_warm_start"] = s.simulation.scale_warm_start;
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
-  j["stop_reaction_fraction"] = s.stop_reaction_fraction;
+  j["lost_equilibrium_steps"] = s.lost_equilibrium_steps;
+  j["split_fraction"] = s.failure.split_fraction;
+  j["steps_after_failure"] = s.failure.steps_after_failure;
   j["travel_fraction"] = s.travel_fraction;
   j["max_steps"] = s.max_steps;
   j["output_every"] = s.output_every;
@@ -110,6 +116,20 @@ struct FrameWriter {
 
 }  // namespace
 
+namespace {
+
+// The step's numbers that every output depends on are finite (a solver never writes NaN).
+bool step_is_finite(const Simulation& sim, const StepReport& report, double displacement) {
+  const EnergyTotals& e = sim.energies();
+  double sum = report.bottom_force + report.top_force + report.nlgs.residual + displacement +
+               e.external_work + e.kinetic + e.bond + e.friction + e.impact;
+  const Bodies& b = sim.bodies();
+  for (int i = 0; i < b.size(); ++i) sum += b.x[i] + b.y[i] + b.vx[i] + b.vy[i] + b.omega[i];
+  return std::isfinite(sum);
+}
+
+}  // namespace
+
 meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,
                                   const BrazilianSettings& settings_in, const fs::path& out_dir,
                                   BrazilianRunInfo* info) {
@@ -131,15 +151,16 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   std::ostringstream curve;
   curve << "step,time,platen_displacement,applied_force,top_force,bottom_force,broken_bonds,"
            "platen_work,kinetic,bond_dissipation,friction_dissipation,impact_loss,iterations,"
-           "residual\n";
+           "residual,fragments\n";
+  meshes::FailureMonitor failure(sample, settings.failure);
+  std::vector<char> cohesive(sample.bonds.size(), 1);
   Frame peak;
-  bool peak_found = false;
-  bool lost_after_peak = false;
-  double fc = 0.0;
-  std::string stop_reason = "step budget spent";
-  bool failed = false;
+  bool have_peak = false;
+  meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
   std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
   int max_iter = 0;
+  std::int64_t first_unconverged = -1;
+  int lost_run = 0;  // consecutive converged steps out of equilibrium
   double max_residual = 0.0;
   StepReport report;
   std::int64_t step = 0;
@@ -152,45 +173,62 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     }
     const double load = (static_cast<double>(step) + theta) * df;
     const double displacement = top_y0 - sim.bodies().y[top];
+    if (!step_is_finite(sim, report, displacement)) {
+      stop_reason = meshes::StopReason::kNonFinite;
+      break;
+    }
     iterations += report.nlgs.iterations;
     local_solves += report.nlgs.local_solves;
     max_iter = std::max(max_iter, report.nlgs.iterations);
     max_residual = std::max(max_residual, report.nlgs.residual);
-    if (!report.nlgs.converged) ++unconverged;
-    const EnergyTotals& e = sim.energies();
-    const int broken = sim.broken_bond_count();
-    curve << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, sim.time(),
-                         displacement, load, report.top_force, report.bottom_force, broken,
-                         e.external_work, e.kinetic, e.bond, e.friction, e.impact,
-                         report.nlgs.iterations, report.nlgs.residual);
+    if (!report.nlgs.converged && unconverged++ == 0) first_unconverged = step;
+
     const bool equilibrium =
         std::abs(report.bottom_force - load) <= settings.equilibrium_tolerance * load;
-    if (equilibrium && load > fc) {
-      fc = load;
-      peak = make_frame(sim, report, load, displacement);
-      peak_found = true;
-    } else if (!equilibrium && peak_found) {
-      lost_after_peak = true;
+    // Only converged steps judge equilibrium: an unconverged NLGS step's reaction is not
+    // trusted either way (it neither starts nor ends a loss of equilibrium).
+    if (report.nlgs.converged) lost_run = equilibrium ? 0 : lost_run + 1;
+    const bool travelled = displacement >= settings.travel_fraction * d;
+    for (std::size_t k = 0; k < cohesive.size(); ++k) {
+      cohesive[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
+    }
+    const meshes::StepVerdict verdict = failure.observe(
+        {.step = static_cast<int>(step),
+         .cohesive = &cohesive,
+         .equilibrium_lost = lost_run >= settings.lost_equilibrium_steps || travelled,
+         .counts_for_strength = equilibrium,
+         .strength_force = load,
+         .carried_force = report.bottom_force});
+    const std::vector<int>& fragment_of_cell = failure.fragments().fragment_of_cell();
+
+    const EnergyTotals& e = sim.energies();
+    curve << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, sim.time(),
+                         displacement, load, report.top_force, report.bottom_force,
+                         sim.broken_bond_count(), e.external_work, e.kinetic, e.bond, e.friction,
+                         e.impact, report.nlgs.iterations, report.nlgs.residual,
+                         failure.fragments().fragments().size());
+    if (verdict.new_peak) {
+      peak = make_frame(sim, report, load, displacement, fragment_of_cell);
+      have_peak = true;
     }
     ++step;
-    if (settings.write_files && settings.output_every > 0 && step % settings.output_every == 0) {
-      frames.write(make_frame(sim, report, load, displacement));
+    const bool periodic = settings.output_every > 0 && step % settings.output_every == 0;
+    if (settings.write_files && (periodic || verdict.failed_now)) {
+      frames.write(make_frame(sim, report, load, displacement, fragment_of_cell));
     }
-    if (lost_after_peak && report.bottom_force < settings.stop_reaction_fraction * fc) {
-      stop_reason =
-          fmt::format("reaction fell below {} Fc after the peak", settings.stop_reaction_fraction);
-      failed = true;
+    if (verdict.stop) {
+      stop_reason = meshes::StopReason::kFailed;
       break;
     }
-    if (displacement >= settings.travel_fraction * d) {
-      stop_reason = fmt::format("platen travelled {} d", settings.travel_fraction);
-      failed = true;
+    if (travelled && failure.failed() && !verdict.failed_now) {
+      stop_reason = meshes::StopReason::kPlatenTravel;
       break;
     }
   }
-  const Frame last = make_frame(sim, report, (static_cast<double>(step - 1) + theta) * df,
-                                top_y0 - sim.bodies().y[top]);
-  if (!peak_found) peak = last;
+  const Frame last =
+      make_frame(sim, report, (static_cast<double>(step - 1) + theta) * df,
+                 top_y0 - sim.bodies().y[top], failure.fragments().fragment_of_cell());
+  if (!have_peak) peak = last;
 
   meshes::Result r;
   r.method = "dem";
@@ -209,11 +247,9 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.solver_statistics = stats;
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
-  // A peak is found only when the run ended by failure (reaction collapse or runaway
-  // platen); a run that spends its step budget reports its largest equilibrium load as a
-  // lower bound, whatever transient losses of equilibrium it went through.
-  r.peak.found = peak_found && failed;
-  r.peak.force = peak_found ? fc : 0.0;
+  // Fc is the largest applied force in equilibrium before the failure step; without a
+  // failure (the budget ran out) it is a lower bound and found is false.
+  failure.fill(r.peak);
   r.peak.time = peak.time;
   r.peak.platen_displacement = peak.displacement;
   r.peak.step = peak.step;
@@ -255,9 +291,12 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     info->local_solves = local_solves;
     info->mean_iterations = step > 0 ? static_cast<double>(iterations) / step : 0.0;
     info->unconverged_steps = unconverged;
+    info->first_unconverged_step = first_unconverged;
     info->broken_at_end.clear();
+    info->w_at_end.clear();
     for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
       if (sim.bond_broken(static_cast<int>(k))) info->broken_at_end.push_back(static_cast<int>(k));
+      info->w_at_end.push_back(last.bonds[k].w);
     }
   }
   return r;

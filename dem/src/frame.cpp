@@ -1,22 +1,11 @@
 #include "cellbreak/dem/frame.hpp"
 
-#include <numeric>
-
-#include "cellbreak/meshes/geometry.hpp"
+#include "cellbreak/meshes/bond_force.hpp"
 
 namespace cellbreak::dem {
 
-namespace {
-
-int find_root(std::vector<int>& parent, int i) {
-  while (parent[i] != i) i = parent[i] = parent[parent[i]];
-  return i;
-}
-
-}  // namespace
-
-Frame make_frame(const Simulation& sim, const StepReport& report, double load,
-                 double displacement) {
+Frame make_frame(const Simulation& sim, const StepReport& report, double load, double displacement,
+                 const std::vector<int>& fragment_of_cell) {
   const Bodies& b = sim.bodies();
   const meshes::Sample& sample = sim.sample();
   Frame f;
@@ -35,8 +24,6 @@ Frame make_frame(const Simulation& sim, const StepReport& report, double load,
   f.omega.assign(b.omega.begin(), b.omega.begin() + n);
   f.energies = sim.energies();
 
-  std::vector<int> parent(n);
-  std::iota(parent.begin(), parent.end(), 0);
   const std::vector<meshes::Vec2> forces = sim.bond_forces();
   const auto& points = sim.bond_points();
   f.bonds.resize(sample.bonds.size());
@@ -54,19 +41,15 @@ Frame make_frame(const Simulation& sim, const StepReport& report, double load,
     } else if (p0.broken || p1.broken || p0.yielded || p1.yielded) {
       bf.state = meshes::BondStateKind::kYielding;
     }
-    if (!broken) {
-      const int ri = find_root(parent, sample.bonds[k].cell_i);
-      const int rj = find_root(parent, sample.bonds[k].cell_j);
-      parent[std::max(ri, rj)] = std::min(ri, rj);
-    }
     bf.w = 0.5 * (p0.w_n + p0.w_t + p1.w_n + p1.w_t);
-    bf.force = forces[k];
+    // Simulation::bond_forces gives the force on cell i; the outputs carry the one on j.
+    bf.force = meshes::Vec2{-forces[k].x, -forces[k].y};
     sim.bond_geometry(static_cast<int>(k), bf.p0, bf.p1, bf.normal);
-    bf.f_n = -meshes::dot(bf.force, bf.normal);
-    bf.f_t = -meshes::dot(bf.force, meshes::Vec2{-bf.normal.y, bf.normal.x});
+    const meshes::BondForceComponents c = meshes::bond_force_components(bf.force, bf.normal);
+    bf.f_n = c.f_n;
+    bf.f_t = c.f_t;
   }
-  f.fragment.resize(n);
-  for (std::size_t c = 0; c < n; ++c) f.fragment[c] = find_root(parent, static_cast<int>(c));
+  f.fragment = fragment_of_cell;
   return f;
 }
 

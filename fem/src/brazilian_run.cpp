@@ -1,7 +1,9 @@
 // The Brazilian test by the cohesive-zone model: an elastic probe step under platen
 // displacement, then indirect displacement control on the lateral expansion of the
 // horizontal diameter (it grows monotonically through the snap-back of central splitting),
-// step cutting when Newton fails, the peak kept as a snapshot, and the outputs.
+// step cutting when Newton fails, the failure criterion of meshes/failure_monitor.hpp
+// (split into fragments, or the reaction below stop_fraction of its maximum), the state of
+// Fc kept as a snapshot, and the outputs.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -13,7 +15,9 @@
 
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
+#include "cellbreak/meshes/bond_force.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/geometry.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
@@ -88,7 +92,24 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   std::vector<std::pair<int, meshes::PvdEntry>> pvd;  // (step, entry)
   double platen_work = 0.0;
   int step_cuts = 0;
-  std::string stop_reason = "max-steps";
+  meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
+  meshes::FailureMonitor failure(sample, {.split_fraction = parameters.split_fraction,
+                                          .steps_after_failure = parameters.steps_after_failure});
+  std::vector<char> cohesive(sample.bonds.size(), 1);
+  // The failure criterion on the committed state of `step` (every rank alike).
+  const auto observe = [&](int step, double force) {
+    const auto bonds = model.bond_results(sample.bonds.size());
+    for (std::size_t b = 0; b < bonds.size(); ++b)
+      cohesive[b] = meshes::is_cohesive(bonds[b].state);
+    return failure.observe(
+        {.step = step,
+         .cohesive = &cohesive,
+         .equilibrium_lost =
+             failure.peak_step() >= 0 && force < parameters.stop_fraction * failure.peak_force(),
+         .counts_for_strength = true,
+         .strength_force = force,
+         .carried_force = force});
+  };
 
   const auto record = [&](int step, int newton) {
     const auto forces = model.platen_forces();
@@ -144,10 +165,10 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   const double nominal =
       model.control_value(weight) / probe_force * force_estimate / parameters.steps_to_peak;
 
-  double fc = probe_force;
   int peak_step = step;
   ModelSnapshot peak = model.snapshot();
   meshes::Energies peak_energies = energies_of(model, model.interface_totals(), platen_work);
+  observe(step, probe_force);
   double increment = nominal;
   int consecutive_cuts = 0;
   if (parameters.output_every > 0) output(step);
@@ -158,7 +179,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
       model.revert();
       ++step_cuts;
       if (++consecutive_cuts > parameters.max_cuts) {
-        stop_reason = "newton-failed";
+        stop_reason = meshes::StopReason::kNewtonFailed;
         break;
       }
       increment *= 0.5;
@@ -170,15 +191,21 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
     consecutive_cuts = 0;
     increment = std::min(nominal, 1.5 * increment);
     const double force = model.platen_forces()[0];
-    if (force > fc) {
-      fc = force;
+    if (!std::isfinite(force) || !std::isfinite(model.lambda()) ||
+        !std::isfinite(model.lateral_expansion())) {
+      stop_reason = meshes::StopReason::kNonFinite;
+      break;
+    }
+    const meshes::StepVerdict verdict = observe(step, force);
+    if (verdict.new_peak) {
       peak_step = step;
       peak = model.snapshot();
       peak_energies = energies_of(model, model.interface_totals(), platen_work);
     }
-    if (parameters.output_every > 0 && step % parameters.output_every == 0) output(step);
-    if (force < parameters.stop_fraction * fc) {
-      stop_reason = "peak-passed";
+    const bool periodic = parameters.output_every > 0 && step % parameters.output_every == 0;
+    if (periodic || verdict.failed_now) output(step);
+    if (verdict.stop) {
+      stop_reason = meshes::StopReason::kFailed;
       break;
     }
   }
@@ -195,8 +222,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   result.law = sample.material.law;
   result.stop_reason = stop_reason;
   result.sample = meshes::summarise_sample(sample, sample_path);
-  result.peak.found = stop_reason == "peak-passed";
-  result.peak.force = fc;
+  failure.fill(result.peak);
   result.peak.time = model.lambda();
   result.peak.platen_displacement = model.lambda();
   result.peak.step = peak_step;
@@ -215,8 +241,10 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
     r.length = bond.length;
     r.branch = centroids[static_cast<std::size_t>(bond.cell_j)] -
                centroids[static_cast<std::size_t>(bond.cell_i)];
-    r.f_n = -meshes::dot(r.force, bond.normal);
-    r.f_t = meshes::dot(r.force, {-bond.normal.y, bond.normal.x});
+    r.force = {-r.force.x, -r.force.y};  // bond_results gives the force on cell i
+    const meshes::BondForceComponents c = meshes::bond_force_components(r.force, bond.normal);
+    r.f_n = c.f_n;
+    r.f_t = c.f_t;
   }
 
   const auto& stats = model.statistics();
@@ -227,20 +255,20 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   result.solver_settings["cell_size"] = setup.cell_size;
   result.solver_settings["platen_friction"] = sample.loading.platen_friction;
   result.solver_settings["tangent_grounding"] = 1e-9 * sample.material.young;
-  result.solver_statistics = nlohmann::json{
-      {"dofs", model.n_dofs()},
-      {"load_steps", last_step},
-      {"newton_iterations", newton_total},
-      {"newton_iterations_per_step", newton_per_step},
-      {"step_cuts", step_cuts},
-      {"linear_solves", stats.linear_solves},
-      {"linear_iterations", stats.linear_iterations},
+  result.solver_statistics = nlohmann::json{{"dofs", model.n_dofs()},
+                                            {"load_steps", last_step},
+                                            {"newton_iterations", newton_total},
+                                            {"newton_iterations_per_step", newton_per_step},
+                                            {"step_cuts", step_cuts},
+                                            {"linear_solves", stats.linear_solves},
+                                            {"linear_iterations", stats.linear_iterations},
+                                            {"mpi_ranks", model.n_ranks()},
+                                            {"interface_points", model.interface_totals().points}};
+  result.timings = nlohmann::json{
       {"assembly_seconds", stats.assembly_seconds},
       {"solve_seconds", stats.solve_seconds},
       {"wall_seconds",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()},
-      {"mpi_ranks", model.n_ranks()},
-      {"interface_points", model.interface_totals().points}};
+       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
   result.curve_csv = "curve.csv";
   result.pvd = "vtk/fem.pvd";
   if (write) {

@@ -37,6 +37,9 @@ void validate(const FemParameters& p) {
           "--newton-tolerance must be >= 1e-11");
   require(std::isfinite(p.stop_fraction) && p.stop_fraction > 0.0 && p.stop_fraction < 1.0,
           "--stop-fraction must be in (0, 1)");
+  require(std::isfinite(p.split_fraction) && p.split_fraction > 0.0 && p.split_fraction <= 0.5,
+          "--split-fraction must be in (0, 0.5]");
+  require(p.steps_after_failure >= 0, "--steps-after-failure must be >= 0");
   require(p.output_every >= 0, "--output-every must be >= 0");
 }
 
@@ -54,6 +57,8 @@ nlohmann::json to_json(const FemParameters& p) {
                         {"max_newton", p.max_newton},
                         {"newton_tolerance", p.newton_tolerance},
                         {"stop_fraction", p.stop_fraction},
+                        {"split_fraction", p.split_fraction},
+                        {"steps_after_failure", p.steps_after_failure},
                         {"output_every", p.output_every},
                         {"control", "lateral expansion of the horizontal diameter"},
                         {"interface_quadrature", "Gauss-Lobatto"},

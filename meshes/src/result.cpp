@@ -4,6 +4,7 @@
 
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/geometry.hpp"
+#include "cellbreak/meshes/sample_fingerprint.hpp"
 
 namespace cellbreak::meshes {
 
@@ -24,6 +25,56 @@ BondStateKind bond_state_from_string(const std::string& text, const std::string&
   if (text == "yielding") return BondStateKind::kYielding;
   if (text == "broken") return BondStateKind::kBroken;
   throw InputError(source + ": unknown bond state '" + text + "' (intact, yielding, broken)");
+}
+
+const char* to_string(FailureCriterion criterion) {
+  switch (criterion) {
+    case FailureCriterion::kNone:
+      return "none";
+    case FailureCriterion::kSplit:
+      return "split";
+    case FailureCriterion::kEquilibriumLost:
+      return "equilibrium-lost";
+  }
+  return "none";
+}
+
+FailureCriterion failure_criterion_from_string(const std::string& text, const std::string& source) {
+  for (auto c :
+       {FailureCriterion::kNone, FailureCriterion::kSplit, FailureCriterion::kEquilibriumLost}) {
+    if (text == to_string(c)) return c;
+  }
+  throw InputError(source + ": unknown failure criterion '" + text +
+                   "' (none, split, equilibrium-lost)");
+}
+
+const char* to_string(StopReason reason) {
+  switch (reason) {
+    case StopReason::kFailed:
+      return "failed";
+    case StopReason::kMaxSteps:
+      return "max-steps";
+    case StopReason::kPlatenTravel:
+      return "platen-travel";
+    case StopReason::kNewtonFailed:
+      return "newton-failed";
+    case StopReason::kNonFinite:
+      return "non-finite";
+  }
+  return "max-steps";
+}
+
+StopReason stop_reason_from_string(const std::string& text, const std::string& source) {
+  for (auto r : {StopReason::kFailed, StopReason::kMaxSteps, StopReason::kPlatenTravel,
+                 StopReason::kNewtonFailed, StopReason::kNonFinite}) {
+    if (text == to_string(r)) return r;
+  }
+  throw InputError(source + ": unknown stop reason '" + text +
+                   "' (failed, max-steps, platen-travel, newton-failed, non-finite)");
+}
+
+bool is_solver_failure(StopReason reason) {
+  return reason == StopReason::kNewtonFailed || reason == StopReason::kNonFinite;
 }
 
 void fill_peak_stresses(PeakResult& peak, double diameter, double cn) {
@@ -51,6 +102,7 @@ SampleSummary summarise_sample(const Sample& sample, const std::string& path) {
     s.area += signed_area(polygon);
   }
   for (const Bond& b : sample.bonds) s.total_bond_length += b.length;
+  s.fingerprint = sample_fingerprint(sample);
   return s;
 }
 

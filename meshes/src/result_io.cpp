@@ -60,9 +60,10 @@ std::string result_to_json_text(const Result& r) {
   doc["version"] = kResultVersion;
   doc["method"] = r.method;
   doc["law"] = r.law;
-  doc["stop_reason"] = r.stop_reason;
+  doc["stop_reason"] = to_string(r.stop_reason);
   doc["solver_settings"] = ordered_copy(r.solver_settings);
   doc["solver_statistics"] = ordered_copy(r.solver_statistics);
+  doc["timings"] = ordered_copy(r.timings);
 
   Ordered s;
   s["path"] = r.sample.path;
@@ -75,6 +76,7 @@ std::string result_to_json_text(const Result& r) {
   s["n_bonds"] = r.sample.n_bonds;
   s["total_bond_length"] = r.sample.total_bond_length;
   s["area"] = r.sample.area;
+  s["fingerprint"] = r.sample.fingerprint;
   s["material"] = material_json(r.sample.material);
   Ordered centroids = Ordered::array();
   for (const Vec2& c : r.sample.cell_centroids) centroids.push_back(vec_json(c));
@@ -83,6 +85,12 @@ std::string result_to_json_text(const Result& r) {
 
   Ordered p;
   p["found"] = r.peak.found;
+  p["criterion"] = to_string(r.peak.criterion);
+  p["failure_step"] = r.peak.failure_step;
+  p["post_failure_max_force"] = r.peak.post_failure_max_force;
+  p["fragment_count"] = r.peak.fragment_count;
+  p["fragment_area_fractions"] = r.peak.fragment_area_fractions;
+  p["split_fraction"] = r.peak.split_fraction;
   p["force"] = r.peak.force;
   p["time"] = r.peak.time;
   p["platen_displacement"] = r.peak.platen_displacement;
@@ -124,9 +132,10 @@ Result result_from_json_text(const std::string& text, const std::string& source)
   r.method = root.string("method");
   if (r.method != "dem" && r.method != "fem") root.fail("method", "expected 'dem' or 'fem'");
   r.law = root.string("law");
-  r.stop_reason = root.string("stop_reason");
+  r.stop_reason = stop_reason_from_string(root.string("stop_reason"), source + ": stop_reason");
   r.solver_settings = root.object("solver_settings").value();
   r.solver_statistics = root.object("solver_statistics").value();
+  r.timings = root.object("timings").value();
 
   const Object s = root.object("sample");
   r.sample.path = s.string("path");
@@ -139,6 +148,7 @@ Result result_from_json_text(const std::string& text, const std::string& source)
   r.sample.n_bonds = static_cast<int>(s.integer("n_bonds"));
   r.sample.total_bond_length = s.number("total_bond_length");
   r.sample.area = s.positive("area");
+  r.sample.fingerprint = s.string("fingerprint");
   r.sample.material = read_material(s.object("material"));
   const auto& centroids = s.array("cell_centroids");
   for (std::size_t i = 0; i < centroids.size(); ++i) {
@@ -155,6 +165,20 @@ Result result_from_json_text(const std::string& text, const std::string& source)
 
   const Object p = root.object("peak");
   r.peak.found = p.boolean("found");
+  r.peak.criterion =
+      failure_criterion_from_string(p.string("criterion"), source + ": " + p.field("criterion"));
+  if (r.peak.found != (r.peak.criterion != FailureCriterion::kNone)) {
+    p.fail("found", "must be true exactly when criterion is not 'none'");
+  }
+  r.peak.failure_step = static_cast<int>(p.integer("failure_step"));
+  r.peak.post_failure_max_force = p.number("post_failure_max_force");
+  r.peak.fragment_count = static_cast<int>(p.integer("fragment_count"));
+  const auto& fractions = p.array("fragment_area_fractions");
+  for (std::size_t i = 0; i < fractions.size(); ++i) {
+    r.peak.fragment_area_fractions.push_back(
+        json_format::number_at(fractions, i, source, p.field("fragment_area_fractions")));
+  }
+  r.peak.split_fraction = p.number("split_fraction");
   r.peak.force = p.number("force");
   r.peak.time = p.number("time");
   r.peak.platen_displacement = p.number("platen_displacement");

@@ -35,9 +35,10 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   Result r;
   r.method = method;
   r.law = sample.material.law;
-  r.stop_reason = "fake";
+  r.stop_reason = meshes::StopReason::kFailed;
   r.sample = summarise_sample(sample, sample_path.string());
   r.peak.found = true;
+  r.peak.criterion = meshes::FailureCriterion::kSplit;
   r.peak.force = s * sample.material.cn * sample.diameter;
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);
   std::vector<InterfaceSegment> segments;

@@ -90,29 +90,32 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
   ASSERT_TRUE(result.peak.found);
   const double sc = result.peak.sigma_c_over_cn;
   EXPECT_NEAR(sc, 2 * result.peak.force / (std::numbers::pi * 0.05 * 1e7), 1e-12);
-  // Issue 3 asked for [0.7, 1.4] (the paper finds about 1 on much finer samples). Following
-  // DESIGN.md *Changes* the upper bound is 1.6 for this N0 = 100 sample: the single-bond
-  // closed forms hold to 0.3 %, the figure does not move with the NLGS tolerance (1.4750 at
-  // 1e-5 and 1e-6, 1.505 at 1e-4) nor with halving h and dF (< 0.1 %), and it falls with the
-  // cell count as the literature the paper cites says (N0 = 400: 1.219, inside the issue's
-  // range). Measured here: 1.475; 1.6 leaves 8 % above it. One off-default path (h = 4e-7 s
-  // with dF = 1e-4 Cn d) reached 1.71: docs/dem.md, "Defaults for time step".
+  // Range [0.7, 1.4] (the paper finds about 1 on much finer samples). Measured here: 1.248,
+  // at the first sustained loss of equilibrium (a plastic mechanism before any bond breaks).
+  // Before the failure criterion of docs/design.md the run went on through that mechanism,
+  // re-locked, and reported 1.475 (outside the range): docs/measurements.md.
   EXPECT_GE(sc, 0.7);
-  EXPECT_LE(sc, 1.6);
+  EXPECT_LE(sc, 1.4);
   std::printf("[ figures  ] plateau: Fc = %.6g N, sigma_c/Cn = %.4f, %lld steps, %.1f mean it.\n",
               result.peak.force, sc, static_cast<long long>(run.info.steps),
               run.info.mean_iterations);
 
-  // The broken bonds lie near the loaded diameter.
-  ASSERT_FALSE(run.info.broken_at_end.empty());
-  double sum = 0.0;
-  for (const int b : run.info.broken_at_end) {
+  // The plateau run fails by its first sustained loss of equilibrium, a plastic mechanism
+  // of yielding bonds before any breaks (docs/dem.md, "Failure"); the dissipating bonds
+  // lie near the loaded diameter: w-weighted mean |x| below R/4.
+  EXPECT_EQ(result.peak.criterion, meshes::FailureCriterion::kEquilibriumLost);
+  EXPECT_EQ(result.stop_reason, meshes::StopReason::kFailed);
+  double sum = 0.0, weight = 0.0;
+  for (std::size_t b = 0; b < sample.bonds.size(); ++b) {
     const meshes::Bond& bond = sample.bonds[b];
-    sum += std::abs(0.5 * (sample.vertices[bond.v0].x + sample.vertices[bond.v1].x));
+    const double w = run.info.w_at_end[b] * bond.length;
+    sum += w * std::abs(0.5 * (sample.vertices[bond.v0].x + sample.vertices[bond.v1].x));
+    weight += w;
   }
-  const double mean = sum / static_cast<double>(run.info.broken_at_end.size());
-  std::printf("[ figures  ] %zu broken bonds, mean |x| = %.3f R\n", run.info.broken_at_end.size(),
-              mean / (0.5 * sample.diameter));
+  ASSERT_GT(weight, 0.0);
+  const double mean = sum / weight;
+  std::printf("[ figures  ] %zu broken bonds, w-weighted mean |x| = %.3f R\n",
+              run.info.broken_at_end.size(), mean / (0.5 * sample.diameter));
   EXPECT_LT(mean, 0.25 * 0.5 * sample.diameter);
 
   // Energy balance through failure: each term accumulated on its own.

@@ -114,7 +114,9 @@ TEST_F(DemCli, ShortRunWritesResultCurveAndDump) {
   std::ifstream in(fs::path(out()) / "result.json");
   const nlohmann::json r = nlohmann::json::parse(in);
   EXPECT_EQ(r["method"], "dem");
-  EXPECT_EQ(r["stop_reason"], "step budget spent");
+  EXPECT_EQ(r["stop_reason"], "max-steps");
+  EXPECT_EQ(r["peak"]["criterion"], "none");
+  EXPECT_FALSE(r["peak"]["found"].get<bool>());
   EXPECT_EQ(r["solver_settings"]["nlgs_tolerance"], 1e-6);
   EXPECT_EQ(r["solver_statistics"]["steps"], 20);
   EXPECT_TRUE(fs::exists(fs::path(out()) / "curve.csv"));

@@ -4,4 +4,5 @@
 cellbreak_add_test(fem_law_tests SOURCES test_interface_law.cpp LIBS cellbreak_fem)
 cellbreak_add_test(fem_model_tests
   SOURCES mpi_environment.cpp test_two_grains.cpp test_elastic_disk.cpp test_brazilian.cpp
+          test_fem_failure.cpp
   LIBS cellbreak_fem cellbreak_meshes ${VTK_LIBRARIES})

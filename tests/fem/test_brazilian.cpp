@@ -81,7 +81,7 @@ TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
   const meshes::Result written = run_brazilian(sample, p, dir, "generated");
   const meshes::Result result = meshes::read_result(dir / "result.json");
   EXPECT_EQ(result.method, "fem");
-  EXPECT_EQ(result.stop_reason, "max-steps");  // 4 steps: far below the peak
+  EXPECT_EQ(result.stop_reason, meshes::StopReason::kMaxSteps);  // 4 steps: far below the peak
   EXPECT_FALSE(result.peak.found);
   ASSERT_EQ(result.bonds.size(), sample.bonds.size());
   EXPECT_EQ(result.solver_settings.at("alpha").get<double>(), p.alpha);
@@ -90,12 +90,14 @@ TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
   EXPECT_NEAR(result.peak.sigma_c, 2 * result.peak.force / (M_PI * sample.diameter),
               1e-9 * result.peak.sigma_c);
   // Bond forces integrate the interface traction: elastic, all intact, compression
-  // dominates the loaded diameter; and each bond's f_n is the normal projection.
+  // dominates the loaded diameter; and each bond's f_n, f_t are the projections of the
+  // force on cell j on the bond frame (n, t = n turned +90 degrees).
   double sum_fn = 0.0;
   for (std::size_t b = 0; b < result.bonds.size(); ++b) {
     const auto& r = result.bonds[b];
     const auto& n = sample.bonds[b].normal;
-    EXPECT_NEAR(r.f_n, -(r.force.x * n.x + r.force.y * n.y), 1e-9 * (1 + std::abs(r.f_n)));
+    EXPECT_NEAR(r.f_n, r.force.x * n.x + r.force.y * n.y, 1e-9 * (1 + std::abs(r.f_n)));
+    EXPECT_NEAR(r.f_t, -r.force.x * n.y + r.force.y * n.x, 1e-9 * (1 + std::abs(r.f_t)));
     sum_fn += r.f_n;
   }
   EXPECT_GT(sum_fn, 0.0);
@@ -170,7 +172,7 @@ TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
   EXPECT_NE(c.status, 0) << c.output;
   EXPECT_NE(c.output.find("Newton failed"), std::string::npos) << c.output;
   const meshes::Result r = meshes::read_result(dir / "out" / "result.json");
-  EXPECT_EQ(r.stop_reason, "newton-failed");
+  EXPECT_EQ(r.stop_reason, meshes::StopReason::kNewtonFailed);
   EXPECT_FALSE(r.peak.found);
   EXPECT_GT(r.peak.force, 0.0);  // the last converged state
   const auto curve = read_csv(dir / "out" / "curve.csv");
@@ -201,8 +203,8 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerialThroughThePeak) {
   ASSERT_EQ(parallel.status, 0) << parallel.output;
   const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
   const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
-  ASSERT_EQ(rs.stop_reason, "peak-passed");
-  EXPECT_EQ(rp.stop_reason, "peak-passed");
+  ASSERT_EQ(rs.stop_reason, meshes::StopReason::kFailed);
+  EXPECT_EQ(rp.stop_reason, meshes::StopReason::kFailed);
   EXPECT_GT(std::count_if(rs.bonds.begin(), rs.bonds.end(),
                           [](const auto& b) { return b.state != meshes::BondStateKind::kIntact; }),
             0);
@@ -273,7 +275,7 @@ TEST(BrazilianRun, OneMoreRefinementChangesFcByLessThanFivePercent) {
     p.refine = refine;
     p.steps_to_peak = 160;
     const meshes::Result r = run_brazilian(sample, p, {}, "generated");
-    EXPECT_EQ(r.stop_reason, "peak-passed") << "refine " << refine;
+    EXPECT_EQ(r.stop_reason, meshes::StopReason::kFailed) << "refine " << refine;
     fc[refine] = r.peak.force;
     std::printf("refine %d: %d dofs, Fc = %.6g N, sigma_c/Cn = %.4f, %d steps\n", refine,
                 r.solver_statistics.at("dofs").get<int>(), r.peak.force, r.peak.sigma_c_over_cn,
@@ -293,7 +295,7 @@ TEST(BrazilianRun, PassesThePeakWithStrengthNearCnAndCracksOnTheLoadedDiameter) 
   FemParameters p;
   p.output_every = 0;  // the last step and the peak only
   const meshes::Result result = run_brazilian(sample, p, dir, "generated");
-  EXPECT_EQ(result.stop_reason, "peak-passed");
+  EXPECT_EQ(result.stop_reason, meshes::StopReason::kFailed);
   EXPECT_TRUE(result.peak.found);
   EXPECT_GE(result.peak.sigma_c_over_cn, 0.7);
   EXPECT_LE(result.peak.sigma_c_over_cn, 1.4);

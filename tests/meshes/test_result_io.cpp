@@ -18,11 +18,12 @@ Result example_result() {
   Result r;
   r.method = "dem";
   r.law = "plateau";
-  r.stop_reason = "reaction fell below 0.5 Fc";
+  r.stop_reason = StopReason::kFailed;
   r.solver_settings = {{"tolerance", 1e-5}, {"theta", 0.5}};
   r.solver_statistics = {{"steps", 1234}, {"unconverged_steps", 0}};
   r.sample = summarise_sample(sample, "sample.json");
   r.peak.found = true;
+  r.peak.criterion = meshes::FailureCriterion::kSplit;
   r.peak.force = 7.85e5;
   r.peak.step = 1000;
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);

@@ -1,8 +1,11 @@
 // The Brazilian test by Contact Dynamics: the top platen pushed down by a force growing
-// by load_increment * Cn * d per step, the peak (onset of failure) tracked as DESIGN.md
-// defines it (the largest applied force while the bottom reaction equals it within 2 %),
-// the run stopped when equilibrium is lost for good (reaction < 0.5 Fc after the peak),
-// when the platen has travelled a set fraction of d, or when the step budget is spent.
+// by load_increment * Cn * d per step. The run fails (meshes/failure_monitor.hpp) at the
+// first step where the cohesive bonds have split the disk into two large fragments, or at
+// the first sustained loss of equilibrium: the bottom reaction short of the applied force
+// by more than equilibrium_tolerance over lost_equilibrium_steps consecutive converged
+// steps, or the platen past travel_fraction * d. Fc is the largest applied force in
+// equilibrium before that step; the run stops steps_after_failure steps later, or when
+// the step budget is spent (no failure: Fc is then a lower bound).
 // Writes DIR/result.json, DIR/curve.csv, DIR/vtk/{cells,bonds,interfaces}_NNNN.vtp and
 // DIR/vtk/dem.pvd (frames every k steps and at the peak) and returns the Result.
 #pragma once
@@ -15,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cellbreak/dem/simulation.hpp"
+#include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
@@ -24,8 +28,9 @@ struct BrazilianSettings {
   SimulationSettings simulation;  // time_step and law taken from here
   double load_increment = 1e-4;   // per step, in units of Cn * d
   double equilibrium_tolerance = 0.02;
-  double stop_reaction_fraction = 0.5;
-  double travel_fraction = 0.01;  // stop when the platen has moved this fraction of d
+  int lost_equilibrium_steps = 10;  // consecutive converged steps out of equilibrium
+  meshes::FailureSettings failure{.split_fraction = 0.1, .steps_after_failure = 200};
+  double travel_fraction = 0.01;  // failure (or stop, after failure) at this platen travel
   std::int64_t max_steps = 1000000;
   int output_every = 2000;  // VTK frame every k steps (0: only the peak)
   int dump_local_problem_step = -1;
@@ -43,7 +48,9 @@ struct BrazilianRunInfo {
   std::int64_t local_solves = 0;
   double mean_iterations = 0.0;
   std::int64_t unconverged_steps = 0;
-  std::vector<int> broken_at_end;  // bonds broken when the run stopped, in sample order
+  std::int64_t first_unconverged_step = -1;  // -1: every step converged
+  std::vector<int> broken_at_end;            // bonds broken when the run stopped, in sample order
+  std::vector<double> w_at_end;              // per bond (sample order): mean dissipated work, J/m^2
 };
 
 meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,

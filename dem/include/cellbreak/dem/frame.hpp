@@ -14,9 +14,9 @@ namespace cellbreak::dem {
 struct BondFrame {
   meshes::BondStateKind state = meshes::BondStateKind::kIntact;
   double w = 0.0;               // mean over the two points of w_n + w_t, J/m^2
-  meshes::Vec2 force;           // on cell i by cell j, N
-  double f_n = 0.0;             // force on j by i along n (compression > 0), N
-  double f_t = 0.0;             // ... along t = (-n_y, n_x), N
+  meshes::Vec2 force;           // on cell j by cell i, N (meshes/bond_force.hpp)
+  double f_n = 0.0;             // force . n (compression > 0), N
+  double f_t = 0.0;             // force . t, t = (-n_y, n_x), N
   meshes::Vec2 normal, p0, p1;  // current normal and edge ends (on cell i)
   int broke_step = -1;          // step at which the bond lost its last point
   BreakMode mode = BreakMode::kNone;
@@ -30,14 +30,15 @@ struct Frame {
   double bottom_force = 0.0;
   double top_force = 0.0;
   std::vector<double> x, y, angle, vx, vy, omega;  // cells only
-  std::vector<int> fragment;  // smallest cell id of the cell's cluster of held bonds
+  std::vector<int> fragment;  // smallest cell id of the cell's cluster of cohesive bonds
   std::vector<BondFrame> bonds;
   EnergyTotals energies;
   int broken_bonds = 0;
 };
 
-// `report` is the step just done; `load` and `displacement` as the run defines them.
+// `report` is the step just done; `load` and `displacement` as the run defines them;
+// `fragment_of_cell` from the run's FragmentFinder at this step.
 Frame make_frame(const Simulation& simulation, const StepReport& report, double load,
-                 double displacement);
+                 double displacement, const std::vector<int>& fragment_of_cell);
 
 }  // namespace cellbreak::dem

@@ -25,8 +25,13 @@ struct FemParameters {
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt
   double newton_tolerance = 1e-9;  // residual norm / (Cn d)
-  double stop_fraction = 0.5;      // stop once the force fell below this fraction of Fc
-  int output_every = 40;           // VTK output every this many load steps (0: peak and end only)
+  // Failure (meshes/failure_monitor.hpp): equilibrium is lost once the reaction fell below
+  // stop_fraction of its maximum; the disk has split once two cohesive fragments hold at
+  // least split_fraction of its area each. The run stops steps_after_failure steps later.
+  double stop_fraction = 0.5;
+  double split_fraction = 0.1;
+  int steps_after_failure = 20;
+  int output_every = 40;  // VTK output every this many load steps (0: peak and end only)
 };
 
 void validate(const FemParameters& parameters);  // throws InputError

@@ -18,9 +18,25 @@ enum class BondStateKind { kIntact, kYielding, kBroken };
 const char* to_string(BondStateKind state);
 BondStateKind bond_state_from_string(const std::string& text, const std::string& source);
 
-// State of one bond (cells i < j of the sample's bond list) at the peak. `force` is the
-// force exerted on cell i by cell j, summed over the bond's contact points (DEM) or
-// integrated over the shared edge (FEM); f_n = -dot(force, normal) > 0 is compression.
+// Which test ended the run's life as a structure (failure_monitor.hpp): the disk split
+// into fragments, the first sustained loss of equilibrium, or none (the budget ran out).
+enum class FailureCriterion { kNone, kSplit, kEquilibriumLost };
+const char* to_string(FailureCriterion criterion);
+FailureCriterion failure_criterion_from_string(const std::string& text, const std::string& source);
+
+// Why a run stopped, one vocabulary for both methods: failed (and ran its steps after
+// failure), the step budget, the platen's travel limit (DEM), Newton failing at the
+// smallest step (FEM), or a non-finite number in the solution (both; exit code 3).
+enum class StopReason { kFailed, kMaxSteps, kPlatenTravel, kNewtonFailed, kNonFinite };
+const char* to_string(StopReason reason);
+StopReason stop_reason_from_string(const std::string& text, const std::string& source);
+// The solver failed: the CLI exits with 3.
+bool is_solver_failure(StopReason reason);
+
+// State of one bond (cells i < j of the sample's bond list) at the onset of failure.
+// `force` is the force exerted on cell j by cell i, summed over the bond's contact points
+// (DEM) or integrated over the shared edge (FEM); f_n, f_t are its components in the bond
+// frame (bond_force.hpp): f_n > 0 is compression.
 struct BondResult {
   int cell_i = 0;
   int cell_j = 0;
@@ -37,8 +53,16 @@ struct BondResult {
   std::string break_mode;
 };
 
+// The strength: Fc is the largest force before the failure step (failure_monitor.hpp); the
+// state described is the last one that counted for Fc (the onset of failure).
 struct PeakResult {
-  bool found = false;              // false when the run ended before equilibrium was lost
+  bool found = false;  // criterion != none
+  FailureCriterion criterion = FailureCriterion::kNone;
+  int failure_step = -1;              // the step at which failure was detected
+  double post_failure_max_force = 0;  // largest reaction after failure (jammed fragments), N
+  int fragment_count = 0;             // fragments of the cohesive graph at failure
+  std::vector<double> fragment_area_fractions;  // those >= 1 % of the disk, largest first
+  double split_fraction = 0.1;                  // the criterion's setting
   double force = 0;                // Fc, N (per 1 m thickness); a lower bound when !found
   double time = 0;                 // s (DEM) or load parameter (FEM)
   double platen_displacement = 0;  // m, positive when the platens approach
@@ -72,6 +96,7 @@ struct SampleSummary {
   Material material;
   std::vector<Vec2> cell_centroids;  // at t = 0, for the analysis' volume and branches
   double area = 0;                   // disk (boundary polygon) area, m^2
+  std::string fingerprint;           // sample_fingerprint.hpp: same sample, same text
 };
 
 struct Result {
@@ -79,7 +104,9 @@ struct Result {
   std::string law;     // bond law used
   nlohmann::json solver_settings = nlohmann::json::object();
   nlohmann::json solver_statistics = nlohmann::json::object();
-  std::string stop_reason;
+  // Wall-clock figures only, apart so that the rest of the file is byte-comparable.
+  nlohmann::json timings = nlohmann::json::object();
+  StopReason stop_reason = StopReason::kMaxSteps;
   SampleSummary sample;
   PeakResult peak;
   Energies energies;  // at the end of the run
@@ -90,7 +117,7 @@ struct Result {
 };
 
 inline constexpr const char* kResultFormat = "cellbreak-result";
-inline constexpr int kResultVersion = 1;
+inline constexpr int kResultVersion = 2;
 
 // Fills peak.sigma_* from peak.force, the diameter and Cn.
 void fill_peak_stresses(PeakResult& peak, double diameter, double cn);
