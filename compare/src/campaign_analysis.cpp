@@ -343,7 +343,7 @@ json analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
   for (const auto& v : verdicts) all_passed = all_passed && v["passed"].get<bool>();
   summary["all_passed"] = all_passed;
 
-  // The paper's observations (DESIGN.md, "The paper's results") beside ours.
+  // The paper's observations (docs/design.md, "The paper's results") beside ours.
   json obs = json::array();
   const auto per_eta_value = [&](double eta, const std::string& method,
                                  const std::function<double(const json&)>& f) {

@@ -58,7 +58,7 @@ WeibullFit weibull_least_squares(std::vector<double> s) {
 }
 
 double weibull_unbiasing_factor(int n) {
-  // REFERENCES.md, Monte-Carlo values of the ASTM C1239 table.
+  // docs/design.md, "Weibull estimators": Monte-Carlo values of the ASTM C1239 table.
   static constexpr std::array<std::pair<int, double>, 7> table{
       {{5, 0.697}, {10, 0.857}, {15, 0.906}, {20, 0.929}, {30, 0.951}, {50, 0.972}, {100, 0.986}}};
   if (n < 5) return std::numeric_limits<double>::quiet_NaN();

@@ -1,4 +1,4 @@
-// The bond list of a tiling (private to meshes/; DESIGN.md meshes/ item 8): one bond per
+// The bond list of a tiling (private to meshes/; docs/meshes.md, Generation 7): one bond per
 // edge shared by two cells, cell_i < cell_j, v0 -> v1 counter-clockwise around cell_i,
 // its length and the unit normal from cell_i to cell_j. Boundary edges carry none.
 // Bonds come in the order of cell_i, then of the edges of cell_i.

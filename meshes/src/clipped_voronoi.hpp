@@ -1,8 +1,8 @@
 // Centroidal Voronoi tessellation of a stretched regular polygon (private to meshes/).
 //
 // The domain of the Lloyd iterations is the regular `segments`-gon of circumradius R
-// stretched by s in x (so that x -> x/s gives back the regular polygon: DESIGN.md meshes/
-// items 2 and 5). Voronoi cells come from a CGAL Delaunay triangulation (exact predicates)
+// stretched by s in x (so that x -> x/s gives back the regular polygon: docs/meshes.md,
+// Generation 2). Voronoi cells come from a CGAL Delaunay triangulation (exact predicates)
 // of the seeds plus a ring of far "ghost" seeds that bound every real cell without
 // owning any point of the domain; each cell is clipped against the domain's sides.
 // Every vertex of the clipped tessellation is named symbolically (a Delaunay face, a

@@ -25,11 +25,11 @@ namespace {
 using detail::StretchedPolygon;
 using detail::Tessellation;
 
-// Calibration goals, well inside the tolerances of DESIGN.md (3 % on eta, 1 % on the
+// Calibration goals, well inside the tolerances of docs/design.md (3 % on eta, 1 % on the
 // total bond length) so that a sample meets them with margin.
 constexpr double kEtaGoal = 0.005;
 constexpr double kBondGoal = 0.005;
-constexpr double kCollapseFraction = 0.01;  // DESIGN.md meshes/ item 6
+constexpr double kCollapseFraction = 0.01;  // docs/meshes.md, Generation 5
 constexpr int kMaxEvaluations = 24;
 constexpr int kMaxStretchSteps = 6;
 
@@ -101,7 +101,7 @@ struct Candidate {
 
 // eta = mean(L) / mean(h) with L = sqrt(12 n1.J.n1 / A), h = sqrt(12 n2.J.n2 / A) of each
 // cell, n1 and n2 the principal axes of the sample (of the sum of the cells' J), so exact
-// for aligned rectangles. Each cell's own eigenvalues (DESIGN.md item 3 read literally)
+// for aligned rectangles. Each cell's own eigenvalues (the per-cell reading of eta)
 // would give eta ~ 1.1 for an unstretched CVT, whose cells are irregular pentagons to
 // heptagons, so that eta = 1 could not be reached; the sample's axes give 1.00.
 double measured_eta(const Tessellation& t) {

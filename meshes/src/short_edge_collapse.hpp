@@ -1,4 +1,4 @@
-// Short-edge collapse of a tessellation (private to meshes/; DESIGN.md meshes/ item 6).
+// Short-edge collapse of a tessellation (private to meshes/; docs/meshes.md, Generation 5).
 //
 // Voronoi vertices of nearly co-circular seeds, and Voronoi edges that graze the boundary,
 // leave edges far shorter than the cell size. Each edge shorter than `fraction` of the mean

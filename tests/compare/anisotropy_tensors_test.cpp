@@ -35,7 +35,7 @@ TEST(AnisotropyTensors, FabricTensorRecoversBranchOrientationAnisotropy) {
   const auto an = branch_frame_anisotropies(branches, d);
   EXPECT_NEAR(an.contacts.a, 0.6, 0.02);
   EXPECT_LT(axial_difference_deg(an.contacts.direction, pc.direction), 1.0);
-  // Eigenvalues 1/2 +- a/4 (REFERENCES.md), trace 1.
+  // Eigenvalues 1/2 +- a/4 (docs/design.md), trace 1.
   EXPECT_NEAR(an.fabric.xx + an.fabric.yy, 1.0, 1e-12);
   // The binned Pc integrates to 1/2 over [0, pi) (full-circle normalisation).
   double integral = 0;

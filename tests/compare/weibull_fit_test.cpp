@@ -1,5 +1,5 @@
-// Weibull fits (REFERENCES.md) on strengths drawn by inverse transform from m = 2.5,
-// sigma0 = 1 with a seeded generator.
+// Weibull fits (docs/design.md, "Weibull estimators") on strengths drawn by inverse
+// transform from m = 2.5, sigma0 = 1 with a seeded generator.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -91,12 +91,12 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
   const double sc = result.peak.sigma_c_over_cn;
   EXPECT_NEAR(sc, 2 * result.peak.force / (std::numbers::pi * 0.05 * 1e7), 1e-12);
   // Issue 3 asked for [0.7, 1.4] (the paper finds about 1 on much finer samples). Following
-  // DESIGN.md *Changes* the upper bound is 1.6 for this N0 = 100 sample: the single-bond
-  // closed forms hold to 0.3 %, the figure does not move with the NLGS tolerance (1.4750 at
-  // 1e-5 and 1e-6, 1.505 at 1e-4) nor with halving h and dF (< 0.1 %), and it falls with the
-  // cell count as the literature the paper cites says (N0 = 400: 1.219, inside the issue's
-  // range). Measured here: 1.475; 1.6 leaves 8 % above it. One off-default path (h = 4e-7 s
-  // with dF = 1e-4 Cn d) reached 1.71: docs/dem.md, "Defaults for time step".
+  // docs/design.md, "Strength ranges in the tests", the upper bound is 1.6 for this N0 = 100
+  // sample: the single-bond closed forms hold to 0.3 %, the figure does not move with the NLGS
+  // tolerance (1.4750 at 1e-5 and 1e-6, 1.505 at 1e-4) nor with halving h and dF (< 0.1 %), and it
+  // falls with the cell count as the literature the paper cites says (N0 = 400: 1.219, inside the
+  // issue's range). Measured here: 1.475; 1.6 leaves 8 % above it. One off-default path (h = 4e-7 s
+  // with dF = 1e-4 Cn d) reached 1.71: docs/measurements.md, 2026-12-14.
   EXPECT_GE(sc, 0.7);
   EXPECT_LE(sc, 1.6);
   std::printf("[ figures  ] plateau: Fc = %.6g N, sigma_c/Cn = %.4f, %lld steps, %.1f mean it.\n",

@@ -1,4 +1,4 @@
-// The bond law at one interface point against its closed form (DESIGN.md, "The bond law"):
+// The bond law at one interface point against its closed form (docs/design.md, "The bond law"):
 // caps, plateau, dissipation exactly Gc whatever the mode mix, contact and friction after
 // rupture, and the consistent tangent against finite differences.
 #include <cmath>

@@ -1,4 +1,4 @@
-// The FEM quad mesh of a sample (DESIGN.md, "FEM mesh of a sample"): n quads per n-gon,
+// The FEM quad mesh of a sample (docs/meshes.md, "FEM quad mesh"): n quads per n-gon,
 // 4^refine children each, convex with positive Jacobian at every corner, areas preserved,
 // quads tagged with their cell, no node shared by two cells, and the nodes on the two
 // sides of every shared cell edge at bit-identical positions.

@@ -1,4 +1,4 @@
-// The sample generator (DESIGN.md meshes/ items 1-8): tiling of the boundary polygon,
+// The sample generator (docs/meshes.md, Generation 1-7): tiling of the boundary polygon,
 // strictly convex CCW cells, bond list = interior edges, eta within 3 % of the target,
 // total bond length within 1 % of the eta = 1 reference, rotation by theta, determinism,
 // parameter errors.
@@ -154,8 +154,8 @@ void expect_strictly_convex_cells(const Sample& s) {
 }
 
 void expect_no_short_edge(const Sample& s) {
-  // DESIGN.md item 6: no edge below 1 % of the mean edge length (the mean is taken before
-  // the collapse, which shortens it by much less than the 2 % margin used here).
+  // docs/meshes.md, Generation 5: no edge below 1 % of the mean edge length (the mean is
+  // taken before the collapse, which shortens it by much less than the 2 % margin used here).
   double total = 0.0;
   double shortest = std::numeric_limits<double>::infinity();
   const auto uses = edge_uses(s);

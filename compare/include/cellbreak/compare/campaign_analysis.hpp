@@ -1,4 +1,4 @@
-// Campaign analysis (DESIGN.md, compare/ "Per campaign" and "Cross-method"): reads every
+// Campaign analysis (docs/compare.md, "Campaign analysis"): reads every
 // finished job's result.json, analyses each run (run_analysis.hpp) and aggregates: per
 // eta and method the mean and spread of sigma_yy/Cn against theta, theta_c with its
 // bootstrap interval, Weibull fits (least squares and MLE) per eta and pooled, Hiramatsu

@@ -1,4 +1,4 @@
-// Everything compare/ derives from one result.json (DESIGN.md, compare/, "Per run"):
+// Everything compare/ derives from one result.json (docs/compare.md, "Per-run analysis"):
 // sigma_yy/Cn and sigma_c/Cn, Z* over the bonds cohesive at the peak, <d_cl>, the
 // branch-frame anisotropies, eq:micro_model with its terms, the exact granular stress,
 // the fragmentation energy, and the binned angular distributions.

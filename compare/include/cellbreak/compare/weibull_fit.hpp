@@ -1,5 +1,5 @@
-// Weibull survival fits of strengths (eq:weibull, Ps = exp(-(s/s0)^m)), as REFERENCES.md
-// gives them: least squares of ln(-ln Ps_i) on ln s_i with Ps_i = 1 - (i - 0.5)/N (the
+// Weibull survival fits of strengths (eq:weibull, Ps = exp(-(s/s0)^m)), as docs/design.md
+// states them: least squares of ln(-ln Ps_i) on ln s_i with Ps_i = 1 - (i - 0.5)/N (the
 // paper's method), and maximum likelihood in the ASTM C1239 form, with its unbiasing
 // factor b(N) (Monte-Carlo table, interpolated linearly in 1/N; 1 - 1.4/N beyond N = 100).
 #pragma once

@@ -1,4 +1,4 @@
-// The bond-law family of the DEM (DESIGN.md "The bond law", "Bond-law family"): which law
+// The bond-law family of the DEM (docs/design.md, "The bond law"): which law
 // glues the cells, and the persistent state of one bond point (each bond has two, at the
 // ends of its shared edge, each carrying half of the bond length). During a step the law
 // is the local solve of the point's Interaction record (interaction.hpp); at the end of

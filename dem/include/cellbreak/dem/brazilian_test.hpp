@@ -1,5 +1,5 @@
 // The Brazilian test by Contact Dynamics: the top platen pushed down by a force growing
-// by load_increment * Cn * d per step, the peak (onset of failure) tracked as DESIGN.md
+// by load_increment * Cn * d per step, the peak (onset of failure) tracked as docs/dem.md
 // defines it (the largest applied force while the bottom reaction equals it within 2 %),
 // the run stopped when equilibrium is lost for good (reaction < 0.5 Fc after the peak),
 // when the platen has travelled a set fraction of d, or when the step budget is spent.

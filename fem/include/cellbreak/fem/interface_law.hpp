@@ -1,4 +1,4 @@
-// The regularised bond law of one interface quadrature point (DESIGN.md, "The bond law"):
+// The regularised bond law of one interface quadrature point (docs/design.md, "The bond law"):
 // traction, consistent tangent and state update for a given displacement jump, as one pure
 // function. Local frame: n from side 0 to side 1, t = n rotated by +90 degrees; the jump is
 // u(side 1) - u(side 0). Inside this law sigma > 0 is TENSION (sigma = traction on side 0

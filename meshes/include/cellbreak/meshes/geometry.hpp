@@ -1,6 +1,6 @@
 // Plane polygon geometry shared by the generator, the DEM and the analysis: signed area,
 // centroid, second moments of area, convexity, and the long/short sizes of a cell used
-// by the eta definition (DESIGN.md, meshes/ item 3). Free functions on point lists; all
+// by the eta definition (docs/meshes.md, Generation 3). Free functions on point lists; all
 // in double precision so that shared vertices stay bit-identical.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The FEM mesh of a sample (DESIGN.md, "FEM mesh of a sample"): each n-gon cell split
+// The FEM mesh of a sample (docs/meshes.md, "FEM quad mesh"): each n-gon cell split
 // into n quadrilaterals (centroid, edge midpoint, vertex, next edge midpoint), then
 // `refine` global bisections of every quad. Vertices are shared inside a cell and
 // numbered so that the nodes on both sides of a shared cell edge sit at identical

@@ -1,4 +1,4 @@
-// The result of one Brazilian test by either method (DESIGN.md, "Result file"): the peak
+// The result of one Brazilian test by either method (docs/file-formats.md): the peak
 // (onset of failure), energies, per-bond state at the peak, solver settings and
 // statistics, and the paths of curve.csv and the .pvd series. Written by dem/ and fem/,
 // read by compare/ (result_io.hpp). Forces per unit thickness, N/m... per unit length

@@ -1,4 +1,4 @@
-// The sample: the one input of both methods (DESIGN.md, "meshes/ — samples").
+// The sample: the one input of both methods (docs/design.md, "Samples"; docs/meshes.md).
 //
 // A Sample is a disk of convex, counter-clockwise Voronoi cells that index one global
 // vertex list (neighbours share bit-identical points), the bond list (one bond per pair
@@ -30,7 +30,7 @@ struct Bond {
   Vec2 normal;
 };
 
-// Bond law and bulk parameters (DESIGN.md, "Units and defaults").
+// Bond law and bulk parameters (docs/design.md, "Units and defaults").
 struct Material {
   std::string law = "plateau";  // "plateau" or "mohr-brittle"
   double cn = 10e6;             // normal (tensile) bond strength, Pa (N/m per unit length)

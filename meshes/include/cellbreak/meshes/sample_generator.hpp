@@ -1,4 +1,4 @@
-// Making a sample (DESIGN.md, meshes/ items 1-8): seeded uniform seeds, centroidal
+// Making a sample (docs/meshes.md, Generation 1-7): seeded uniform seeds, centroidal
 // Voronoi tessellation by Lloyd iterations inside the ellipse x^2/(sR)^2 + y^2/R^2 <= 1,
 // affine map x -> x/s, stretch s calibrated by bisection so the measured eta hits the
 // target, N chosen so the total bond length matches the eta = 1 reference within 1 %,

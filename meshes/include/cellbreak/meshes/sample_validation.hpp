@@ -1,4 +1,4 @@
-// The invariants of a Sample (DESIGN.md, meshes/): positive finite diameter and material
+// The invariants of a Sample (docs/file-formats.md): positive finite diameter and material
 // parameters, every cell strictly convex and counter-clockwise with positive area, the
 // cells tile the boundary polygon (areas sum to it, every interior edge shared by exactly
 // two cells), and the bond list equals the set of interior edges. validate_sample()

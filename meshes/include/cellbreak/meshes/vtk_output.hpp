@@ -1,7 +1,7 @@
 // ParaView output shared by both methods: the sample as polygons with cell data, the
 // interfaces file (line segments along cell edges with state, w/Gc, f_n, f_t: one
-// ParaView threshold on `state` shows the crack pattern of either method, DESIGN.md
-// "VTK output"), and the .pvd collection that ties a time series together. Every file
+// ParaView threshold on `state` shows the crack pattern of either method,
+// docs/file-formats.md), and the .pvd collection that ties a time series together. Every file
 // goes through a temporary name and a rename.
 #pragma once
 
