@@ -264,7 +264,7 @@ TEST(BrazilianRun, CgAmgFollowsTheDirectSolverPath) {
 // Mesh convergence (issue 4): one more global refinement (each quad into four, 2 948 ->
 // 8 444 DoFs) changes Fc by less than 5 % on the test sample; both runs pass the peak.
 // --steps-to-peak 160 keeps the refined run short (the control step moves Fc by ~5 % from
-// 160 to 320 steps, the same for both meshes, see docs/fem.md).
+// 160 to 320 steps, the same for both meshes, see docs/measurements.md).
 TEST(BrazilianRun, OneMoreRefinementChangesFcByLessThanFivePercent) {
   const auto& sample = testing::generated_sample(100, 1.0);
   double fc[2] = {0.0, 0.0};
