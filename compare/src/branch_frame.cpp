@@ -40,7 +40,7 @@ std::vector<Branch> branches_where(const meshes::Result& result, bool include_br
     const bool loaded = bond.force.x != 0.0 || bond.force.y != 0.0;
     if (!(cohesive || (include_broken && loaded))) continue;
     if (bond.branch.x == 0.0 && bond.branch.y == 0.0) continue;
-    out.push_back(make_branch(bond.branch, Vec2{-bond.force.x, -bond.force.y}));
+    out.push_back(make_branch(bond.branch, bond.force));
   }
   return out;
 }

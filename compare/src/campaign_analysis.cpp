@@ -38,9 +38,9 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
   try {
     const meshes::Result result = meshes::read_result(dir / "result.json");
     r.analysis = analyse_run(result, spec.bin_width_deg);
-    r.criterion = result.peak.found ? "equilibrium-lost" : "none";
-    r.stop_reason = result.stop_reason;
-    r.failure_step = result.peak.found ? result.peak.step : -1;
+    r.criterion = meshes::to_string(result.peak.criterion);
+    r.stop_reason = meshes::to_string(result.stop_reason);
+    r.failure_step = result.peak.failure_step;
     r.diameter = result.sample.diameter;
     r.pvd = relative_to_root(dir, result.pvd, root);
     r.curve_csv = relative_to_root(dir, result.curve_csv, root);

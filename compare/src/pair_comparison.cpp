@@ -46,6 +46,11 @@ void check_pair(const fs::path& dem_dir, const meshes::Result& dem, const fs::pa
   }
   check_run("DEMDIR", dem_dir, dem, "dem");
   check_run("FEMDIR", fem_dir, fem, "fem");
+  if (dem.sample.fingerprint != fem.sample.fingerprint) {
+    throw InputError(fmt::format(
+        "FEMDIR {}: sample.fingerprint: {} differs from DEMDIR's {} (not the same sample)",
+        (fem_dir / "result.json").string(), fem.sample.fingerprint, dem.sample.fingerprint));
+  }
 }
 
 PairComparison compare_pair(const meshes::Result& dem, const meshes::Result& fem,

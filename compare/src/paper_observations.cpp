@@ -1,4 +1,4 @@
-// The paper's observations (DESIGN.md, "The paper's results") beside ours, per method.
+// The paper's observations (docs/design.md, "The paper's results") beside ours, per method.
 #include <cmath>
 
 #include <fmt/format.h>

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "cellbreak/compare/anisotropy_tensors.hpp"
+#include "cellbreak/compare/micro_stress_model.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "synthetic_branches.hpp"
 
@@ -35,7 +36,7 @@ TEST(AnisotropyTensors, FabricTensorRecoversBranchOrientationAnisotropy) {
   const auto an = branch_frame_anisotropies(branches, d);
   EXPECT_NEAR(an.contacts.a, 0.6, 0.02);
   EXPECT_LT(axial_difference_deg(an.contacts.direction, pc.direction), 1.0);
-  // Eigenvalues 1/2 +- a/4 (REFERENCES.md), trace 1.
+  // Eigenvalues 1/2 +- a/4 (docs/design.md), trace 1.
   EXPECT_NEAR(an.fabric.xx + an.fabric.yy, 1.0, 1e-12);
   // The binned Pc integrates to 1/2 over [0, pi) (full-circle normalisation).
   double integral = 0;
@@ -96,6 +97,23 @@ TEST(AnisotropyTensors, MakeBranchSplitsForceInBranchFrame) {
   EXPECT_NEAR(b.f_n, 5.0, 1e-15);
   // t' = (-1, 0): f_ij . t' = 3 = -f'_t.
   EXPECT_NEAR(b.f_t, -3.0, 1e-15);
+}
+
+TEST(AnisotropyTensors, ResultBondForceIsTheForceOnCellJ) {
+  // result.json v2: `force` is exerted on cell j by cell i. A bond whose j sits above i
+  // (branch +y) pushed further up is in compression: f'_n > 0, and the granular stress
+  // (1/V) sum f_i l_j is compressive-positive.
+  meshes::Result r;
+  meshes::BondResult bond;
+  bond.branch = {0.0, 2.0};
+  bond.force = {0.5, 3.0};
+  r.bonds = {bond};
+  const auto branches = cohesive_branches(r);
+  ASSERT_EQ(branches.size(), 1u);
+  EXPECT_EQ(branches[0].f_n, 3.0);
+  EXPECT_EQ(branches[0].f_t, 0.5);  // f = f'_n n' - f'_t t' with t' = (-1, 0)
+  EXPECT_EQ(granular_stress(branches, 1.0).yy, 6.0);
+  EXPECT_EQ(granular_stress(branches, 1.0).xy, 0.5);
 }
 
 TEST(AnisotropyTensors, BinWidthMustDivideHalfTurn) {

@@ -112,6 +112,8 @@ TEST_F(CompareCommand, NonsensicalPairsAreRefused) {
                  "DEMDIR " + dir("a/fem") + "/result.json: method: 'fem', expected 'dem'");
   expect_refused({dir("a/dem"), dir("b/dem")},
                  "FEMDIR " + dir("b/dem") + "/result.json: method: 'dem', expected 'fem'");
+  expect_refused({dir("a/dem"), dir("b/fem")},
+                 "FEMDIR " + dir("b/fem") + "/result.json: sample.fingerprint: ");
   const auto no_cn = edited("a/fem", "no_cn", [](meshes::Result& r) { r.sample.material.cn = 0; });
   expect_refused({dir("a/dem"), no_cn.string()}, "sample.material.cn: 0 (must be finite and > 0)");
   const auto no_bonds = edited("a/dem", "no_bonds", [](meshes::Result& r) { r.bonds.clear(); });

@@ -243,8 +243,7 @@ TEST_F(Report, ForceCurvesOfBothMethodsPerSampleAreNormalisedAtFailure) {
 TEST_F(Report, RunTableShowsEachRunsFailureCriterionAndStopReason) {
   const std::string html = read_text(*root_ / "report" / "index.html");
   for (const LoadedRun& r : typed_->runs) {
-    EXPECT_NE(html.find("<td>" + r.label + "</td><td>equilibrium-lost (fake)</td>"),
-              std::string::npos)
+    EXPECT_NE(html.find("<td>" + r.label + "</td><td>split (failed)</td>"), std::string::npos)
         << r.label;
   }
 }

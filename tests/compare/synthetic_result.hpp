@@ -55,10 +55,13 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   Result r;
   r.method = method;
   r.law = sample.material.law;
-  r.stop_reason = "fake";
+  r.stop_reason = meshes::StopReason::kFailed;
   r.sample = summarise_sample(sample, sample_path.string());
   r.peak.found = true;
+  r.peak.criterion = meshes::FailureCriterion::kSplit;
   r.peak.step = kSyntheticFailureStep;
+  r.peak.failure_step = kSyntheticFailureStep;
+  r.peak.fragment_count = 2;
   r.peak.force = s * sample.material.cn * sample.diameter;
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);
   std::vector<InterfaceSegment> segments;
@@ -79,7 +82,7 @@ inline void write_synthetic_run(const meshes::Sample& sample,
                         std::abs(0.5 * (p0.x + p1.x)) < sample.diameter / 20;
     br.state = broken ? BondStateKind::kBroken : BondStateKind::kIntact;
     const double magnitude = broken ? 0.0 : r.peak.force * (n.y * n.y + 0.2) / 10.0;
-    br.force = {-magnitude * n.x, -magnitude * n.y};  // on i by j: compression
+    br.force = {magnitude * n.x, magnitude * n.y};  // on j by i: compression pushes j along +n
     br.f_n = magnitude;
     if (broken) {
       br.w = 2 * sample.material.gamma;

@@ -27,8 +27,9 @@ struct Branch {
 // A branch from its vector l (i -> j) and the force f_ij exerted by i on j.
 Branch make_branch(meshes::Vec2 branch_vector, meshes::Vec2 force_on_j);
 
-// The branches of the bonds still cohesive (intact or yielding) at the peak. A bond's
-// `force` in the result file is the force on cell i by cell j, hence f_ij = -force.
+// The branches of the bonds still cohesive (intact or yielding) at the onset of failure.
+// A bond's `force` in result.json (version 2, bond_force.hpp) is the force exerted on
+// cell j by cell i: it is f_ij as it stands.
 std::vector<Branch> cohesive_branches(const meshes::Result& result);
 // Every bond that carries a force at the peak (cohesive, or broken and in contact).
 std::vector<Branch> loaded_branches(const meshes::Result& result);
