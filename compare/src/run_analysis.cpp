@@ -11,7 +11,7 @@ RunAnalysis analyse_run(const meshes::Result& result, double bin_width_deg) {
   a.eta = result.sample.eta_target;
   a.theta_deg = result.sample.theta_deg;
   a.configuration = result.sample.configuration;
-  a.peak_found = result.peak.found;
+  a.peak_found = result.peak.criterion != meshes::FailureCriterion::kNone;
   a.sigma_yy_over_cn = result.peak.sigma_yy_over_cn;
   a.sigma_c_over_cn = result.peak.sigma_c_over_cn;
   a.n_cells = result.sample.n_cells;

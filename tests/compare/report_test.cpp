@@ -248,6 +248,39 @@ TEST_F(Report, RunTableShowsEachRunsFailureCriterionAndStopReason) {
   }
 }
 
+TEST(CampaignStages, RunsWithoutFailureAreCountedNotAveragedAndFailTheBudgetVerdict) {
+  CampaignSpec spec;
+  spec.eta = {1};
+  spec.theta_deg = {0};
+  spec.configurations = 3;
+  spec.methods = {"dem"};
+  CampaignSummary s;
+  s.spec = spec;
+  for (int c = 0; c < 3; ++c) {
+    LoadedRun r;
+    r.job = Job{c, RunKey{1, c, 0}, "dem", 0, true, "dem"};
+    r.ok = true;
+    // Configuration 2 reached its budget (criterion none): 1.2 is only a lower bound.
+    r.analysis.peak_found = c != 2;
+    r.analysis.sigma_yy_over_cn = c == 2 ? 1.2 : 1.5 + 0.1 * c;
+    r.criterion = c == 2 ? "none" : "split";
+    s.runs.push_back(r);
+  }
+  s.per_eta = eta_curves(spec, s.runs);
+  const ThetaPoint& p = s.per_eta[0].find("dem")->curve[0];
+  EXPECT_EQ(p.runs_without_failure, 1);
+  EXPECT_EQ(p.sigma_yy_over_cn.n, 2);
+  EXPECT_NEAR(p.sigma_yy_over_cn.mean, 1.55, 1e-12);
+  add_verdicts(s);
+  const auto budget = std::find_if(s.verdicts.begin(), s.verdicts.end(), [](const Verdict& v) {
+    return v.check == "every run failed within its budget";
+  });
+  ASSERT_NE(budget, s.verdicts.end());
+  EXPECT_EQ(budget->value, 1.0);
+  EXPECT_FALSE(budget->passed);
+  EXPECT_FALSE(s.all_passed);
+}
+
 TEST_F(Report, RendersInHeadlessChromium) {
   if (access("/usr/bin/chromium", X_OK) != 0) GTEST_SKIP() << "chromium not installed";
   const fs::path dir = *root_ / "chromium";

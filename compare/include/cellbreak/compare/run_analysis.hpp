@@ -17,8 +17,8 @@ struct RunAnalysis {
   double eta = 0;
   double theta_deg = 0;
   int configuration = 0;
-  bool peak_found = false;
-  double cn = 0;  // Pa
+  bool peak_found = false;  // peak.criterion != none: a strength, not a lower bound
+  double cn = 0;            // Pa
   double sigma_yy_over_cn = 0;
   double sigma_c_over_cn = 0;
   int n_cells = 0;
