@@ -38,6 +38,8 @@ struct DemOptions {
   std::int64_t max_steps = 1000000;
   int output_every = 2000;
   int dump_step = -1;
+  int threads = 1;
+  int sweep_parts = 1;
   bool quiet = false;
 };
 
@@ -69,6 +71,8 @@ void run(const DemOptions& o, int& status) {
   s.max_steps = o.max_steps;
   s.output_every = o.output_every;
   s.dump_local_problem_step = o.dump_step;
+  s.simulation.threads = o.threads;
+  s.simulation.sweep_parts = o.sweep_parts;
   dem::validate_settings(s, "cellbreak dem");
 
   dem::BrazilianRunInfo info;
@@ -133,6 +137,12 @@ void add_dem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--dump-local-problem", o->dump_step,
                   "Write the local problem of step STEP to DIR/local_problem_STEP.txt");
+  cmd->add_option("--threads", o->threads,
+                  "Threads sweeping the NLGS parts, in [1, 64] (results do not depend on it)")
+      ->capture_default_str();
+  cmd->add_option("--sweep-parts", o->sweep_parts,
+                  "Independent parts (strips) of the NLGS sweep, in [1, 64]")
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", o->quiet, "No summary line");
   cmd->callback([o, &status]() { run(*o, status); });
 }

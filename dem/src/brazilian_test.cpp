@@ -46,6 +46,14 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
     throw InputError(source + ": max iterations must be at least 1");
   }
   if (s.max_steps < 1) throw InputError(source + ": max steps must be at least 1");
+  if (s.simulation.sweep_parts < 1 || s.simulation.sweep_parts > 64) {
+    throw InputError(fmt::format("{}: sweep parts must lie in [1, 64] (got {})", source,
+                                 s.simulation.sweep_parts));
+  }
+  if (s.simulation.threads < 1 || s.simulation.threads > 64) {
+    throw InputError(
+        fmt::format("{}: threads must lie in [1, 64] (got {})", source, s.simulation.threads));
+  }
   if (s.output_every < 0) throw InputError(source + ": output-every must be >= 0");
   if (s.simulation.alert_distance < 0.0 || s.simulation.platen_mass < 0.0 ||
       s.simulation.viability_gap < 0.0 ||
@@ -68,6 +76,7 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["parallel_sine"] = s.simulation.parallel_sine;
   j["viability_gap"] = s.simulation.viability_gap;
   j["scale_warm_start"] = s.simulation.scale_warm_start;
+  j["sweep_parts"] = s.simulation.sweep_parts;  // not threads: results do not depend on it
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
   j["stop_reaction_fraction"] = s.stop_reaction_fraction;

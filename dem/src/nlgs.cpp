@@ -1,7 +1,10 @@
 #include "cellbreak/dem/nlgs.hpp"
 
 #include <cmath>
+#include <functional>
 #include <limits>
+
+#include "cellbreak/dem/sweep_pool.hpp"
 
 namespace cellbreak::dem {
 
@@ -27,28 +30,66 @@ void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const d
   add(k.b, k.kb_n, k.kb_t);
 }
 
-NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
-                     const NlgsSettings& settings) {
+namespace {
+
+// Residual sums of one part over one sweep, on its own cache line.
+struct alignas(64) PartSums {
+  double change = 0.0;
+  double size = 0.0;
+  std::int64_t solves = 0;
+};
+
+void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums) {
+  double change = 0.0, size = 0.0;
+  std::int64_t solves = 0;
+  for (Interaction& k : records) {
+    if (!k.active) continue;
+    double u_n, u_t;
+    relative_velocity(k, bodies, u_n, u_t);
+    const double uf_n = u_n - (k.w.w00 * k.r_n + k.w.w01 * k.r_t);
+    const double uf_t = u_t - (k.w.w01 * k.r_n + k.w.w11 * k.r_t);
+    const LocalImpulse r = solve_local(k, uf_n, uf_t);
+    const double d_n = r.r_n - k.r_n;
+    const double d_t = r.r_t - k.r_t;
+    apply_impulse(k, d_n, d_t, bodies);
+    k.r_n = r.r_n;
+    k.r_t = r.r_t;
+    k.regime = r.regime;
+    change += d_n * d_n + d_t * d_t;
+    size += r.r_n * r.r_n + r.r_t * r.r_t;
+    ++solves;
+  }
+  sums = {change, size, solves};
+}
+
+}  // namespace
+
+NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
+                     std::span<const int> part_end, const NlgsSettings& settings, SweepPool* pool) {
   NlgsStats stats;
+  const int parts = static_cast<int>(part_end.size());
+  std::vector<PartSums> sums(static_cast<std::size_t>(parts) + 1);
+  auto part = [&](int p) {
+    const int begin = p == 0 ? 0 : part_end[p - 1];
+    const int end = p < parts ? part_end[p] : static_cast<int>(interactions.size());
+    return interactions.subspan(begin, end - begin);
+  };
+  const int threads = pool != nullptr ? pool->threads() : 1;
+  const std::function<void(int)> job = [&](int t) {
+    for (int p = t; p < parts; p += threads) sweep(part(p), bodies, sums[p]);
+  };
   for (int it = 1; it <= settings.max_iterations; ++it) {
-    double change = 0.0;
-    double size = 0.0;
-    for (Interaction& k : interactions) {
-      if (!k.active) continue;
-      double u_n, u_t;
-      relative_velocity(k, bodies, u_n, u_t);
-      const double uf_n = u_n - (k.w.w00 * k.r_n + k.w.w01 * k.r_t);
-      const double uf_t = u_t - (k.w.w01 * k.r_n + k.w.w11 * k.r_t);
-      const LocalImpulse r = solve_local(k, uf_n, uf_t);
-      const double d_n = r.r_n - k.r_n;
-      const double d_t = r.r_t - k.r_t;
-      apply_impulse(k, d_n, d_t, bodies);
-      k.r_n = r.r_n;
-      k.r_t = r.r_t;
-      k.regime = r.regime;
-      change += d_n * d_n + d_t * d_t;
-      size += r.r_n * r.r_n + r.r_t * r.r_t;
-      ++stats.local_solves;
+    if (pool != nullptr && parts > 1) {
+      pool->run(job);
+    } else {
+      job(0);
+    }
+    sweep(part(parts), bodies, sums[parts]);
+    double change = 0.0, size = 0.0;
+    for (const PartSums& s : sums) {  // fixed order: the same sums for any thread count
+      change += s.change;
+      size += s.size;
+      stats.local_solves += s.solves;
     }
     stats.iterations = it;
     stats.residual = size > 0.0     ? std::sqrt(change / size)
@@ -59,6 +100,34 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
       break;
     }
   }
+  return stats;
+}
+
+std::vector<SweepBody> sweep_bodies(const Bodies& b) {
+  std::vector<SweepBody> out(b.size());
+  for (int i = 0; i < b.size(); ++i) {
+    out[i] = {b.vx[i], b.vy[i], b.omega[i], b.inv_mass_x[i], b.inv_mass_y[i], b.inv_inertia[i]};
+  }
+  return out;
+}
+
+void copy_velocities(std::span<const SweepBody> from, Bodies& b) {
+  for (int i = 0; i < b.size(); ++i) {
+    b.vx[i] = from[i].vx;
+    b.vy[i] = from[i].vy;
+    b.omega[i] = from[i].omega;
+  }
+}
+
+NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
+                     const NlgsSettings& settings) {
+  for (Interaction& k : interactions) {
+    k.sa = k.a;
+    k.sb = k.b;
+  }
+  std::vector<SweepBody> sb = sweep_bodies(bodies);
+  const NlgsStats stats = solve_nlgs(interactions, sb, {}, settings, nullptr);
+  copy_velocities(sb, bodies);
   return stats;
 }
 

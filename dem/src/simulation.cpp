@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <stdexcept>
 #include <tuple>
 
 #include "cellbreak/dem/local_problem_dump.hpp"
@@ -26,6 +27,10 @@ bool key_less(int a0, int b0, int fa0, int fb0, int a1, int b1, int fa1, int fb1
 
 Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& settings)
     : sample_(sample), settings_(settings) {
+  if (settings_.sweep_parts < 1 || settings_.sweep_parts > 64 || settings_.threads < 1 ||
+      settings_.threads > 64) {
+    throw std::invalid_argument("Simulation: sweep_parts and threads must lie in [1, 64]");
+  }
   bodies_ = make_bodies(sample_, 1.0);
   const double platen_mass =
       settings_.platen_mass > 0.0 ? settings_.platen_mass : cells_mass(bodies_);
@@ -51,7 +56,29 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   std::sort(pair_bonds_.begin(), pair_bonds_.end(), [](const PairBond& p, const PairBond& q) {
     return std::tie(p.i, p.j, p.bond) < std::tie(q.i, q.j, q.bond);
   });
+
+  // Sweep slots: cells by centroid x (ties by index), then the platens; strips of equal
+  // cell counts are the independent parts of the sweep, the platens belong to none.
+  const int n = bodies_.n_cells;
+  std::vector<int> by_x(n);
+  for (int c = 0; c < n; ++c) by_x[c] = c;
+  std::sort(by_x.begin(), by_x.end(),
+            [this](int p, int q) { return std::tie(bodies_.x[p], p) < std::tie(bodies_.x[q], q); });
+  const int parts = settings_.sweep_parts;
+  slot_.resize(bodies_.size());
+  part_of_.resize(bodies_.size());
+  for (int rank = 0; rank < n; ++rank) {
+    slot_[by_x[rank]] = rank;
+    part_of_[by_x[rank]] = static_cast<int>(static_cast<std::int64_t>(rank) * parts / n);
+  }
+  for (int i = n; i < bodies_.size(); ++i) {
+    slot_[i] = i;
+    part_of_[i] = parts;
+  }
+  pool_ = std::make_unique<SweepPool>(settings_.threads);
 }
+
+Simulation::~Simulation() = default;
 
 void Simulation::load_at(int body, double t, double& fx, double& fy, double& m) const {
   fx = fy = m = 0.0;
@@ -90,10 +117,9 @@ int Simulation::broken_bond_count() const {
   return n;
 }
 
-void Simulation::build_records() {
+void Simulation::build_bond_records() {
   const double h = settings_.time_step;
   const meshes::Material& mat = sample_.material;
-  records_.clear();
   // Bond points, in the sample's bond order.
   for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
     if (bond_broken(static_cast<int>(b))) continue;
@@ -132,10 +158,13 @@ void Simulation::build_records() {
         }
       }
       prepare_interaction(k, bodies_, xm_, ym_);
-      records_.push_back(k);
+      unordered_.push_back(k);
     }
   }
-  // Detected contacts.
+}
+
+void Simulation::build_contact_records() {
+  const meshes::Material& mat = sample_.material;
   DetectionInput in;
   in.vertices = world_;
   in.vertex_begin = bodies_.vertex_begin;
@@ -154,6 +183,8 @@ void Simulation::build_records() {
     Interaction k;
     k.a = c.a;
     k.b = c.b;
+    k.feature_a = c.feature_a;
+    k.feature_b = c.feature_b;
     k.law = PointLaw::kContact;
     const bool platen = c.a >= bodies_.n_cells || c.b >= bodies_.n_cells;
     k.mu = platen ? sample_.loading.platen_friction : mat.mu;
@@ -164,28 +195,58 @@ void Simulation::build_records() {
     k.gap = c.gap;
     k.active = c.gap <= settings_.viability_gap;
     if (k.active) {
-      auto it =
-          std::lower_bound(warm_.begin(), warm_.end(), c, [](const Warm& w, const ContactPoint& q) {
-            return key_less(w.a, w.b, w.fa, w.fb, q.a, q.b, q.feature_a, q.feature_b);
-          });
-      if (it != warm_.end() && it->a == c.a && it->b == c.b && it->fa == c.feature_a &&
-          it->fb == c.feature_b) {
-        k.r_n = warm_scale_ * it->r_n;
-        k.r_t = warm_scale_ * it->r_t;
+      const WarmImpulse* w = find_warm(k);
+      if (w != nullptr) {
+        k.r_n = warm_scale_ * w->r_n;
+        k.r_t = warm_scale_ * w->r_t;
       }
     }
     prepare_interaction(k, bodies_, xm_, ym_);
-    records_.push_back(k);
+    unordered_.push_back(k);
   }
 }
 
-StepReport Simulation::step(std::ostream* dump) {
+const WarmImpulse* Simulation::find_warm(const Interaction& k) const {
+  auto it = std::lower_bound(
+      warm_.begin(), warm_.end(), k, [](const WarmImpulse& w, const Interaction& q) {
+        return key_less(w.a, w.b, w.fa, w.fb, q.a, q.b, q.feature_a, q.feature_b);
+      });
+  if (it != warm_.end() && it->a == k.a && it->b == k.b && it->fa == k.feature_a &&
+      it->fb == k.feature_b) {
+    return &*it;
+  }
+  return nullptr;
+}
+
+void Simulation::order_records_for_sweep() {
+  // Stable partition by part (sweep_parts = the tail): within a part the build order
+  // (bond points in sample order, then detected contacts in detection order), so with one
+  // part the sweep visits the bonds as an unpartitioned sweep would.
+  const int parts = settings_.sweep_parts;
+  std::vector<int>& count = part_end_;
+  count.assign(parts + 1, 0);
+  for (Interaction& k : unordered_) {
+    k.sa = slot_[k.a];
+    k.sb = slot_[k.b];
+    const int pa = part_of_[k.a], pb = part_of_[k.b];
+    k.part = pa == pb ? pa : parts;
+    ++count[k.part];
+  }
+  int begin = 0;
+  for (int p = 0; p <= parts; ++p) {
+    const int n = count[p];
+    count[p] = begin;  // now the next free position of part p
+    begin += n;
+  }
+  records_.resize(unordered_.size());
+  for (const Interaction& k : unordered_) records_[count[k.part]++] = k;
+  part_end_.pop_back();  // count[p] is now the end of part p; the tail ends at the end
+}
+
+void Simulation::predict_configuration() {
   const double h = settings_.time_step;
   const double theta = settings_.theta;
   const int nb = bodies_.size();
-  StepReport report;
-
-  // Begin-of-step velocities and the predicted configuration q_m.
   vbx_ = bodies_.vx;
   vby_ = bodies_.vy;
   vbw_ = bodies_.omega;
@@ -204,41 +265,63 @@ StepReport Simulation::step(std::ostream* dump) {
       world_[v] = to_world(xm_[c], ym_[c], co, si, bodies_.local[v]);
     }
   }
+}
+
+void Simulation::compute_warm_scale(double t_theta) {
   warm_scale_ = 1.0;
   if (settings_.scale_warm_start && step_ > 0) {
-    const double now = load_size(time_ + theta * h);
-    const double before = load_size(time_ - h + theta * h);
-    if (now > 0.0 && before > 0.0) warm_scale_ = now / before;
+    const double now = load_size(t_theta);
+    if (now > 0.0 && last_load_size_ > 0.0) warm_scale_ = now / last_load_size_;
   }
-  build_records();
-  for (Interaction& k : records_) relative_velocity(k, bodies_, k.ub_n, k.ub_t);
+}
 
-  // Free velocities: v + h M^-1 F_theta.
-  const double t_theta = time_ + theta * h;
-  for (int i = 0; i < nb; ++i) {
+void Simulation::apply_free_velocities(double t_theta) {
+  const double h = settings_.time_step;
+  for (int i = 0; i < bodies_.size(); ++i) {
     double fx, fy, m;
     load_at(i, t_theta, fx, fy, m);
     bodies_.vx[i] += h * bodies_.inv_mass_x[i] * fx;
     bodies_.vy[i] += h * bodies_.inv_mass_y[i] * fy;
     bodies_.omega[i] += h * bodies_.inv_inertia[i] * m;
   }
-  if (dump != nullptr) write_local_problem(*dump, step_, *this, records_);
-  // Warm start: the previous step's impulses.
-  for (const Interaction& k : records_) {
-    if (k.active && (k.r_n != 0.0 || k.r_t != 0.0)) apply_impulse(k, k.r_n, k.r_t, bodies_);
-  }
-  report.nlgs = solve_nlgs(records_, bodies_, settings_.nlgs);
-  if (dump != nullptr) write_local_solution(*dump, records_, report.nlgs);
+}
 
-  // End of step: energies, law updates, reactions, warm-start cache.
+NlgsStats Simulation::solve_records() {
+  // The sweep bodies in slot order, the warm start applied to them, NLGS, and back.
+  const int nb = bodies_.size();
+  sweep_bodies_.resize(nb);
   for (int i = 0; i < nb; ++i) {
+    sweep_bodies_[slot_[i]] = {bodies_.vx[i],         bodies_.vy[i],
+                               bodies_.omega[i],      bodies_.inv_mass_x[i],
+                               bodies_.inv_mass_y[i], bodies_.inv_inertia[i]};
+  }
+  for (const Interaction& k : records_) {
+    if (k.active && (k.r_n != 0.0 || k.r_t != 0.0)) apply_impulse(k, k.r_n, k.r_t, sweep_bodies_);
+  }
+  const NlgsStats stats = solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
+                                     pool_->threads() > 1 ? pool_.get() : nullptr);
+  for (int i = 0; i < nb; ++i) {
+    const SweepBody& s = sweep_bodies_[slot_[i]];
+    bodies_.vx[i] = s.vx;
+    bodies_.vy[i] = s.vy;
+    bodies_.omega[i] = s.omega;
+  }
+  return stats;
+}
+
+void Simulation::accumulate_external_work(double t_theta) {
+  const double h = settings_.time_step;
+  for (int i = 0; i < bodies_.size(); ++i) {
     double fx, fy, m;
     load_at(i, t_theta, fx, fy, m);
     energies_.external_work += 0.5 * h *
                                (fx * (vbx_[i] + bodies_.vx[i]) + fy * (vby_[i] + bodies_.vy[i]) +
                                 m * (vbw_[i] + bodies_.omega[i]));
   }
-  warm_.clear();
+}
+
+void Simulation::update_points_and_energies(StepReport& report) {
+  const double h = settings_.time_step;
   for (const Interaction& k : records_) {
     if (!k.active) {
       if (k.bond_point >= 0) points_[k.bond_point].r_n = points_[k.bond_point].r_t = 0.0;
@@ -250,13 +333,19 @@ StepReport Simulation::step(std::ostream* dump) {
     energies_.impact += -0.5 * (k.r_n * (k.ub_n - ue_n) + k.r_t * (k.ub_t - ue_t));
     if (k.a == bodies_.bottom_platen()) report.bottom_force += k.r_n / h;
     if (k.b == bodies_.top_platen()) report.top_force += k.r_n / h;
+    if (k.bond_point >= 0) {
+      BondPointState& p = points_[k.bond_point];
+      report.regime_changes += p.regime != k.regime;
+      p.regime = k.regime;
+    } else {
+      const WarmImpulse* w = find_warm(k);
+      report.regime_changes += w == nullptr || w->regime != k.regime;
+    }
     if (k.law == PointLaw::kContact) {
       energies_.friction += -end_work;
       if (k.bond_point >= 0) {
         points_[k.bond_point].r_n = k.r_n;
         points_[k.bond_point].r_t = k.r_t;
-      } else {
-        warm_.push_back({k.a, k.b, 0, 0, k.r_n, k.r_t});
       }
       continue;
     }
@@ -266,26 +355,25 @@ StepReport Simulation::step(std::ostream* dump) {
       ++report.broken_points_now;
     }
   }
-  // Keys of the warm-start cache (same order as the detected contacts in records_).
-  {
-    std::size_t w = 0;
-    const std::size_t first_contact = records_.size() - contacts_.size();
-    for (std::size_t r = first_contact; r < records_.size(); ++r) {
-      if (!records_[r].active) continue;
-      const ContactPoint& c = contacts_[r - first_contact];
-      warm_[w].a = c.a;
-      warm_[w].b = c.b;
-      warm_[w].fa = c.feature_a;
-      warm_[w].fb = c.feature_b;
-      ++w;
-    }
-    std::sort(warm_.begin(), warm_.end(), [](const Warm& p, const Warm& q) {
-      return key_less(p.a, p.b, p.fa, p.fb, q.a, q.b, q.fa, q.fb);
-    });
+}
+
+void Simulation::cache_contact_impulses() {
+  // Each record carries its own key: no pairing by position with the detector's output.
+  warm_.clear();
+  for (const Interaction& k : records_) {
+    if (!k.active || k.bond_point >= 0) continue;
+    warm_.push_back({k.a, k.b, k.feature_a, k.feature_b, k.r_n, k.r_t, k.regime});
   }
-  // q = q_m + theta h v_end
+  std::sort(warm_.begin(), warm_.end(), [](const WarmImpulse& p, const WarmImpulse& q) {
+    return key_less(p.a, p.b, p.fa, p.fb, q.a, q.b, q.fa, q.fb);
+  });
+}
+
+void Simulation::advance_configuration() {
+  const double h = settings_.time_step;
+  const double theta = settings_.theta;
   double kinetic = 0.0;
-  for (int i = 0; i < nb; ++i) {
+  for (int i = 0; i < bodies_.size(); ++i) {
     bodies_.x[i] = xm_[i] + theta * h * bodies_.vx[i];
     bodies_.y[i] = ym_[i] + theta * h * bodies_.vy[i];
     bodies_.angle[i] = am_[i] + theta * h * bodies_.omega[i];
@@ -296,7 +384,52 @@ StepReport Simulation::step(std::ostream* dump) {
   energies_.kinetic = kinetic;
   time_ += h;
   ++step_;
+}
+
+StepReport Simulation::step(std::ostream* dump) {
+  const double t_theta = time_ + settings_.theta * settings_.time_step;
+  StepReport report;
+  predict_configuration();
+  compute_warm_scale(t_theta);
+  unordered_.clear();
+  build_bond_records();
+  build_contact_records();
+  order_records_for_sweep();
+  for (Interaction& k : records_) relative_velocity(k, bodies_, k.ub_n, k.ub_t);
+  apply_free_velocities(t_theta);
+  if (dump != nullptr) write_local_problem(*dump, step_, *this, records_);
+  report.nlgs = solve_records();
+  if (dump != nullptr) write_local_solution(*dump, records_, report.nlgs);
+  accumulate_external_work(t_theta);
+  update_points_and_energies(report);
+  cache_contact_impulses();
+  last_load_size_ = load_size(t_theta);
+  advance_configuration();
   return report;
+}
+
+int Simulation::bond_points_off_stick() const {
+  int n = 0;
+  for (const Interaction& k : records_) {
+    n += k.active && k.law != PointLaw::kContact && k.regime != LocalRegime::kStick;
+  }
+  return n;
+}
+
+SimulationSnapshot Simulation::snapshot() const {
+  return {bodies_, points_, records_, part_end_, warm_, energies_, time_, step_, last_load_size_};
+}
+
+void Simulation::restore(const SimulationSnapshot& s) {
+  bodies_ = s.bodies;
+  points_ = s.points;
+  records_ = s.records;
+  part_end_ = s.part_end;
+  warm_ = s.warm;
+  energies_ = s.energies;
+  time_ = s.time;
+  step_ = s.step;
+  last_load_size_ = s.last_load_size;
 }
 
 std::vector<Vec2> Simulation::bond_forces() const {

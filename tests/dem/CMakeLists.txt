@@ -1,5 +1,5 @@
 # DEM tests: local solves, single bond closed forms, contacts, Brazilian test, CLI.
 cellbreak_add_test(test_dem
   SOURCES test_local_solve.cpp test_single_bond.cpp test_contacts.cpp test_detection.cpp
-          test_brazilian.cpp test_dem_cli.cpp
+          test_brazilian.cpp test_dem_cli.cpp test_parallel_sweep.cpp
   LIBS cellbreak_dem cellbreak_meshes ${VTK_LIBRARIES})

@@ -32,10 +32,11 @@ struct BondPointState {
   meshes::Vec2 normal_i;     // bond normal in the frame of cell i
   double half_length = 0.0;  // lc / 2
   bool broken = false;
-  bool yielded = false;         // has been at a cap at the end of some step
-  double w_n = 0.0;             // dissipated work per unit length in opening, J/m^2
-  double w_t = 0.0;             // ... in sliding
-  double r_n = 0.0, r_t = 0.0;  // last impulse (warm start, output)
+  bool yielded = false;                      // has been at a cap at the end of some step
+  double w_n = 0.0;                          // dissipated work per unit length in opening, J/m^2
+  double w_t = 0.0;                          // ... in sliding
+  double r_n = 0.0, r_t = 0.0;               // last impulse (warm start, output)
+  LocalRegime regime = LocalRegime::kStick;  // of the last step's solution
   int broke_step = -1;
   BreakMode mode = BreakMode::kNone;
 };

@@ -22,6 +22,10 @@ struct Interaction {
   int a = 0;            // body index (cells first, then bottom and top platen)
   int b = 0;            // n points from a to b
   int bond_point = -1;  // 2 * bond + end for a bond point, -1 for a detected contact
+  int feature_a = 0;    // detected contact: its key is (a, b, feature_a, feature_b)
+  int feature_b = 0;
+  int sa = 0, sb = 0;  // slots of a and b in the sweep's body array (SweepBody)
+  int part = 0;        // independent part of the sweep (the number of parts: the tail)
   PointLaw law = PointLaw::kContact;
   bool active = true;             // Moreau viability: false -> impulse kept at zero
   double nx = 0.0, ny = 1.0;      // normal; tangent t = (-ny, nx)

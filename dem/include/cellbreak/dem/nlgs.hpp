@@ -4,15 +4,26 @@
 // quadratic-mean relative change of the impulses over one sweep,
 // sqrt(sum |r_new - r_old|^2 / sum |r_new|^2), is below the tolerance; the iteration cap
 // bounds the work and the caller counts the unconverged steps. No allocation inside.
+//
+// The sweep works on its own compact body array (SweepBody, one 48-byte record per body,
+// indexed by the records' slots sa, sb), so that the records of one region of the disk
+// touch one region of memory. The records may be split into independent parts (no body
+// shared between two parts, platens in none) followed by a serial tail: each iteration
+// sweeps the parts (concurrently when a SweepPool is given) and then the tail. The sweep
+// order, and so the result, is the same for any number of threads: parts touch disjoint
+// bodies, and the residual sums are added part by part in a fixed order.
 #pragma once
 
 #include <cstdint>
 #include <span>
+#include <vector>
 
 #include "cellbreak/dem/bodies.hpp"
 #include "cellbreak/dem/interaction.hpp"
 
 namespace cellbreak::dem {
+
+class SweepPool;
 
 struct NlgsSettings {
   double tolerance = 1e-5;
@@ -26,33 +37,67 @@ struct NlgsStats {
   std::int64_t local_solves = 0;
 };
 
+// What the sweep reads and writes of a body.
+struct SweepBody {
+  double vx = 0.0, vy = 0.0, omega = 0.0;
+  double inv_mass_x = 0.0, inv_mass_y = 0.0, inv_inertia = 0.0;
+};
+
 // Relative velocity (b relative to a) of record k from the current body velocities.
+template <class V>
+inline void relative_velocity_of(const Interaction& k, const V& a, const V& b, double& u_n,
+                                 double& u_t) {
+  const double tx = -k.ny, ty = k.nx;
+  const double dvx = b.vx - a.vx;
+  const double dvy = b.vy - a.vy;
+  u_n = dvx * k.nx + dvy * k.ny + b.omega * k.kb_n - a.omega * k.ka_n;
+  u_t = dvx * tx + dvy * ty + b.omega * k.kb_t - a.omega * k.ka_t;
+}
+
+inline void relative_velocity(const Interaction& k, std::span<const SweepBody> bodies, double& u_n,
+                              double& u_t) {
+  relative_velocity_of(k, bodies[k.sa], bodies[k.sb], u_n, u_t);
+}
+
+// The same on the simulation's Bodies (indices a, b).
 inline void relative_velocity(const Interaction& k, const Bodies& bodies, double& u_n,
                               double& u_t) {
-  const double tx = -k.ny, ty = k.nx;
-  const double dvx = bodies.vx[k.b] - bodies.vx[k.a];
-  const double dvy = bodies.vy[k.b] - bodies.vy[k.a];
-  u_n = dvx * k.nx + dvy * k.ny + bodies.omega[k.b] * k.kb_n - bodies.omega[k.a] * k.ka_n;
-  u_t = dvx * tx + dvy * ty + bodies.omega[k.b] * k.kb_t - bodies.omega[k.a] * k.ka_t;
+  const SweepBody a{bodies.vx[k.a], bodies.vy[k.a], bodies.omega[k.a], 0, 0, 0};
+  const SweepBody b{bodies.vx[k.b], bodies.vy[k.b], bodies.omega[k.b], 0, 0, 0};
+  relative_velocity_of(k, a, b, u_n, u_t);
 }
 
 // Adds the velocity change of an impulse (d_n, d_t) of record k to its two bodies.
-inline void apply_impulse(const Interaction& k, double d_n, double d_t, Bodies& bodies) {
+inline void apply_impulse(const Interaction& k, double d_n, double d_t,
+                          std::span<SweepBody> bodies) {
   const double px = d_n * k.nx - d_t * k.ny;
   const double py = d_n * k.ny + d_t * k.nx;
-  bodies.vx[k.a] -= bodies.inv_mass_x[k.a] * px;
-  bodies.vy[k.a] -= bodies.inv_mass_y[k.a] * py;
-  bodies.omega[k.a] -= bodies.inv_inertia[k.a] * (k.ka_n * d_n + k.ka_t * d_t);
-  bodies.vx[k.b] += bodies.inv_mass_x[k.b] * px;
-  bodies.vy[k.b] += bodies.inv_mass_y[k.b] * py;
-  bodies.omega[k.b] += bodies.inv_inertia[k.b] * (k.kb_n * d_n + k.kb_t * d_t);
+  SweepBody& a = bodies[k.sa];
+  a.vx -= a.inv_mass_x * px;
+  a.vy -= a.inv_mass_y * py;
+  a.omega -= a.inv_inertia * (k.ka_n * d_n + k.ka_t * d_t);
+  SweepBody& b = bodies[k.sb];
+  b.vx += b.inv_mass_x * px;
+  b.vy += b.inv_mass_y * py;
+  b.omega += b.inv_inertia * (k.kb_n * d_n + k.kb_t * d_t);
 }
 
 // Lever arms and Delassus block of a record from its point, normal and bodies.
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
                          std::span<const double> y);
 
+// `part_end`: the ends of the independent parts, increasing; records from
+// part_end.back() (0 when empty) to the end are the serial tail. `pool` may be null.
+NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
+                     std::span<const int> part_end, const NlgsSettings& settings,
+                     SweepPool* pool = nullptr);
+
+// Serial NLGS on the simulation's Bodies in record order (slots = body indices).
 NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
                      const NlgsSettings& settings);
+
+// Sweep bodies of `bodies` in body order (slot i = body i), and back.
+std::vector<SweepBody> sweep_bodies(const Bodies& bodies);
+void copy_velocities(std::span<const SweepBody> from, Bodies& bodies);
 
 }  // namespace cellbreak::dem

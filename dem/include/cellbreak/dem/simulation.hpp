@@ -1,9 +1,10 @@
 // One Contact Dynamics run on a sample: bodies, bond points, detected contacts and the
 // Moreau-Jean time stepping (theta-method, velocity-level laws, Moreau's viability).
-// Each step is a sequence of stages: free velocities, predicted configuration
-// q_m = q + (1 - theta) h v, detection and prepare (flat records), warm start, NLGS,
-// end-of-step law updates and energies, q = q_m + theta h v. The class holds the
-// invariant that records, bond states and bodies describe the same instant.
+// Each step is a list of named stages (step() reads as that list): predicted configuration
+// q_m = q + (1 - theta) h v, records (bond points, detection, prepare, warm start by key,
+// sweep order), free velocities, NLGS, energies and end-of-step law updates, the warm-start
+// cache, q = q_m + theta h v. The class holds the invariant that records, bond states and
+// bodies describe the same instant.
 //
 // Energies (each computed on its own, per step, exact for any theta):
 //   external work  sum h F_theta . (v_begin + v_end) / 2
@@ -16,6 +17,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <ostream>
 #include <vector>
 
@@ -24,6 +26,7 @@
 #include "cellbreak/dem/detection.hpp"
 #include "cellbreak/dem/interaction.hpp"
 #include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
 namespace cellbreak::dem {
@@ -45,6 +48,13 @@ struct SimulationSettings {
   bool scale_warm_start = true;
   bool bottom_platen = true;
   bool top_platen = true;
+  // The NLGS sweep is split into this many independent parts (vertical strips of cells,
+  // by centroid x) followed by the records that cross strips or touch a platen. The sweep
+  // order depends on it (so it is a solver setting, recorded); the thread count does not.
+  // 1 (default): the unpartitioned order, bond points in sample order first. More parts
+  // change the order, and the mohr-brittle strength with it (docs/dem.md).
+  int sweep_parts = 1;
+  int threads = 1;  // threads sweeping the parts; results do not depend on it
 };
 
 // A force on a body growing linearly in time: f(t) = f0 + f1 t (fx, fy, moment).
@@ -67,19 +77,59 @@ struct StepReport {
   int broken_points_now = 0;
   double bottom_force = 0.0;  // sum of the platen contact forces, N (compression > 0)
   double top_force = 0.0;
+  // Active points whose regime differs from the same point's regime in the last step
+  // (a contact that was not there counts as a change).
+  int regime_changes = 0;
+};
+
+// The impulse of a detected contact of the last step, by its key (a, b, fa, fb).
+struct WarmImpulse {
+  int a, b, fa, fb;
+  double r_n, r_t;
+  LocalRegime regime;
+};
+
+// The state of a Simulation between two steps (all a step changes).
+struct SimulationSnapshot {
+  Bodies bodies;
+  std::vector<BondPointState> points;
+  std::vector<Interaction> records;
+  std::vector<int> part_end;
+  std::vector<WarmImpulse> warm;
+  EnergyTotals energies;
+  double time = 0.0;
+  int step = 0;
+  double last_load_size = 0.0;
 };
 
 class Simulation {
  public:
   Simulation(const meshes::Sample& sample, const SimulationSettings& settings);
 
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
   void add_load(const ExternalLoad& load) { loads_.push_back(load); }
+  // Replaces load `index` (in add_load order): a load changed between steps, e.g. a
+  // force-controlled platen whose increment varies.
+  void set_load(std::size_t index, const ExternalLoad& load) { loads_.at(index) = load; }
+
+  // Everything a step changes, to redo a step (adaptive load increment).
+  SimulationSnapshot snapshot() const;
+  void restore(const SimulationSnapshot& snapshot);
+
   // One time step; with `dump`, writes the step's local problem and its solution there.
   StepReport step(std::ostream* dump = nullptr);
+  // Bond points that are not sticking (yielding or at a cap) in the last step's solution.
+  int bond_points_off_stick() const;
 
   const Bodies& bodies() const { return bodies_; }
   const std::vector<BondPointState>& bond_points() const { return points_; }
+  // The records of the last step, in sweep order.
   const std::vector<Interaction>& interactions() const { return records_; }
+  // The ends of the independent parts of the sweep in interactions() (then the tail).
+  const std::vector<int>& sweep_part_ends() const { return part_end_; }
   const EnergyTotals& energies() const { return energies_; }
   const SimulationSettings& settings() const { return settings_; }
   const meshes::Sample& sample() const { return sample_; }
@@ -101,8 +151,21 @@ class Simulation {
   void bond_geometry(int bond, meshes::Vec2& p0, meshes::Vec2& p1, meshes::Vec2& normal) const;
 
  private:
-  void build_records();
+  // The stages of a step, in order.
+  void predict_configuration();
+  void compute_warm_scale(double t_theta);
+  void build_bond_records();
+  void build_contact_records();
+  void order_records_for_sweep();
+  void apply_free_velocities(double t_theta);
+  NlgsStats solve_records();
+  void accumulate_external_work(double t_theta);
+  void update_points_and_energies(StepReport& report);
+  void cache_contact_impulses();
+  void advance_configuration();
+
   bool pair_has_live_bond(int i, int j) const;
+  const WarmImpulse* find_warm(const Interaction& k) const;  // last step's, by key
 
   meshes::Sample sample_;
   SimulationSettings settings_;
@@ -111,11 +174,15 @@ class Simulation {
   std::vector<ExternalLoad> loads_;
   std::vector<Interaction> records_;
   std::vector<ContactPoint> contacts_;
-  struct Warm {
-    int a, b, fa, fb;
-    double r_n, r_t;
-  };
-  std::vector<Warm> warm_;   // detected contacts of the last step, sorted by key
+  std::vector<int> slot_;      // sweep slot of each body (cells by centroid x, then platens)
+  std::vector<int> part_of_;   // sweep part of each body (sweep_parts for the platens)
+  std::vector<int> part_end_;  // of the last step's records
+  std::vector<SweepBody> sweep_bodies_;
+  std::vector<Interaction> unordered_;
+  std::unique_ptr<SweepPool> pool_;
+  double last_load_size_ = 0.0;  // load_size at t + theta h of the last step
+  std::vector<WarmImpulse>
+      warm_;                 // detected contacts of the last step, sorted by key (a, b, fa, fb)
   double warm_scale_ = 1.0;  // factor applied to this step's warm start
   struct PairBond {
     int i, j, bond;

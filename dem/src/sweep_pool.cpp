@@ -1,0 +1,61 @@
+#include "cellbreak/dem/sweep_pool.hpp"
+
+namespace cellbreak::dem {
+
+namespace {
+
+// Spin this many times on a flag before yielding, and yield this many times before
+// sleeping: an NLGS iteration is short, a sleep/wake is a system call each way.
+constexpr int kSpins = 4000;
+constexpr int kYields = 200;
+
+}  // namespace
+
+SweepPool::SweepPool(int threads) {
+  for (int t = 1; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
+}
+
+SweepPool::~SweepPool() {
+  stop_.store(true, std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  for (std::thread& w : workers_) w.join();
+}
+
+void SweepPool::work(int t) {
+  std::uint32_t seen = 0;
+  for (;;) {
+    int waited = 0;
+    std::uint32_t g;
+    while ((g = generation_.load(std::memory_order_acquire)) == seen) {
+      if (++waited < kSpins) continue;
+      if (waited < kSpins + kYields) {
+        std::this_thread::yield();
+        continue;
+      }
+      generation_.wait(seen, std::memory_order_acquire);
+    }
+    seen = g;
+    if (stop_.load(std::memory_order_acquire)) return;
+    (*job_)(t);
+    pending_.fetch_sub(1, std::memory_order_acq_rel);
+  }
+}
+
+void SweepPool::run(const std::function<void(int)>& job) {
+  if (workers_.empty()) {
+    job(0);
+    return;
+  }
+  job_ = &job;
+  pending_.store(static_cast<int>(workers_.size()), std::memory_order_release);
+  generation_.fetch_add(1, std::memory_order_acq_rel);
+  generation_.notify_all();
+  job(0);
+  int waited = 0;
+  while (pending_.load(std::memory_order_acquire) != 0) {
+    if (++waited > kSpins) std::this_thread::yield();
+  }
+}
+
+}  // namespace cellbreak::dem
