@@ -2,15 +2,20 @@
 // Every solver parameter can be set here; the values used are recorded in result.json.
 // Bad input (invalid sample, non-positive time step or tolerance, ...) is reported before
 // any output is written.
+#include <chrono>
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <memory>
 #include <optional>
 #include <string>
 
 #include "cellbreak/dem/bond_law.hpp"
 #include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
@@ -40,10 +45,69 @@ struct DemOptions {
   int dump_step = -1;
   int threads = 1;
   int sweep_parts = 1;
+  std::string solve_file;
   bool quiet = false;
 };
 
+// --solve-local-problem FILE: the dump solved again from its warm start; the solution is
+// compared with the dump's own and the NLGS throughput measured on repeated solves.
+void solve_dump(const DemOptions& o, int& status) {
+  if (o.threads < 1 || o.threads > 64) {
+    throw InputError("cellbreak dem: --threads: must lie in [1, 64]");
+  }
+  std::ifstream in(o.solve_file);
+  if (!in) throw InputError(o.solve_file + ": cannot be read");
+  const dem::LocalProblem problem = dem::read_local_problem(in, o.solve_file);
+  dem::SweepPool pool(o.threads);
+  dem::LocalProblem solved = problem;
+  const dem::NlgsStats stats = dem::solve_local_problem(solved, &pool);
+  double max_change = 0.0, max_r = 0.0;
+  int regimes_differ = 0;
+  for (std::size_t k = 0; k < problem.solution.size(); ++k) {
+    const auto& d = problem.solution[k];
+    const dem::Interaction& q = solved.records[k];
+    max_change = std::max(max_change, std::hypot(q.r_n - d.r_n, q.r_t - d.r_t));
+    max_r = std::max(max_r, std::hypot(d.r_n, d.r_t));
+    regimes_differ += q.regime != d.regime;
+  }
+  // Throughput: repeat the solve on fresh copies (copying not timed) for >= 0.2 s of CPU.
+  std::int64_t solves = 0;
+  double cpu = 0.0, wall = 0.0;
+  int repeats = 0;
+  do {
+    dem::LocalProblem copy = problem;
+    const std::clock_t c0 = std::clock();
+    const auto t0 = std::chrono::steady_clock::now();
+    solves += dem::solve_local_problem(copy, &pool).local_solves;
+    wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    cpu += static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    ++repeats;
+  } while (cpu < 0.2 && repeats < 100000);
+  std::printf(
+      "%s (step %d, %zu bodies, %zu points, %zu parts, %d threads): %d iterations, residual "
+      "%.3g, %s; %.1f M local solves per CPU second (%.1f M per wall second, %d solves)\n",
+      o.solve_file.c_str(), problem.step, problem.bodies.size(), problem.records.size(),
+      problem.part_end.size(), o.threads, stats.iterations, stats.residual,
+      stats.converged ? "converged" : "iteration cap reached",
+      1e-6 * static_cast<double>(solves) / cpu, 1e-6 * static_cast<double>(solves) / wall, repeats);
+  if (problem.solution.empty()) {
+    std::printf("the dump has no solution block\n");
+  } else {
+    std::printf(
+        "dump's solution: %d iterations, residual %.3g; largest impulse difference %.3g "
+        "(%.3g of the largest impulse), %d regimes differ\n",
+        problem.solution_stats.iterations, problem.solution_stats.residual, max_change,
+        max_r > 0.0 ? max_change / max_r : 0.0, regimes_differ);
+  }
+  status = 0;
+}
+
 void run(const DemOptions& o, int& status) {
+  if (!o.solve_file.empty()) {
+    solve_dump(o, status);
+    return;
+  }
+  if (o.sample.empty()) throw InputError("cellbreak dem: sample: a sample file is required");
   meshes::Sample sample = meshes::read_sample(o.sample);
   if (o.platen_friction) sample.loading.platen_friction = *o.platen_friction;
   if (o.mu) sample.material.mu = *o.mu;
@@ -94,7 +158,8 @@ void add_dem_command(CLI::App& app, int& status) {
   auto o = std::make_shared<DemOptions>();
   CLI::App* cmd = app.add_subcommand(
       "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
-  cmd->add_option("sample", o->sample, "Sample file (sample.json)")->required();
+  cmd->add_option("sample", o->sample,
+                  "Sample file (sample.json); required unless --solve-local-problem");
   cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
   cmd->add_option("--law", o->law, "Bond law: plateau or mohr-brittle (default: the sample's)");
   cmd->add_option("--time-step", o->time_step, "Time step h, s (default: the sample's)");
@@ -143,6 +208,9 @@ void add_dem_command(CLI::App& app, int& status) {
   cmd->add_option("--sweep-parts", o->sweep_parts,
                   "Independent parts (strips) of the NLGS sweep, in [1, 64]")
       ->capture_default_str();
+  cmd->add_option("--solve-local-problem", o->solve_file,
+                  "Solve a --dump-local-problem FILE again with the same NLGS from its warm "
+                  "start; print iterations, residual and local solves per second");
   cmd->add_flag("-q,--quiet", o->quiet, "No summary line");
   cmd->callback([o, &status]() { run(*o, status); });
 }

@@ -2,7 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <cmath>
+#include <sstream>
+#include <string_view>
+
 #include "cellbreak/dem/simulation.hpp"
+#include "cellbreak/meshes/error.hpp"
 
 namespace cellbreak::dem {
 
@@ -39,10 +44,13 @@ const char* regime_name(LocalRegime regime) {
 void write_local_problem(std::ostream& out, int step, const Simulation& sim,
                          std::span<const Interaction> records) {
   const Bodies& b = sim.bodies();
-  out << "# cellbreak-dem-local-problem 1\n";
-  out << fmt::format("step {} time {:.17g} time_step {:.17g} theta {:.17g} law {}\n", step,
-                     sim.time(), sim.settings().time_step, sim.settings().theta,
-                     to_string(sim.settings().law));
+  out << "# cellbreak-dem-local-problem 2\n";
+  out << fmt::format(
+      "step {} time {:.17g} time_step {:.17g} theta {:.17g} law {} tolerance {:.17g} "
+      "max_iterations {}\n",
+      step, sim.time(), sim.settings().time_step, sim.settings().theta,
+      to_string(sim.settings().law), sim.settings().nlgs.tolerance,
+      sim.settings().nlgs.max_iterations);
   out << "# u = u_free + W r with W = H M^-1 H^T; row n of H for point k: +(n_x, n_y, kb_n) on\n"
          "# body b, -(n_x, n_y, ka_n) on body a; row t likewise with t = (-n_y, n_x).\n"
          "# Impulses r (N s per m of thickness) act on b (minus on a); r_n > 0 compression.\n";
@@ -65,6 +73,12 @@ void write_local_problem(std::ostream& out, int step, const Simulation& sim,
         k, r.a, r.b, law_name(r.law), r.active ? 1 : 0, r.nx, r.ny, r.ka_n, r.ka_t, r.kb_n, r.kb_t,
         r.w.w00, r.w.w01, r.w.w11, u_n, u_t, r.mu, r.cap_n, r.cap_t, r.gap, r.r_n, r.r_t);
   }
+  out << "# parts P, then the end of each independent part of the sweep; the points after\n"
+         "# the last end are swept after the parts (the serial tail)\n";
+  const std::vector<int>& ends = sim.sweep_part_ends();
+  out << "parts " << ends.size();
+  for (const int e : ends) out << ' ' << e;
+  out << '\n';
 }
 
 void write_local_solution(std::ostream& out, std::span<const Interaction> records,
@@ -76,6 +90,197 @@ void write_local_solution(std::ostream& out, std::span<const Interaction> record
     out << fmt::format("{} {:.17g} {:.17g} {}\n", k, records[k].r_n, records[k].r_t,
                        regime_name(records[k].regime));
   }
+}
+
+namespace {
+
+// Reads the dump line by line (comments and blank lines skipped) and token by token,
+// naming the line in every error.
+class DumpReader {
+ public:
+  DumpReader(std::istream& in, const std::string& source) : in_(in), source_(source) {}
+
+  // The next non-comment line, as a token stream; false at the end of the file.
+  bool next_line() {
+    std::string line;
+    while (std::getline(in_, line)) {
+      ++line_no_;
+      const std::size_t first = line.find_first_not_of(" \t\r");
+      if (first == std::string::npos || line[first] == '#') continue;
+      tokens_.clear();
+      tokens_.str(line);
+      return true;
+    }
+    return false;
+  }
+  void expect_line(const char* what) {
+    if (!next_line()) fail(fmt::format("file ends before {}", what));
+  }
+  std::string word() {
+    std::string w;
+    if (!(tokens_ >> w)) fail("a field is missing");
+    return w;
+  }
+  void keyword(std::string_view k) {
+    const std::string w = word();
+    if (w != k) fail(fmt::format("expected '{}', found '{}'", k, w));
+  }
+  double number() {
+    const std::string w = word();
+    char* end = nullptr;
+    const double v = std::strtod(w.c_str(), &end);
+    if (end != w.c_str() + w.size() || !std::isfinite(v)) {
+      fail(fmt::format("'{}' is not a finite number", w));
+    }
+    return v;
+  }
+  long integer(long lo, long hi) {
+    const std::string w = word();
+    char* end = nullptr;
+    const long v = std::strtol(w.c_str(), &end, 10);
+    if (w.empty() || end != w.c_str() + w.size() || v < lo || v > hi) {
+      fail(fmt::format("'{}' is not an integer in [{}, {}]", w, lo, hi));
+    }
+    return v;
+  }
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(fmt::format("{}: line {}: {}", source_, line_no_, what));
+  }
+
+ private:
+  std::istream& in_;
+  const std::string& source_;
+  std::istringstream tokens_;
+  int line_no_ = 0;
+};
+
+PointLaw law_from_name(DumpReader& r, const std::string& name) {
+  if (name == "plateau_bond") return PointLaw::kPlateauBond;
+  if (name == "mohr_bond") return PointLaw::kMohrBond;
+  if (name == "coulomb_contact") return PointLaw::kContact;
+  r.fail(fmt::format("unknown law '{}' (plateau_bond, mohr_bond, coulomb_contact)", name));
+}
+
+LocalRegime regime_from_name(DumpReader& r, const std::string& name) {
+  for (const LocalRegime g : {LocalRegime::kStick, LocalRegime::kOpening, LocalRegime::kSliding,
+                              LocalRegime::kOpeningSliding}) {
+    if (name == regime_name(g)) return g;
+  }
+  r.fail(fmt::format("unknown regime '{}'", name));
+}
+
+}  // namespace
+
+LocalProblem read_local_problem(std::istream& in, const std::string& source) {
+  std::string first;
+  if (!std::getline(in, first) || first.rfind("# cellbreak-dem-local-problem 2", 0) != 0) {
+    throw InputError(source +
+                     ": line 1: not a cellbreak-dem-local-problem version 2 file (a dump "
+                     "written by cellbreak dem --dump-local-problem)");
+  }
+  DumpReader r(in, source);
+  LocalProblem p;
+  r.expect_line("the step line");
+  r.keyword("step");
+  p.step = static_cast<int>(r.integer(0, 2147483647));
+  for (const char* k : {"time", "time_step", "theta"}) {
+    r.keyword(k);
+    r.number();
+  }
+  r.keyword("law");
+  r.word();
+  r.keyword("tolerance");
+  p.nlgs.tolerance = r.number();
+  if (!(p.nlgs.tolerance > 0.0)) r.fail("tolerance must be positive");
+  r.keyword("max_iterations");
+  p.nlgs.max_iterations = static_cast<int>(r.integer(1, 100000000));
+
+  r.expect_line("the bodies line");
+  r.keyword("bodies");
+  const long nb = r.integer(0, 100000000);
+  p.bodies.resize(nb);
+  for (long i = 0; i < nb; ++i) {
+    r.expect_line("all the bodies");
+    if (r.integer(0, nb - 1) != i) r.fail(fmt::format("body {} expected", i));
+    SweepBody& b = p.bodies[i];
+    b.inv_mass_x = r.number();
+    b.inv_mass_y = r.number();
+    b.inv_inertia = r.number();
+    b.vx = r.number();
+    b.vy = r.number();
+    b.omega = r.number();
+    if (b.inv_mass_x < 0.0 || b.inv_mass_y < 0.0 || b.inv_inertia < 0.0) {
+      r.fail("inverse masses must be >= 0");
+    }
+  }
+
+  r.expect_line("the points line");
+  r.keyword("points");
+  const long np = r.integer(0, 100000000);
+  p.records.resize(np);
+  for (long k = 0; k < np; ++k) {
+    r.expect_line("all the points");
+    if (r.integer(0, np - 1) != k) r.fail(fmt::format("point {} expected", k));
+    Interaction& q = p.records[k];
+    q.a = q.sa = static_cast<int>(r.integer(0, nb - 1));
+    q.b = q.sb = static_cast<int>(r.integer(0, nb - 1));
+    q.law = law_from_name(r, r.word());
+    q.active = r.integer(0, 1) == 1;
+    q.nx = r.number();
+    q.ny = r.number();
+    q.ka_n = r.number();
+    q.ka_t = r.number();
+    q.kb_n = r.number();
+    q.kb_t = r.number();
+    q.w.w00 = r.number();
+    q.w.w01 = r.number();
+    q.w.w11 = r.number();
+    r.number();  // ufree_n, ufree_t: derived from the bodies, for other solvers
+    r.number();
+    q.mu = r.number();
+    q.cap_n = r.number();
+    q.cap_t = r.number();
+    q.gap = r.number();
+    q.r_n = r.number();
+    q.r_t = r.number();
+    if (q.mu < 0.0 || q.cap_n < 0.0 || q.cap_t < 0.0) r.fail("mu and caps must be >= 0");
+  }
+
+  r.expect_line("the parts line");
+  r.keyword("parts");
+  const long parts = r.integer(0, 64);
+  for (long i = 0; i < parts; ++i) {
+    const long e = r.integer(p.part_end.empty() ? 0 : p.part_end.back(), np);
+    p.part_end.push_back(static_cast<int>(e));
+  }
+
+  if (r.next_line()) {
+    r.keyword("solution");
+    if (r.integer(0, np) != np) r.fail("the solution must have one line per point");
+    r.keyword("iterations");
+    p.solution_stats.iterations = static_cast<int>(r.integer(0, 100000000));
+    r.keyword("residual");
+    p.solution_stats.residual = r.number();
+    r.keyword("converged");
+    p.solution_stats.converged = r.integer(0, 1) == 1;
+    p.solution.resize(np);
+    for (long k = 0; k < np; ++k) {
+      r.expect_line("all the solution lines");
+      if (r.integer(0, np - 1) != k) r.fail(fmt::format("solution of point {} expected", k));
+      p.solution[k].r_n = r.number();
+      p.solution[k].r_t = r.number();
+      p.solution[k].regime = regime_from_name(r, r.word());
+    }
+  }
+  return p;
+}
+
+NlgsStats solve_local_problem(LocalProblem& problem, SweepPool* pool) {
+  // The same order as Simulation::solve_records: warm impulses in record order, then NLGS.
+  for (const Interaction& k : problem.records) {
+    if (k.active && (k.r_n != 0.0 || k.r_t != 0.0)) apply_impulse(k, k.r_n, k.r_t, problem.bodies);
+  }
+  return solve_nlgs(problem.records, problem.bodies, problem.part_end, problem.nlgs, pool);
 }
 
 }  // namespace cellbreak::dem

@@ -121,7 +121,7 @@ TEST_F(DemCli, ShortRunWritesResultCurveAndDump) {
   std::ifstream dump(fs::path(out()) / "local_problem_5.txt");
   std::string first;
   std::getline(dump, first);
-  EXPECT_EQ(first, "# cellbreak-dem-local-problem 1");
+  EXPECT_EQ(first, "# cellbreak-dem-local-problem 2");
 }
 
 }  // namespace

@@ -1,9 +1,17 @@
 // The local solves of each regime on hand-made W and free velocities, against solutions
-// worked out by hand (W = [[2, 0.5], [0.5, 1]], det = 1.75).
+// worked out by hand (W = [[2, 0.5], [0.5, 1]], det = 1.75); and the local-problem dump
+// read back and solved again reproduces its own solution block bit for bit.
 #include <gtest/gtest.h>
 
+#include <sstream>
+#include <string>
+
 #include "cellbreak/dem/interaction.hpp"
+#include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/dem/local_solve.hpp"
+#include "cellbreak/dem/simulation.hpp"
+#include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/sample_generator.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -92,6 +100,61 @@ TEST(LocalSolve, DispatchFollowsTheRecordsLaw) {
   expect_impulse(solve_local(k, 4.0, 0.0), -1.0, 0.5, LocalRegime::kOpening);
   k.law = PointLaw::kContact;
   expect_impulse(solve_local(k, 4.0, 0.0), 0.0, 0.0, LocalRegime::kOpening);
+}
+
+// A dump of a loaded step of the N0 = 100 disk (bond points yielding, platen contacts).
+std::string dump_of_a_loaded_step(int sweep_parts) {
+  meshes::GeneratorParameters p;
+  p.eta = 1.0;
+  p.n_reference = 100;
+  const meshes::Sample sample = meshes::generate_sample(p);
+  SimulationSettings s;
+  s.time_step = 1e-7;
+  s.sweep_parts = sweep_parts;
+  Simulation sim(sample, s);
+  // 2e-2 Cn d per step: about 0.9 Cn d (sigma ~ 0.6 Cn) after 45 steps.
+  const double df = 2e-2 * sample.material.cn * sample.diameter;
+  sim.add_load({.body = sim.bodies().top_platen(), .fy1 = -df / s.time_step});
+  for (int k = 0; k < 45; ++k) sim.step();
+  std::ostringstream dump;
+  sim.step(&dump);
+  return dump.str();
+}
+
+TEST(LocalProblemDump, SolvingADumpReproducesItsSolution) {
+  for (const int parts : {1, 2}) {
+    std::istringstream in(dump_of_a_loaded_step(parts));
+    LocalProblem problem = read_local_problem(in, "dump");
+    ASSERT_EQ(problem.solution.size(), problem.records.size());
+    ASSERT_GT(problem.records.size(), 500u);
+    EXPECT_EQ(problem.part_end.size(), static_cast<std::size_t>(parts));
+    const NlgsStats stats = solve_local_problem(problem);
+    EXPECT_EQ(stats.iterations, problem.solution_stats.iterations);
+    EXPECT_EQ(stats.residual, problem.solution_stats.residual);
+    int differ = 0, not_stick = 0;
+    for (std::size_t k = 0; k < problem.records.size(); ++k) {
+      differ += problem.records[k].r_n != problem.solution[k].r_n ||
+                problem.records[k].r_t != problem.solution[k].r_t ||
+                problem.records[k].regime != problem.solution[k].regime;
+      not_stick += problem.solution[k].regime != LocalRegime::kStick;
+    }
+    EXPECT_EQ(differ, 0) << parts << " parts";
+    EXPECT_GT(stats.iterations, 1);
+    std::printf("[ figures  ] dump with %d parts: %zu points, %d iterations, %d not sticking\n",
+                parts, problem.records.size(), stats.iterations, not_stick);
+  }
+}
+
+TEST(LocalProblemDump, TruncatedOrForeignFilesAreBadInput) {
+  const std::string dump = dump_of_a_loaded_step(1);
+  std::istringstream truncated(dump.substr(0, dump.size() / 2));
+  EXPECT_THROW(read_local_problem(truncated, "dump"), InputError);
+  std::istringstream foreign("{\"format\": \"cellbreak-sample\"}\n");
+  EXPECT_THROW(read_local_problem(foreign, "dump"), InputError);
+  std::string bad = dump;
+  bad.replace(bad.find("plateau_bond"), 12, "elastic_bond");
+  std::istringstream unknown(bad);
+  EXPECT_THROW(read_local_problem(unknown, "dump"), InputError);
 }
 
 }  // namespace
