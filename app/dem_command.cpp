@@ -2,6 +2,7 @@
 // Every solver parameter can be set here; the values used are recorded in result.json.
 // Bad input (invalid sample, non-positive time step or tolerance, ...) is reported before
 // any output is written.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
@@ -28,7 +29,7 @@ struct DemOptions {
   std::string sample;
   std::string output = "dem";
   std::optional<std::string> law;
-  std::optional<double> time_step, load_increment, platen_friction, mu;
+  std::optional<double> time_step, load_increment, max_load_increment, platen_friction, mu;
   double theta = 0.5;
   double tolerance = 1e-5;
   int max_iterations = 2000;
@@ -121,6 +122,8 @@ void run(const DemOptions& o, int& status) {
   dem::BrazilianSettings s = dem::settings_from_sample(sample);
   if (o.time_step) s.simulation.time_step = *o.time_step;
   if (o.load_increment) s.load_increment = *o.load_increment;
+  s.max_load_increment = o.max_load_increment ? *o.max_load_increment
+                                              : std::max(s.max_load_increment, s.load_increment);
   s.simulation.theta = o.theta;
   s.simulation.nlgs.tolerance = o.tolerance;
   s.simulation.nlgs.max_iterations = o.max_iterations;
@@ -165,6 +168,9 @@ void add_dem_command(CLI::App& app, int& status) {
   cmd->add_option("--time-step", o->time_step, "Time step h, s (default: the sample's)");
   cmd->add_option("--load-increment", o->load_increment,
                   "Platen force increment per step, in units of Cn*d (default: the sample's)");
+  cmd->add_option("--max-load-increment", o->max_load_increment,
+                  "Largest increment per step, Cn*d, while the response is rigid and "
+                  "proportional (default 1e-2; = --load-increment: fixed increment)");
   cmd->add_option("--platen-friction", o->platen_friction,
                   "Cell-platen friction (default: sample)");
   cmd->add_option("--mu", o->mu, "Friction after rupture (default: sample)");

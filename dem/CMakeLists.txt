@@ -1,6 +1,7 @@
 # dem/: Contact Dynamics bonded-cell simulator (rigid Voronoi cells, Moreau-Jean, NLGS).
 add_library(cellbreak_dem
   src/bodies.cpp
+  src/adaptive_load.cpp
   src/bond_law.cpp
   src/brazilian_test.cpp
   src/detection.cpp

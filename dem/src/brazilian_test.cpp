@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "cellbreak/dem/adaptive_load.hpp"
 #include "cellbreak/dem/frame.hpp"
 #include "cellbreak/dem/vtk_frames.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
@@ -23,6 +25,7 @@ BrazilianSettings settings_from_sample(const meshes::Sample& sample) {
   s.simulation.law = bond_law_from_string(sample.material.law, "sample: material.law");
   s.simulation.time_step = sample.loading.time_step;
   s.load_increment = sample.loading.load_increment;
+  s.max_load_increment = std::max(s.max_load_increment, s.load_increment);
   return s;
 }
 
@@ -35,6 +38,13 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   positive(s.simulation.time_step, "time step");
   positive(s.simulation.nlgs.tolerance, "NLGS tolerance");
   positive(s.load_increment, "load increment");
+  positive(s.max_load_increment, "max load increment");
+  positive(s.max_plastic_load_increment, "max plastic load increment");
+  if (s.max_load_increment < s.load_increment) {
+    throw InputError(fmt::format("{}: max load increment must be >= the load increment {} (got {})",
+                                 source, s.load_increment, s.max_load_increment));
+  }
+  if (s.quiet_iterations < 1) throw InputError(source + ": quiet iterations must be >= 1");
   positive(s.equilibrium_tolerance, "equilibrium tolerance");
   positive(s.stop_reaction_fraction, "stop reaction fraction");
   positive(s.travel_fraction, "travel fraction");
@@ -70,6 +80,9 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["time_step"] = s.simulation.time_step;
   j["theta"] = s.simulation.theta;
   j["load_increment"] = s.load_increment;
+  j["max_load_increment"] = s.max_load_increment;
+  j["max_plastic_load_increment"] = s.max_plastic_load_increment;
+  j["quiet_iterations"] = s.quiet_iterations;
   j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
   j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
   j["alert_distance"] = s.simulation.alert_distance;
@@ -126,12 +139,17 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   Simulation sim(sample, settings_in.simulation);
   BrazilianSettings settings = settings_in;
   settings.simulation = sim.settings();  // with the defaults resolved
-  const double h = settings.simulation.time_step;
   const double theta = settings.simulation.theta;
   const double d = sample.diameter;
   const double df = settings.load_increment * sample.material.cn * d;
   const int top = sim.bodies().top_platen();
-  sim.add_load({.body = top, .fy1 = -df / h});
+  // Force control: the platen load is set before each step (constant during the step,
+  // the force at t + theta h), its increment chosen by AdaptiveLoad.
+  sim.add_load({.body = top});
+  AdaptiveLoad control(df, settings.max_load_increment * sample.material.cn * d,
+                       settings.max_plastic_load_increment * sample.material.cn * d,
+                       settings.quiet_iterations);
+  std::vector<double> step_load;  // the applied force of every step taken
   const double top_y0 = sim.bodies().y[top];
 
   if (settings.write_files) fs::create_directories(out_dir / "vtk");
@@ -155,11 +173,20 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   while (step < settings.max_steps) {
     std::ostringstream dump;
     const bool dumping = settings.write_files && step == settings.dump_local_problem_step;
+    if (dumping) control.use_fine();  // a dumped step is never redone
+    std::optional<SimulationSnapshot> before;
+    if (control.coarse()) before = sim.snapshot();
+    const double load = control.force_entering(theta);
+    sim.set_load(0, {.body = top, .fy0 = -load});
     report = sim.step(dumping ? &dump : nullptr);
+    if (!control.accept(report, sim.bond_points_off_stick())) {
+      sim.restore(*before);  // a regime changed inside a coarse increment: redo it finely
+      continue;
+    }
+    step_load.push_back(load);
     if (dumping) {
       write_file_atomically(out_dir / fmt::format("local_problem_{}.txt", step), dump.str());
     }
-    const double load = (static_cast<double>(step) + theta) * df;
     const double displacement = top_y0 - sim.bodies().y[top];
     iterations += report.nlgs.iterations;
     local_solves += report.nlgs.local_solves;
@@ -197,7 +224,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
       break;
     }
   }
-  const Frame last = make_frame(sim, report, (static_cast<double>(step - 1) + theta) * df,
+  const Frame last = make_frame(sim, report, step_load.empty() ? 0.0 : step_load.back(),
                                 top_y0 - sim.bodies().y[top]);
   if (!peak_found) peak = last;
 
@@ -211,6 +238,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   stats["mean_iterations"] = step > 0 ? static_cast<double>(iterations) / step : 0.0;
   stats["max_iterations_in_a_step"] = max_iter;
   stats["unconverged_steps"] = unconverged;
+  stats["coarse_steps"] = control.coarse_steps();
+  stats["redone_steps"] = control.redone_steps();
   stats["max_final_residual"] = max_residual;
   stats["local_solves"] = local_solves;
   stats["broken_bonds_at_peak"] = peak.broken_bonds;
@@ -243,7 +272,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     br.f_n = b.f_n;
     br.f_t = b.f_t;
     if (b.broke_step >= 0) {
-      br.broke_at_load = (static_cast<double>(b.broke_step) + theta) * df;
+      br.broke_at_load = step_load.at(b.broke_step);
       br.break_mode = to_string(b.mode);
     }
     r.bonds.push_back(br);
@@ -264,6 +293,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     info->local_solves = local_solves;
     info->mean_iterations = step > 0 ? static_cast<double>(iterations) / step : 0.0;
     info->unconverged_steps = unconverged;
+    info->coarse_steps = control.coarse_steps();
+    info->redone_steps = control.redone_steps();
     info->broken_at_end.clear();
     for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
       if (sim.bond_broken(static_cast<int>(k))) info->broken_at_end.push_back(static_cast<int>(k));

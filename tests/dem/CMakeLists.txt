@@ -2,4 +2,5 @@
 cellbreak_add_test(test_dem
   SOURCES test_local_solve.cpp test_single_bond.cpp test_contacts.cpp test_detection.cpp
           test_brazilian.cpp test_dem_cli.cpp test_parallel_sweep.cpp
+          test_adaptive_load.cpp
   LIBS cellbreak_dem cellbreak_meshes ${VTK_LIBRARIES})

@@ -1,5 +1,6 @@
 // The Brazilian test by Contact Dynamics: the top platen pushed down by a force growing
-// by load_increment * Cn * d per step, the peak (onset of failure) tracked as DESIGN.md
+// by load_increment * Cn * d per step (up to max_load_increment while the response is
+// rigid and proportional, adaptive_load.hpp), the peak (onset of failure) tracked as DESIGN.md
 // defines it (the largest applied force while the bottom reaction equals it within 2 %),
 // the run stopped when equilibrium is lost for good (reaction < 0.5 Fc after the peak),
 // when the platen has travelled a set fraction of d, or when the step budget is spent.
@@ -22,7 +23,13 @@ namespace cellbreak::dem {
 
 struct BrazilianSettings {
   SimulationSettings simulation;  // time_step and law taken from here
-  double load_increment = 1e-4;   // per step, in units of Cn * d
+  double load_increment = 1e-4;   // per step, in units of Cn * d: the fine increment
+  // The increment may double per step up to this (Cn * d) while the response is rigid and
+  // proportional (adaptive_load.hpp); equal to load_increment: a fixed increment.
+  double max_load_increment = 1e-2;
+  // ... and up to this while some bond points are at a cap (plastic flow), Cn * d.
+  double max_plastic_load_increment = 4e-4;
+  int quiet_iterations = 10;  // "converged in a few iterations" for the adaptive increment
   double equilibrium_tolerance = 0.02;
   double stop_reaction_fraction = 0.5;
   double travel_fraction = 0.01;  // stop when the platen has moved this fraction of d
@@ -43,6 +50,8 @@ struct BrazilianRunInfo {
   std::int64_t local_solves = 0;
   double mean_iterations = 0.0;
   std::int64_t unconverged_steps = 0;
+  std::int64_t coarse_steps = 0;   // steps taken with an increment above the fine one
+  std::int64_t redone_steps = 0;   // coarse steps redone with the fine increment
   std::vector<int> broken_at_end;  // bonds broken when the run stopped, in sample order
 };
 
