@@ -37,7 +37,7 @@ void print(const char* what, const Timed& t) {
       what, t.seconds, static_cast<long long>(t.info.steps),
       static_cast<long long>(t.info.coarse_steps), static_cast<long long>(t.info.redone_steps),
       t.info.mean_iterations, static_cast<long long>(t.info.unconverged_steps),
-      t.result.peak.sigma_c_over_cn, t.result.stop_reason.c_str());
+      t.result.peak.sigma_c_over_cn, cellbreak::meshes::to_string(t.result.stop_reason));
 }
 
 }  // namespace
