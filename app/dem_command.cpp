@@ -124,8 +124,7 @@ void run(const DemOptions& o, int& status) {
   dem::BrazilianSettings s = dem::settings_from_sample(sample);
   if (o.time_step) s.simulation.time_step = *o.time_step;
   if (o.load_increment) s.load_increment = *o.load_increment;
-  s.max_load_increment = o.max_load_increment ? *o.max_load_increment
-                                              : std::max(s.max_load_increment, s.load_increment);
+  if (o.max_load_increment) s.max_load_increment = *o.max_load_increment;
   s.simulation.theta = o.theta;
   s.simulation.nlgs.tolerance = o.tolerance;
   s.simulation.nlgs.max_iterations = o.max_iterations;
@@ -182,7 +181,7 @@ void add_dem_command(CLI::App& app, int& status) {
                   "Platen force increment per step, in units of Cn*d (default: the sample's)");
   cmd->add_option("--max-load-increment", o->max_load_increment,
                   "Largest increment per step, Cn*d, while the response is rigid and "
-                  "proportional (default 1e-2; = --load-increment: fixed increment)");
+                  "proportional, e.g. 1e-2 (default 0: fixed --load-increment)");
   cmd->add_option("--platen-friction", o->platen_friction,
                   "Cell-platen friction (default: sample)");
   cmd->add_option("--mu", o->mu, "Friction after rupture (default: sample)");

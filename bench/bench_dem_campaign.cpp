@@ -37,6 +37,7 @@ int main(int argc, char** argv) {
         if (mode == 0) {
           s.max_load_increment = s.load_increment;
         } else {
+          s.max_load_increment = 1e-2;
           s.simulation.sweep_parts = 2;
           s.simulation.threads = threads;
         }

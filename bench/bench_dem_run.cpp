@@ -1,7 +1,7 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
-// run twice in the same process: with today's solver settings (fixed load increment,
-// unpartitioned sweep, one thread) and with the fast ones (adaptive increment up to the
-// default cap, the sweep in 2 parts on `threads` threads). Prints steps, NLGS iterations
+// run twice in the same process: with today's solver settings (the defaults: fixed load
+// increment, unpartitioned sweep, one thread) and with the fast ones (adaptive increment up
+// to 1e-2 Cn d, the sweep in 2 parts on `threads` threads). Prints steps, NLGS iterations
 // per step, steps at the iteration cap (never silent), the strength and the A/B ratio.
 // Arguments: [largest N0 (400)] [threads (2)] [laws: plateau | mohr-brittle | both (plateau)].
 // Targets (N0 = 400, 2 threads): eta = 1 <= 8 s, eta = 4 <= 4 s.
@@ -66,6 +66,7 @@ int main(int argc, char** argv) {
         dem::BrazilianSettings fast = dem::settings_from_sample(sample);
         fast.simulation.law = law;
         fast.write_files = false;
+        fast.max_load_increment = 1e-2;
         fast.simulation.sweep_parts = 2;
         fast.simulation.threads = threads;
         std::printf("N0 = %d, eta = %.0f (%zu cells), %s:\n", n0, eta, sample.cells.size(),

@@ -37,9 +37,8 @@ int main(int argc, char** argv) {
             n0, eta, sample.cells.size(), wall, s.at("dofs").get<int>(), steps,
             static_cast<double>(s.at("newton_iterations").get<long>()) / steps,
             r.timings.at("assembly_seconds").get<double>(),
-            r.timings.at("solve_seconds").get<double>(),
-            s.at("linear_solves").get<long>(), cellbreak::meshes::to_string(r.stop_reason), r.peak.force,
-            r.peak.sigma_c_over_cn);
+            r.timings.at("solve_seconds").get<double>(), s.at("linear_solves").get<long>(),
+            cellbreak::meshes::to_string(r.stop_reason), r.peak.force, r.peak.sigma_c_over_cn);
     }
   return 0;
 }

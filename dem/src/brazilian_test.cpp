@@ -26,7 +26,6 @@ BrazilianSettings settings_from_sample(const meshes::Sample& sample) {
   s.simulation.law = bond_law_from_string(sample.material.law, "sample: material.law");
   s.simulation.time_step = sample.loading.time_step;
   s.load_increment = sample.loading.load_increment;
-  s.max_load_increment = std::max(s.max_load_increment, s.load_increment);
   return s;
 }
 
@@ -39,9 +38,12 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   positive(s.simulation.time_step, "time step");
   positive(s.simulation.nlgs.tolerance, "NLGS tolerance");
   positive(s.load_increment, "load increment");
-  positive(s.max_load_increment, "max load increment");
+  if (!(s.max_load_increment >= 0.0) || !std::isfinite(s.max_load_increment)) {
+    throw InputError(fmt::format("{}: max load increment must be >= 0 and finite (got {})", source,
+                                 s.max_load_increment));
+  }
   positive(s.max_plastic_load_increment, "max plastic load increment");
-  if (s.max_load_increment < s.load_increment) {
+  if (s.max_load_increment > 0.0 && s.max_load_increment < s.load_increment) {
     throw InputError(fmt::format("{}: max load increment must be >= the load increment {} (got {})",
                                  source, s.load_increment, s.max_load_increment));
   }
@@ -159,6 +161,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   Simulation sim(sample, settings_in.simulation);
   BrazilianSettings settings = settings_in;
   settings.simulation = sim.settings();  // with the defaults resolved
+  if (settings.max_load_increment == 0.0) settings.max_load_increment = settings.load_increment;
   const double theta = settings.simulation.theta;
   const double d = sample.diameter;
   const double df = settings.load_increment * sample.material.cn * d;

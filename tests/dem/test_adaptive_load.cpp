@@ -78,8 +78,8 @@ TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
     s.simulation.time_step = 1e-7;
     s.load_increment = 1e-4;
     s.write_files = false;
-    BrazilianSettings fixed = s;
-    fixed.max_load_increment = fixed.load_increment;
+    BrazilianSettings fixed = s;  // the default: a fixed increment
+    s.max_load_increment = 1e-2;
     BrazilianRunInfo fi, ai;
     const meshes::Result f = run_brazilian_test(sample, "generated", fixed, "", &fi);
     const meshes::Result a = run_brazilian_test(sample, "generated", s, "", &ai);

@@ -29,8 +29,10 @@ struct BrazilianSettings {
   SimulationSettings simulation;  // time_step and law taken from here
   double load_increment = 1e-4;   // per step, in units of Cn * d: the fine increment
   // The increment may double per step up to this (Cn * d) while the response is rigid and
-  // proportional (adaptive_load.hpp); equal to load_increment: a fixed increment.
-  double max_load_increment = 1e-2;
+  // proportional (adaptive_load.hpp); 0 (default) or load_increment: a fixed increment.
+  // Off by default: it saves steps but not time on the plateau law, and it moves the
+  // brittle law's strength by ~10 % (docs/dem.md, "Speed").
+  double max_load_increment = 0.0;
   // ... and up to this while some bond points are at a cap (plastic flow), Cn * d.
   double max_plastic_load_increment = 4e-4;
   int quiet_iterations = 10;  // "converged in a few iterations" for the adaptive increment
@@ -56,10 +58,10 @@ struct BrazilianRunInfo {
   double mean_iterations = 0.0;
   std::int64_t unconverged_steps = 0;
   std::int64_t first_unconverged_step = -1;  // -1: every step converged
-  std::int64_t coarse_steps = 0;  // steps taken with an increment above the fine one
-  std::int64_t redone_steps = 0;  // coarse steps redone with the fine increment
-  std::vector<int> broken_at_end;  // bonds broken when the run stopped, in sample order
-  std::vector<double> w_at_end;    // per bond (sample order): mean dissipated work, J/m^2
+  std::int64_t coarse_steps = 0;             // steps taken with an increment above the fine one
+  std::int64_t redone_steps = 0;             // coarse steps redone with the fine increment
+  std::vector<int> broken_at_end;            // bonds broken when the run stopped, in sample order
+  std::vector<double> w_at_end;              // per bond (sample order): mean dissipated work, J/m^2
 };
 
 meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,
