@@ -4,10 +4,10 @@ namespace cellbreak::dem {
 
 namespace {
 
-// Spin this many times on a flag before yielding, and yield this many times before
-// sleeping: an NLGS iteration is short, a sleep/wake is a system call each way.
-constexpr int kSpins = 4000;
-constexpr int kYields = 200;
+// Spin this many times on a flag before sleeping on it: an NLGS iteration is short, a
+// sleep/wake is a system call each way. No sched_yield: on a loaded machine a yield can
+// give away a whole time slice (milliseconds) while the other thread waits for us.
+constexpr int kSpins = 20000;
 
 }  // namespace
 
@@ -29,16 +29,12 @@ void SweepPool::work(int t) {
     std::uint32_t g;
     while ((g = generation_.load(std::memory_order_acquire)) == seen) {
       if (++waited < kSpins) continue;
-      if (waited < kSpins + kYields) {
-        std::this_thread::yield();
-        continue;
-      }
       generation_.wait(seen, std::memory_order_acquire);
     }
     seen = g;
     if (stop_.load(std::memory_order_acquire)) return;
     (*job_)(t);
-    pending_.fetch_sub(1, std::memory_order_acq_rel);
+    if (pending_.fetch_sub(1, std::memory_order_acq_rel) == 1) pending_.notify_one();
   }
 }
 
@@ -53,8 +49,8 @@ void SweepPool::run(const std::function<void(int)>& job) {
   generation_.notify_all();
   job(0);
   int waited = 0;
-  while (pending_.load(std::memory_order_acquire) != 0) {
-    if (++waited > kSpins) std::this_thread::yield();
+  for (int left; (left = pending_.load(std::memory_order_acquire)) != 0;) {
+    if (++waited > kSpins) pending_.wait(left, std::memory_order_acquire);
   }
 }
 
