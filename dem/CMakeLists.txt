@@ -1,6 +1,7 @@
 # dem/: Contact Dynamics bonded-cell simulator (rigid Voronoi cells, Moreau-Jean, NLGS).
 add_library(cellbreak_dem
   src/bodies.cpp
+  src/adaptive_load.cpp
   src/bond_law.cpp
   src/brazilian_test.cpp
   src/detection.cpp
@@ -8,6 +9,7 @@ add_library(cellbreak_dem
   src/local_problem_dump.cpp
   src/nlgs.cpp
   src/simulation.cpp
+  src/sweep_pool.cpp
   src/vtk_frames.cpp
 )
 target_include_directories(cellbreak_dem PUBLIC include PRIVATE src)

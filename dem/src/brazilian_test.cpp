@@ -4,9 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <vector>
 
+#include "cellbreak/dem/adaptive_load.hpp"
 #include "cellbreak/dem/frame.hpp"
 #include "cellbreak/dem/vtk_frames.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
@@ -36,6 +38,16 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   positive(s.simulation.time_step, "time step");
   positive(s.simulation.nlgs.tolerance, "NLGS tolerance");
   positive(s.load_increment, "load increment");
+  if (!(s.max_load_increment >= 0.0) || !std::isfinite(s.max_load_increment)) {
+    throw InputError(fmt::format("{}: max load increment must be >= 0 and finite (got {})", source,
+                                 s.max_load_increment));
+  }
+  positive(s.max_plastic_load_increment, "max plastic load increment");
+  if (s.max_load_increment > 0.0 && s.max_load_increment < s.load_increment) {
+    throw InputError(fmt::format("{}: max load increment must be >= the load increment {} (got {})",
+                                 source, s.load_increment, s.max_load_increment));
+  }
+  if (s.quiet_iterations < 1) throw InputError(source + ": quiet iterations must be >= 1");
   positive(s.equilibrium_tolerance, "equilibrium tolerance");
   positive(s.travel_fraction, "travel fraction");
   if (!(s.simulation.theta >= 0.5 && s.simulation.theta <= 1.0)) {
@@ -46,6 +58,14 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
     throw InputError(source + ": max iterations must be at least 1");
   }
   if (s.max_steps < 1) throw InputError(source + ": max steps must be at least 1");
+  if (s.simulation.sweep_parts < 1 || s.simulation.sweep_parts > 64) {
+    throw InputError(fmt::format("{}: sweep parts must lie in [1, 64] (got {})", source,
+                                 s.simulation.sweep_parts));
+  }
+  if (s.simulation.threads < 1 || s.simulation.threads > 64) {
+    throw InputError(
+        fmt::format("{}: threads must lie in [1, 64] (got {})", source, s.simulation.threads));
+  }
   if (s.lost_equilibrium_steps < 1) {
     throw InputError(source + ": lost-equilibrium steps must be at least 1");
   }
@@ -66,12 +86,16 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["time_step"] = s.simulation.time_step;
   j["theta"] = s.simulation.theta;
   j["load_increment"] = s.load_increment;
+  j["max_load_increment"] = s.max_load_increment;
+  j["max_plastic_load_increment"] = s.max_plastic_load_increment;
+  j["quiet_iterations"] = s.quiet_iterations;
   j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
   j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
   j["alert_distance"] = s.simulation.alert_distance;
   j["parallel_sine"] = s.simulation.parallel_sine;
   j["viability_gap"] = s.simulation.viability_gap;
   j["scale_warm_start"] = s.simulation.scale_warm_start;
+  j["sweep_parts"] = s.simulation.sweep_parts;  // not threads: results do not depend on it
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
   j["lost_equilibrium_steps"] = s.lost_equilibrium_steps;
@@ -137,12 +161,18 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   Simulation sim(sample, settings_in.simulation);
   BrazilianSettings settings = settings_in;
   settings.simulation = sim.settings();  // with the defaults resolved
-  const double h = settings.simulation.time_step;
+  if (settings.max_load_increment == 0.0) settings.max_load_increment = settings.load_increment;
   const double theta = settings.simulation.theta;
   const double d = sample.diameter;
   const double df = settings.load_increment * sample.material.cn * d;
   const int top = sim.bodies().top_platen();
-  sim.add_load({.body = top, .fy1 = -df / h});
+  // Force control: the platen load is set before each step (constant during the step,
+  // the force at t + theta h), its increment chosen by AdaptiveLoad.
+  sim.add_load({.body = top});
+  AdaptiveLoad control(df, settings.max_load_increment * sample.material.cn * d,
+                       settings.max_plastic_load_increment * sample.material.cn * d,
+                       settings.quiet_iterations);
+  std::vector<double> step_load;  // the applied force of every step taken
   const double top_y0 = sim.bodies().y[top];
 
   if (settings.write_files) fs::create_directories(out_dir / "vtk");
@@ -167,11 +197,20 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   while (step < settings.max_steps) {
     std::ostringstream dump;
     const bool dumping = settings.write_files && step == settings.dump_local_problem_step;
+    if (dumping) control.use_fine();  // a dumped step is never redone
+    std::optional<SimulationSnapshot> before;
+    if (control.coarse()) before = sim.snapshot();
+    const double load = control.force_entering(theta);
+    sim.set_load(0, {.body = top, .fy0 = -load});
     report = sim.step(dumping ? &dump : nullptr);
+    if (!control.accept(report, sim.bond_points_off_stick())) {
+      sim.restore(*before);  // a regime changed inside a coarse increment: redo it finely
+      continue;
+    }
+    step_load.push_back(load);
     if (dumping) {
       write_file_atomically(out_dir / fmt::format("local_problem_{}.txt", step), dump.str());
     }
-    const double load = (static_cast<double>(step) + theta) * df;
     const double displacement = top_y0 - sim.bodies().y[top];
     if (!step_is_finite(sim, report, displacement)) {
       stop_reason = meshes::StopReason::kNonFinite;
@@ -226,7 +265,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     }
   }
   const Frame last =
-      make_frame(sim, report, (static_cast<double>(step - 1) + theta) * df,
+      make_frame(sim, report, step_load.empty() ? 0.0 : step_load.back(),
                  top_y0 - sim.bodies().y[top], failure.fragments().fragment_of_cell());
   if (!have_peak) peak = last;
 
@@ -240,6 +279,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   stats["mean_iterations"] = step > 0 ? static_cast<double>(iterations) / step : 0.0;
   stats["max_iterations_in_a_step"] = max_iter;
   stats["unconverged_steps"] = unconverged;
+  stats["coarse_steps"] = control.coarse_steps();
+  stats["redone_steps"] = control.redone_steps();
   stats["max_final_residual"] = max_residual;
   stats["local_solves"] = local_solves;
   stats["broken_bonds_at_peak"] = peak.broken_bonds;
@@ -270,7 +311,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     br.f_n = b.f_n;
     br.f_t = b.f_t;
     if (b.broke_step >= 0) {
-      br.broke_at_load = (static_cast<double>(b.broke_step) + theta) * df;
+      br.broke_at_load = step_load.at(b.broke_step);
       br.break_mode = to_string(b.mode);
     }
     r.bonds.push_back(br);
@@ -291,6 +332,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     info->local_solves = local_solves;
     info->mean_iterations = step > 0 ? static_cast<double>(iterations) / step : 0.0;
     info->unconverged_steps = unconverged;
+    info->coarse_steps = control.coarse_steps();
+    info->redone_steps = control.redone_steps();
     info->first_unconverged_step = first_unconverged;
     info->broken_at_end.clear();
     info->w_at_end.clear();
