@@ -5,8 +5,16 @@ find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/deal.II/cmake 
 add_library(cellbreak_fem
   src/interface_law.cpp
   src/fem_parameters.cpp
+  src/mpi_session.cpp
+  src/discretisation.cpp
+  src/face_pairs.cpp
+  src/bulk_elasticity.cpp
+  src/interface_assembler.cpp
+  src/platen_contact.cpp
+  src/linear_system.cpp
+  src/root_solver.cpp
+  src/solution_output.cpp
   src/cohesive_model.cpp
-  src/root_direct_solver.cpp
   src/fem_runs.cpp
   src/brazilian_run.cpp
 )

@@ -96,7 +96,7 @@ void write_interfaces(const Frame& frame, const meshes::Sample& sample,
     s.p0 = b.p0;
     s.p1 = b.p1;
     s.bond = static_cast<int>(k);
-    s.state = static_cast<int>(b.state);
+    s.state = b.state;
     s.w_over_gc = b.w / gc;
     s.f_n = b.f_n / sample.bonds[k].length;
     s.f_t = b.f_t / sample.bonds[k].length;

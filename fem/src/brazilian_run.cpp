@@ -215,8 +215,6 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
     r.length = bond.length;
     r.branch = centroids[static_cast<std::size_t>(bond.cell_j)] -
                centroids[static_cast<std::size_t>(bond.cell_i)];
-    r.f_n = -meshes::dot(r.force, bond.normal);
-    r.f_t = meshes::dot(r.force, {-bond.normal.y, bond.normal.x});
   }
 
   const auto& stats = model.statistics();

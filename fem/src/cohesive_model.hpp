@@ -2,7 +2,8 @@
 // the geometrically matched face pairs carrying the interface law, rigid platens or edge
 // loading, Newton-Raphson on the consistent tangent under displacement or indirect
 // (lateral-expansion) control, PETSc linear solves. The deal.II types live behind the pimpl
-// in cohesive_model.cpp, the only deal.II translation unit of the load path.
+// (cohesive_model.cpp and the files it composes, docs/fem.md "Code map"); this header is
+// plain C++.
 #pragma once
 
 #include <array>
@@ -114,12 +115,19 @@ class CohesiveModel {
   int n_ranks() const;
   const SolverStatistics& statistics() const;
 
-  // Per bond (sample order): force on cell i by cell j integrated over the shared edge, f_n,
-  // f_t, state, mean w. Branch vectors are left to the caller.
+  // Per bond (sample order): force on cell j by cell i integrated over the shared edge, f_n,
+  // f_t in the bond's frame (meshes/bond_force.hpp), state, mean w. Branch vectors, cells and
+  // lengths are left to the caller.
   std::vector<meshes::BondResult> bond_results(std::size_t n_bonds) const;
+  // The states of bond_results without the forces (cheap: no finite-element evaluation).
+  std::vector<meshes::BondStateKind> bond_states(std::size_t n_bonds) const;
+  // One segment per face pair, current coordinates; f_n, f_t per unit length.
   std::vector<meshes::InterfaceSegment> interface_segments() const;
   std::vector<std::array<double, 3>> stress_at(const std::vector<meshes::Vec2>& points) const;
-  void write_solution_vtu(const std::filesystem::path& path) const;  // collective; rank 0 writes
+  // Collective; rank 0 writes. fragment_of_cell (by sample cell id) gives the cell-data array
+  // fragment_id; empty: no such array.
+  void write_solution_vtu(const std::filesystem::path& path,
+                          const std::vector<int>& fragment_of_cell = {}) const;
 
   ModelSnapshot snapshot() const;
   void restore(const ModelSnapshot& snapshot);

@@ -52,6 +52,19 @@ void contact_response(const InterfaceLaw& law, const InterfacePointState& commit
 
 }  // namespace
 
+InterfaceLaw interface_law_for(const meshes::Material& material, const FemParameters& parameters,
+                               double cell_size) {
+  InterfaceLaw law;
+  law.cn = material.cn;
+  law.ct = material.ct;
+  law.gc = 2.0 * material.gamma;
+  law.mu = material.mu;
+  law.stiffness = parameters.alpha * material.young / cell_size;
+  law.drop_fraction = parameters.drop_fraction;
+  law.viscosity = parameters.viscosity;
+  return law;
+}
+
 double drop_start_work(const InterfaceLaw& law) {
   return law.gc - drop_work(law);
 }

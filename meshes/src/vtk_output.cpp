@@ -136,7 +136,7 @@ void write_interfaces_vtp(const std::vector<InterfaceSegment>& segments,
     const vtkIdType ids[2] = {2 * k, 2 * k + 1};
     lines->InsertNextCell(2, ids);
     bond->SetValue(k, s.bond);
-    state->SetValue(k, s.state);
+    state->SetValue(k, static_cast<int>(s.state));  // the BondStateKind order
     w->SetValue(k, s.w_over_gc);
     fn->SetValue(k, s.f_n);
     ft->SetValue(k, s.f_t);

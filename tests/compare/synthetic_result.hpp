@@ -65,8 +65,8 @@ inline void write_synthetic_run(const meshes::Sample& sample,
       broken_length += bond.length;
     }
     r.bonds.push_back(br);
-    segments.push_back({p0, p1, static_cast<int>(b), broken ? 2 : 0, broken ? 1.0 : 0.0,
-                        magnitude / bond.length, 0.0});
+    segments.push_back(
+        {p0, p1, static_cast<int>(b), br.state, broken ? 1.0 : 0.0, magnitude / bond.length, 0.0});
   }
   r.energies.bond_dissipation = 2 * sample.material.gamma * broken_length;
   r.energies_at_peak = r.energies;

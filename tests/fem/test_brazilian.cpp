@@ -90,12 +90,14 @@ TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
   EXPECT_NEAR(result.peak.sigma_c, 2 * result.peak.force / (M_PI * sample.diameter),
               1e-9 * result.peak.sigma_c);
   // Bond forces integrate the interface traction: elastic, all intact, compression
-  // dominates the loaded diameter; and each bond's f_n is the normal projection.
+  // dominates the loaded diameter; and each bond's f_n, f_t are the projections of the force
+  // on cell j by cell i on n (cell i -> cell j) and t = n turned +90 degrees.
   double sum_fn = 0.0;
   for (std::size_t b = 0; b < result.bonds.size(); ++b) {
     const auto& r = result.bonds[b];
     const auto& n = sample.bonds[b].normal;
-    EXPECT_NEAR(r.f_n, -(r.force.x * n.x + r.force.y * n.y), 1e-9 * (1 + std::abs(r.f_n)));
+    EXPECT_NEAR(r.f_n, r.force.x * n.x + r.force.y * n.y, 1e-9 * (1 + std::abs(r.f_n)));
+    EXPECT_NEAR(r.f_t, -r.force.x * n.y + r.force.y * n.x, 1e-9 * (1 + std::abs(r.f_t)));
     sum_fn += r.f_n;
   }
   EXPECT_GT(sum_fn, 0.0);
@@ -220,6 +222,43 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerialThroughThePeak) {
   EXPECT_NEAR(rp.peak.force, rs.peak.force, 1e-6 * rs.peak.force);
   EXPECT_EQ(rp.peak.step, rs.peak.step);
   EXPECT_LE(worst, 1e-6);
+  EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
+}
+
+// --solver cg-amg is solved on rank 0 too (the gathered tangent in the partition-independent
+// order, a sequential BoomerAMG hierarchy), so mpirun -np 2 repeats the serial run bit for
+// bit: identical curve.csv and Fc. With the distributed hierarchy the two curves parted at
+// the second load step (force 4733.1757 N serial against 4733.1642 N on 2 ranks, 2.4e-6).
+TEST(BrazilianRun, CgAmgTwoRanksReproduceSerialBitForBit) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  if (run("command -v mpirun").status != 0) GTEST_SKIP() << "mpirun not installed";
+  const fs::path dir = fresh_directory("cg_mpi");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  const std::string args =
+      " fem " + (dir / "s.json").string() + " --solver cg-amg --max-steps 6 --output-every 0 -o ";
+  const Command serial = run(std::string(exe) + args + (dir / "serial").string());
+  ASSERT_EQ(serial.status, 0) << serial.output;
+  const char* path = std::getenv("PATH");  // a clean environment, as above
+  const Command parallel = run(
+      "env -i PATH='" + std::string(path != nullptr ? path : "/usr/bin:/bin") +
+      "' OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -np 2 " +
+      std::string(exe) + args + (dir / "mpi").string());
+  ASSERT_EQ(parallel.status, 0) << parallel.output;
+  const auto text = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string a = text(dir / "serial" / "curve.csv");
+  ASSERT_EQ(read_csv(dir / "serial" / "curve.csv").size(), 7u);  // step 0 and 6 load steps
+  EXPECT_EQ(text(dir / "mpi" / "curve.csv"), a);
+  const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
+  const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
+  EXPECT_EQ(rp.peak.force, rs.peak.force);
+  EXPECT_EQ(rp.solver_statistics.at("linear_iterations").get<long>(),
+            rs.solver_statistics.at("linear_iterations").get<long>());
   EXPECT_EQ(rp.solver_statistics.at("mpi_ranks").get<int>(), 2);
 }
 

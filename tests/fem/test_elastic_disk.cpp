@@ -1,8 +1,8 @@
 // The intact disk between the platens against the closed-form Brazilian-disk field
-// (REFERENCES.md, Timoshenko & Goodier / Frocht): centre sigma_xx = 2P/(pi d), sigma_yy =
+// (Timoshenko & Goodier, Frocht): centre sigma_xx = 2P/(pi d), sigma_yy =
 // -6P/(pi d) within 3 %, sigma_yy(y) and sigma_xx along the loaded diameter for |y| < 0.5R
 // within 5 %; and the same disk as one grain, which measures the stiffness lost to the
-// interface penalty (DESIGN.md: about 2 % at alpha = 50). eta = 1, N0 = 100, refine 1, p = 2.
+// interface penalty (about 2 % expected at alpha = 50). eta = 1, N0 = 100, refine 1, p = 2.
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -25,7 +25,7 @@ FemParameters disk_parameters() {
   return p;
 }
 
-// sigma_yy on the loaded diameter, tension positive (REFERENCES.md).
+// sigma_yy on the loaded diameter, tension positive.
 double sigma_yy_closed_form(double p, double d, double y) {
   return -(2 * p / kPi) * (2 / (d - 2 * y) + 2 / (d + 2 * y) - 1 / d);
 }
@@ -80,7 +80,7 @@ TEST(ElasticDisk, OneGrainGivesTheSameFieldAndTheStiffnessLossIsSmall) {
       solid.n_dofs, solid.force, bonded.force, loss, disk_parameters().alpha,
       bonded.interface_stiffness);
   EXPECT_GT(loss, 0.0);   // the penalty can only add compliance
-  EXPECT_LT(loss, 0.03);  // DESIGN.md: < 3 % at the default alpha
+  EXPECT_LT(loss, 0.03);  // < 3 % at the default alpha
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// The bond law at one interface point against its closed form (DESIGN.md, "The bond law"):
+// The bond law at one interface point against its closed form (docs/fem.md):
 // caps, plateau, dissipation exactly Gc whatever the mode mix, contact and friction after
 // rupture, and the consistent tangent against finite differences.
 #include <cmath>
@@ -257,6 +257,31 @@ TEST(InterfaceLaw, ImplexFrictionIsLinearAboutTheExtrapolatedSlip) {
   const auto zero = evaluate_interface_point_implex(law, committed, previous, 0.0, dn, jt);
   EXPECT_EQ(zero.tau, implicit.tau);
   EXPECT_EQ(zero.tangent, implicit.tangent);
+}
+
+// The law of a sample's interfaces from its material and the run's settings: Gc = 2 gamma,
+// K = alpha E / dcl (E = 50 GPa, alpha = 50, dcl = 0.25 m: 1e13 Pa/m), the rest copied.
+TEST(InterfaceLaw, ParametersComeFromTheMaterialAndTheRunSettings) {
+  meshes::Material material;
+  material.cn = 7e6;
+  material.ct = 3e6;
+  material.gamma = 40.0;
+  material.mu = 0.3;
+  material.young = 50e9;
+  FemParameters parameters;
+  parameters.alpha = 50.0;
+  parameters.drop_fraction = 0.2;
+  parameters.viscosity = 1e-3;
+  const InterfaceLaw law = interface_law_for(material, parameters, 0.25);
+  EXPECT_EQ(law.cn, 7e6);
+  EXPECT_EQ(law.ct, 3e6);
+  EXPECT_EQ(law.gc, 80.0);
+  EXPECT_EQ(law.mu, 0.3);
+  EXPECT_NEAR(law.stiffness, 1e13, 1e-3);
+  EXPECT_EQ(law.drop_fraction, 0.2);
+  EXPECT_EQ(law.viscosity, 1e-3);
+  // The penalty scales as 1 / dcl: half the cell size, twice the stiffness.
+  EXPECT_NEAR(interface_law_for(material, parameters, 0.125).stiffness, 2e13, 1e-3);
 }
 
 }  // namespace

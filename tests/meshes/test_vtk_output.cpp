@@ -46,8 +46,9 @@ TEST(VtkOutput, SampleVtpHasCellsBondsAndArrays) {
 
 TEST(VtkOutput, InterfacesAndPvd) {
   const std::filesystem::path kDir = test_dir();
-  std::vector<InterfaceSegment> segments = {{{0, 0}, {1, 0}, 0, 2, 1.0, -3.0, 0.5},
-                                            {{1, 0}, {1, 1}, 1, 0, 0.25, 4.0, -0.5}};
+  std::vector<InterfaceSegment> segments = {
+      {{0, 0}, {1, 0}, 0, BondStateKind::kBroken, 1.0, -3.0, 0.5},
+      {{1, 0}, {1, 1}, 1, BondStateKind::kIntact, 0.25, 4.0, -0.5}};
   write_interfaces_vtp(segments, kDir / "interfaces_0000.vtp");
   vtkNew<vtkXMLPolyDataReader> reader;
   reader->SetFileName((kDir / "interfaces_0000.vtp").c_str());

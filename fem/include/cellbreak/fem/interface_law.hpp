@@ -1,4 +1,4 @@
-// The regularised bond law of one interface quadrature point (DESIGN.md, "The bond law"):
+// The regularised bond law of one interface quadrature point (docs/fem.md, "The bond law"):
 // traction, consistent tangent and state update for a given displacement jump, as one pure
 // function. Local frame: n from side 0 to side 1, t = n rotated by +90 degrees; the jump is
 // u(side 1) - u(side 0). Inside this law sigma > 0 is TENSION (sigma = traction on side 0
@@ -15,6 +15,9 @@
 
 #include <array>
 
+#include "cellbreak/fem/fem_parameters.hpp"
+#include "cellbreak/meshes/sample.hpp"
+
 namespace cellbreak::fem {
 
 struct InterfaceLaw {
@@ -26,6 +29,12 @@ struct InterfaceLaw {
   double drop_fraction = 0.3;  // drop dissipation A = drop_fraction * Gc / 2 (>= 2 Q, see .cpp)
   double viscosity = 0.0;      // Gao-Bower: viscous traction viscosity * K * (jump increment)
 };
+
+// The law of a sample's interfaces: caps Cn and Ct, Gc = 2 gamma and mu from the material,
+// the penalty K = alpha E / dcl (dcl: `cell_size`, the mean cell size), the drop and the
+// viscosity from the run's settings.
+InterfaceLaw interface_law_for(const meshes::Material& material, const FemParameters& parameters,
+                               double cell_size);
 
 // Contact regime of a broken point: closed and sticking, closed and sliding, open.
 enum class ContactRegime { kStick, kSliding, kOpen };

@@ -1,14 +1,14 @@
 // ParaView output shared by both methods: the sample as polygons with cell data, the
 // interfaces file (line segments along cell edges with state, w/Gc, f_n, f_t: one
-// ParaView threshold on `state` shows the crack pattern of either method, DESIGN.md
-// "VTK output"), and the .pvd collection that ties a time series together. Every file
-// goes through a temporary name and a rename.
+// ParaView threshold on `state` shows the crack pattern of either method), and the .pvd collection
+// that ties a time series together. Every file goes through a temporary name and a rename.
 #pragma once
 
 #include <filesystem>
 #include <string>
 #include <vector>
 
+#include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
 class vtkPolyData;
@@ -27,8 +27,8 @@ void write_sample_vtp(const Sample& sample, const std::filesystem::path& path);
 struct InterfaceSegment {
   Vec2 p0;
   Vec2 p1;
-  int bond = 0;   // index in the sample's bond list
-  int state = 0;  // 0 intact, 1 yielding, 2 broken (BondStateKind order)
+  int bond = 0;                                  // index in the sample's bond list
+  BondStateKind state = BondStateKind::kIntact;  // written as 0 intact, 1 yielding, 2 broken
   double w_over_gc = 0;
   double f_n = 0;  // N per unit length of edge, compression > 0
   double f_t = 0;

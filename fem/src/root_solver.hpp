@@ -1,13 +1,15 @@
-// The direct solve of the tangent, made so that any number of MPI ranks repeats the serial
+// The linear solve of the tangent, made so that any number of MPI ranks repeats the serial
 // run bit for bit: the distributed tangent is gathered whole on rank 0, renumbered in an
-// order that does not depend on the partition, factored by MUMPS on PETSC_COMM_SELF, and the
-// solution broadcast to every rank. Vectors are full (every rank holds every entry) in
-// deal.II's numbering. Why: docs/fem.md, "Linear solves and MPI".
+// order that does not depend on the partition, solved there on PETSC_COMM_SELF (factored by
+// MUMPS, or CG preconditioned by BoomerAMG), and the solution broadcast to every rank.
+// Vectors are full (every rank holds every entry) in deal.II's numbering. Why: docs/fem.md,
+// "Linear solves and MPI".
 #pragma once
 
 #include <deal.II/dofs/dof_handler.h>
 #include <deal.II/lac/affine_constraints.h>
 #include <deal.II/lac/dynamic_sparsity_pattern.h>
+#include <deal.II/lac/petsc_precondition.h>
 #include <deal.II/lac/petsc_solver.h>
 #include <deal.II/lac/petsc_sparse_matrix.h>
 #include <deal.II/lac/solver_control.h>
@@ -24,24 +26,31 @@ namespace cellbreak::fem {
 std::vector<dealii::types::global_dof_index> partition_independent_order(
     const dealii::DoFHandler<2>& dof_handler);
 
-class RootDirectSolver {
+class RootSolver {
  public:
-  RootDirectSolver(std::vector<dealii::types::global_dof_index> order, MPI_Comm comm);
+  enum class Method { kMumps, kCgAmg };
+  RootSolver(Method method, std::vector<dealii::types::global_dof_index> order, MPI_Comm comm);
 
   // A new matrix layout (the pattern of the distributed tangent, deal.II numbering).
   void reinit(const dealii::DynamicSparsityPattern& pattern);
-  // The tangent was reassembled: the next solve gathers and factors it again.
+  // The tangent was reassembled: the next solve gathers it again (and factors it, or builds
+  // a new AMG hierarchy; the bordering solve of the same iteration reuses either).
   void tangent_changed() { stale_ = true; }
   // Collective. Rows of constrained dofs get `constrained_diagonal`: deal.II puts a local
   // average there, which is not on the assembly grid and so would depend on the partition.
-  void solve(const dealii::PETScWrappers::MPI::SparseMatrix& tangent,
+  // Returns the CG iterations (0 for MUMPS); throws std::runtime_error on every rank when
+  // the solve failed on rank 0.
+  long solve(const dealii::PETScWrappers::MPI::SparseMatrix& tangent,
              const dealii::AffineConstraints<double>& constraints, double constrained_diagonal,
              const dealii::Vector<double>& rhs, dealii::Vector<double>& solution);
 
  private:
   void gather(const dealii::PETScWrappers::MPI::SparseMatrix& tangent,
               const dealii::AffineConstraints<double>& constraints, double constrained_diagonal);
+  long solve_on_root(const dealii::PETScWrappers::MPI::Vector& b,
+                     dealii::PETScWrappers::MPI::Vector& x);
 
+  Method method_;
   std::vector<dealii::types::global_dof_index> dof_at_;     // canonical index -> dof
   std::vector<dealii::types::global_dof_index> canonical_;  // dof -> canonical index
   MPI_Comm comm_;
@@ -49,7 +58,8 @@ class RootDirectSolver {
   bool stale_ = true;
   dealii::PETScWrappers::SparseMatrix matrix_;  // rank 0: the tangent, canonical numbering
   dealii::SolverControl control_{1, 0.0};
-  std::unique_ptr<dealii::PETScWrappers::SparseDirectMUMPS> mumps_;  // rank 0
+  std::unique_ptr<dealii::PETScWrappers::SparseDirectMUMPS> mumps_;    // rank 0
+  std::unique_ptr<dealii::PETScWrappers::PreconditionBoomerAMG> amg_;  // rank 0
 };
 
 }  // namespace cellbreak::fem

@@ -1,4 +1,4 @@
-#include "root_direct_solver.hpp"
+#include "root_solver.hpp"
 
 #include <deal.II/base/mpi.h>
 #include <petscmat.h>
@@ -27,16 +27,18 @@ std::vector<types::global_dof_index> partition_independent_order(const DoFHandle
   return order;
 }
 
-RootDirectSolver::RootDirectSolver(std::vector<types::global_dof_index> order, MPI_Comm comm)
-    : dof_at_(std::move(order)),
+RootSolver::RootSolver(Method method, std::vector<types::global_dof_index> order, MPI_Comm comm)
+    : method_(method),
+      dof_at_(std::move(order)),
       canonical_(dof_at_.size(), numbers::invalid_dof_index),
       comm_(comm),
       root_(Utilities::MPI::this_mpi_process(comm) == 0) {
   for (std::size_t c = 0; c < dof_at_.size(); ++c) canonical_[dof_at_[c]] = c;
 }
 
-void RootDirectSolver::reinit(const DynamicSparsityPattern& pattern) {
-  mumps_.reset();  // a new matrix object: a new factorisation
+void RootSolver::reinit(const DynamicSparsityPattern& pattern) {
+  mumps_.reset();  // a new matrix object: a new factorisation or hierarchy
+  amg_.reset();
   stale_ = true;
   if (!root_) return;
   DynamicSparsityPattern renumbered(pattern.n_rows());
@@ -45,9 +47,8 @@ void RootDirectSolver::reinit(const DynamicSparsityPattern& pattern) {
   matrix_.reinit(renumbered);
 }
 
-void RootDirectSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
-                              const AffineConstraints<double>& constraints,
-                              double constrained_diagonal) {
+void RootSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
+                        const AffineConstraints<double>& constraints, double constrained_diagonal) {
   const PetscInt n = static_cast<PetscInt>(dof_at_.size());
   IS rows = nullptr;
   ISCreateStride(PETSC_COMM_SELF, root_ ? n : 0, 0, 1, &rows);
@@ -81,44 +82,77 @@ void RootDirectSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
     matrix_.compress(VectorOperation::insert);
   }
   MatDestroySubMatrices(count, &whole);
+  amg_.reset();  // one hierarchy per gathered tangent
   stale_ = false;
 }
 
-// PETSc refactors only when the matrix changed, so the second (bordering) solve of a Newton
-// iteration reuses the factorisation. A failure on rank 0 is broadcast so that no rank waits.
-void RootDirectSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
-                             const AffineConstraints<double>& constraints,
-                             double constrained_diagonal, const Vector<double>& rhs,
-                             Vector<double>& solution) {
+// MUMPS: PETSc refactors only when the matrix changed, so the second (bordering) solve of a
+// Newton iteration reuses the factorisation. CG: relative to the first residual in PETSc's
+// (preconditioned) norm; an absolute tolerance in force units would be compared with the
+// preconditioned residual, which is a displacement. Newton absorbs the inexact solve.
+long RootSolver::solve_on_root(const PETScWrappers::MPI::Vector& b, PETScWrappers::MPI::Vector& x) {
+  if (method_ == Method::kMumps) {
+    if (!mumps_)
+      mumps_ = std::make_unique<PETScWrappers::SparseDirectMUMPS>(control_, PETSC_COMM_SELF);
+    mumps_->solve(matrix_, x, b);
+    return 0;
+  }
+  if (!amg_) {
+    PETScWrappers::PreconditionBoomerAMG::AdditionalData data;
+    data.symmetric_operator = true;
+    amg_ = std::make_unique<PETScWrappers::PreconditionBoomerAMG>(matrix_, data);
+  }
+  ReductionControl control(5000, 1e-300, 1e-8);
+  PETScWrappers::SolverCG cg(control, PETSC_COMM_SELF);
+  try {
+    cg.solve(matrix_, x, b, *amg_);
+  } catch (const SolverControl::NoConvergence& e) {
+    // deal.II's message spans a screen; the CLI reports input and solver errors in one line.
+    throw std::runtime_error("CG + BoomerAMG did not converge in " + std::to_string(e.last_step) +
+                             " iterations (residual " + std::to_string(e.last_residual) +
+                             "); use --solver mumps");
+  }
+  return static_cast<long>(control.last_step());
+}
+
+// A failure on rank 0 is broadcast (with its message) so that no rank waits.
+long RootSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
+                       const AffineConstraints<double>& constraints, double constrained_diagonal,
+                       const Vector<double>& rhs, Vector<double>& solution) {
   if (stale_) gather(tangent, constraints, constrained_diagonal);
   const auto n = static_cast<types::global_dof_index>(dof_at_.size());
   std::vector<double> x_canonical(n, 0.0);
-  int failed = 0;
+  long status[2] = {0, 0};  // failed, iterations
   std::string message;
   if (root_) {
     try {
-      if (!mumps_)
-        mumps_ = std::make_unique<PETScWrappers::SparseDirectMUMPS>(control_, PETSC_COMM_SELF);
       PETScWrappers::MPI::Vector b(PETSC_COMM_SELF, n, n);
       PETScWrappers::MPI::Vector x(PETSC_COMM_SELF, n, n);
       for (types::global_dof_index c = 0; c < n; ++c) b(c) = rhs[dof_at_[c]];
       b.compress(VectorOperation::insert);
-      mumps_->solve(matrix_, x, b);
+      status[1] = solve_on_root(b, x);
       for (types::global_dof_index c = 0; c < n; ++c) x_canonical[c] = x(c);
     } catch (const std::exception& e) {
-      failed = 1;
+      status[0] = 1;
       message = e.what();
+      message = message.substr(0, message.find('\n'));
     }
   }
-  MPI_Bcast(&failed, 1, MPI_INT, 0, comm_);
-  if (failed != 0) {
-    const auto newline = message.find('\n');
-    throw std::runtime_error("fem: MUMPS failed on the tangent" +
-                             (message.empty() ? std::string() : ": " + message.substr(0, newline)));
+  MPI_Bcast(status, 2, MPI_LONG, 0, comm_);
+  if (status[0] != 0) {
+    int length = static_cast<int>(message.size());
+    MPI_Bcast(&length, 1, MPI_INT, 0, comm_);
+    message.resize(static_cast<std::size_t>(length));
+    MPI_Bcast(message.data(), length, MPI_CHAR, 0, comm_);
+    if (method_ == Method::kMumps)
+      throw std::runtime_error("fem: MUMPS failed on the tangent" +
+                               (message.empty() ? std::string() : ": " + message));
+    throw std::runtime_error("fem: " + message);
   }
   MPI_Bcast(x_canonical.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm_);
   solution.reinit(n);
   for (types::global_dof_index c = 0; c < n; ++c) solution[dof_at_[c]] = x_canonical[c];
+  return status[1];
 }
 
 }  // namespace cellbreak::fem

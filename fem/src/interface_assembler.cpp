@@ -1,0 +1,255 @@
+// Interface terms: the law at the matched points, their local residual and tangent in the
+// global frame, and the per-bond / per-pair aggregation of the point states.
+#include "interface_assembler.hpp"
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <algorithm>
+#include <array>
+
+#include "assembly_grid.hpp"
+#include "bond_force.hpp"
+
+namespace cellbreak::fem {
+
+using namespace dealii;
+
+namespace {
+
+// The contribution of one point q (side 1's point r) of a pair: traction and tangent of the
+// law in the local frame (n, t) turned into the global frame, against the jump's shape
+// functions B_i = (-N_i on side 0, N_i on side 1).
+struct PointContribution {
+  const FEFaceValues<2>& side0;
+  const FEFaceValues<2>& side1;
+  unsigned int n = 0;                         // dofs per cell
+  std::vector<std::array<double, 2>>& shape;  // 2 n jump shape values (x, y), workspace
+  FullMatrix<double>& k;
+  Vector<double>& r;
+
+  void add(const InterfaceResponse& response, const Tensor<1, 2>& normal, unsigned int q,
+           unsigned int q1, double jxw, bool with_matrix, bool symmetric_tangent) {
+    const double nx = normal[0], ny = normal[1];
+    const double tx = -ny, ty = nx;
+    const double traction[2] = {response.sigma * nx + response.tau * tx,
+                                response.sigma * ny + response.tau * ty};
+    const double e[2][2] = {{nx, ny}, {tx, ty}};  // local frame rows: n, t
+    auto tangent = response.tangent;
+    if (symmetric_tangent) tangent[0][1] = tangent[1][0] = 0.0;
+    double d[2][2] = {};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c)
+          for (int dd = 0; dd < 2; ++dd) d[c][dd] += tangent[a][b] * e[a][c] * e[b][dd];
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int c = 0; c < 2; ++c) {
+        shape[i][c] = -side0.shape_value_component(i, q, c);
+        shape[n + i][c] = side1.shape_value_component(i, q1, c);
+      }
+    for (unsigned int i = 0; i < 2 * n; ++i) {
+      r[i] += (shape[i][0] * traction[0] + shape[i][1] * traction[1]) * jxw;
+      if (!with_matrix) continue;
+      for (unsigned int j = 0; j < 2 * n; ++j) {
+        double v = 0.0;
+        for (int c = 0; c < 2; ++c)
+          for (int dd = 0; dd < 2; ++dd) v += shape[i][c] * d[c][dd] * shape[j][dd];
+        k(i, j) += v * jxw;
+      }
+    }
+  }
+};
+
+}  // namespace
+
+meshes::BondStateKind InterfaceTally::state() const {
+  if (points > 0 && broken == points) return meshes::BondStateKind::kBroken;
+  if (broken + yielding > 0) return meshes::BondStateKind::kYielding;
+  return meshes::BondStateKind::kIntact;
+}
+
+InterfaceTerms::InterfaceTerms(std::vector<FacePair> pairs, InterfacePoints points,
+                               const InterfaceLaw& law, bool implex, bool symmetric_tangent)
+    : pairs_(std::move(pairs)),
+      points_(std::move(points)),
+      law_(law),
+      implex_(implex),
+      symmetric_tangent_(symmetric_tangent),
+      committed_(points_.weight.size()),
+      previous_(points_.weight.size()),
+      trial_(points_.weight.size()) {}
+
+void InterfaceTerms::evaluate_points(std::size_t p, const std::vector<Vector<double>>& side0,
+                                     const std::vector<Vector<double>>& side1, double ratio) {
+  const unsigned int nq = points_.per_pair;
+  for (unsigned int q = 0; q < nq; ++q) {
+    const unsigned int r = pairs_[p].match[q];
+    const std::size_t k = p * nq + q;
+    const double nx = points_.normal[k][0], ny = points_.normal[k][1];
+    const double tx = -ny, ty = nx;
+    const double jx = side1[r][0] - side0[q][0];
+    const double jy = side1[r][1] - side0[q][1];
+    const double jump_n = jx * nx + jy * ny;
+    const double jump_t = jx * tx + jy * ty;
+    if (implex_)
+      trial_[k] =
+          evaluate_interface_point_implex(law_, committed_[k], previous_[k], ratio, jump_n, jump_t);
+    else
+      trial_[k] = evaluate_interface_point(law_, committed_[k], jump_n, jump_t);
+  }
+}
+
+void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, double ratio,
+                              const AssemblyGrid& grid, LinearSystem& system) {
+  const unsigned int n = d.fe.n_dofs_per_cell();
+  const unsigned int nq = points_.per_pair;
+  const bool with_matrix = system.with_matrix();
+  FEFaceValues<2> side0(d.mapping, d.fe, d.face_quadrature, update_values);
+  FEFaceValues<2> side1(d.mapping, d.fe, d.face_quadrature, update_values);
+  std::vector<Vector<double>> values0(nq, Vector<double>(2));
+  std::vector<Vector<double>> values1(nq, Vector<double>(2));
+  std::vector<std::array<double, 2>> shape(2 * n);
+  std::vector<types::global_dof_index> dofs(n);
+  std::vector<types::global_dof_index> both(2 * n);
+  FullMatrix<double> pair_k(2 * n, 2 * n);
+  Vector<double> pair_r(2 * n);
+  PointContribution point{side0, side1, n, shape, pair_k, pair_r};
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto& pair = pairs_[p];
+    side0.reinit(pair.cell0, pair.face0);
+    side1.reinit(pair.cell1, pair.face1);
+    side0.get_function_values(u, values0);
+    side1.get_function_values(u, values1);
+    evaluate_points(p, values0, values1, ratio);
+    if (!pair.cell0->is_locally_owned()) continue;
+    pair_k = 0.0;
+    pair_r = 0.0;
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t k = p * nq + q;
+      point.add(trial_[k], points_.normal[k], q, pair.match[q], points_.weight[k], with_matrix,
+                symmetric_tangent_);
+    }
+    round_to_grid(pair_r, grid.force);
+    if (with_matrix) round_to_grid(pair_k, grid.stiffness);
+    pair.cell0->get_dof_indices(dofs);
+    std::copy(dofs.begin(), dofs.end(), both.begin());
+    pair.cell1->get_dof_indices(dofs);
+    std::copy(dofs.begin(), dofs.end(), both.begin() + n);
+    system.add(pair_k, pair_r, both);
+  }
+}
+
+void InterfaceTerms::commit(double& viscous) {
+  previous_ = committed_;
+  for (std::size_t k = 0; k < trial_.size(); ++k) {
+    committed_[k] = trial_[k].state;
+    viscous += trial_[k].viscous_work * points_.weight[k];
+  }
+}
+
+void InterfaceTerms::restore(const std::vector<InterfacePointState>& committed,
+                             const std::vector<InterfacePointState>& previous) {
+  committed_ = committed;
+  previous_ = previous;
+}
+
+// The one aggregation: points added in pair order, then point order.
+template <typename GroupOf>
+std::vector<InterfaceTally> InterfaceTerms::tally(std::size_t n_groups, GroupOf group_of) const {
+  std::vector<InterfaceTally> tallies(n_groups);
+  const unsigned int nq = points_.per_pair;
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    auto& t = tallies[group_of(p)];
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t k = p * nq + q;
+      const auto& r = trial_[k];
+      const double nx = points_.normal[k][0], ny = points_.normal[k][1];
+      const double w = points_.weight[k];
+      // Traction on side 0 is sigma n + tau t; side 1 gets its opposite.
+      t.force_on_j.x -= (r.sigma * nx - r.tau * ny) * w;
+      t.force_on_j.y -= (r.sigma * ny + r.tau * nx) * w;
+      t.w += r.state.w * w;
+      t.length += w;
+      ++t.points;
+      if (r.state.broken)
+        ++t.broken;
+      else if (r.state.w > 0.0)
+        ++t.yielding;
+    }
+  }
+  return tallies;
+}
+
+std::vector<InterfaceTally> InterfaceTerms::tally_by_bond(std::size_t n_bonds) const {
+  return tally(n_bonds, [&](std::size_t p) { return static_cast<std::size_t>(pairs_[p].bond); });
+}
+
+std::vector<InterfaceTally> InterfaceTerms::tally_by_pair() const {
+  return tally(pairs_.size(), [](std::size_t p) { return p; });
+}
+
+InterfaceTotals InterfaceTerms::totals() const {
+  InterfaceTotals totals;
+  for (std::size_t k = 0; k < trial_.size(); ++k) {
+    const auto& r = trial_[k];
+    const double w = points_.weight[k];
+    totals.sigma_mean += r.sigma * w;
+    totals.tau_mean += r.tau * w;
+    totals.jump_n_mean += r.state.jump_n * w;
+    totals.jump_t_mean += r.state.jump_t * w;
+    totals.dissipated += r.state.w * w;
+    totals.friction += r.state.friction * w;
+    totals.elastic += 0.5 * (r.sigma * r.sigma + r.tau * r.tau) / law_.stiffness * w;
+    totals.max_penetration = std::max(totals.max_penetration, -r.state.jump_n);
+    totals.length += w;
+    ++totals.points;
+    if (r.state.broken) ++totals.broken_points;
+  }
+  if (totals.length > 0.0) {
+    totals.sigma_mean /= totals.length;
+    totals.tau_mean /= totals.length;
+    totals.jump_n_mean /= totals.length;
+    totals.jump_t_mean /= totals.length;
+  }
+  std::size_t n_bonds = 0;
+  for (const auto& pair : pairs_)
+    n_bonds = std::max(n_bonds, static_cast<std::size_t>(pair.bond) + 1);
+  for (const auto& bond : tally_by_bond(n_bonds)) {
+    const auto state = bond.state();
+    if (bond.points == 0) continue;
+    if (state == meshes::BondStateKind::kBroken) ++totals.broken_bonds;
+    if (state == meshes::BondStateKind::kYielding) ++totals.yielding_bonds;
+  }
+  return totals;
+}
+
+std::vector<meshes::InterfaceSegment> InterfaceTerms::segments(
+    const Vector<double>& u, const std::vector<meshes::Bond>& bonds) const {
+  std::vector<meshes::InterfaceSegment> segments;
+  const auto tallies = tally_by_pair();
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    const auto& pair = pairs_[p];
+    const auto& t = tallies[p];
+    meshes::InterfaceSegment s;
+    Point<2> ends[2];
+    for (unsigned int v = 0; v < 2; ++v) {
+      const unsigned int cv = GeometryInfo<2>::face_to_cell_vertices(pair.face0, v);
+      ends[v] = pair.cell0->vertex(cv);
+      ends[v][0] += u[pair.cell0->vertex_dof_index(cv, 0)];
+      ends[v][1] += u[pair.cell0->vertex_dof_index(cv, 1)];
+    }
+    s.p0 = {ends[0][0], ends[0][1]};
+    s.p1 = {ends[1][0], ends[1][1]};
+    s.bond = pair.bond;
+    s.state = t.state();
+    s.w_over_gc = t.w / t.length / law_.gc;
+    const auto [f_n, f_t] =
+        bond_force_components(t.force_on_j, bonds[static_cast<std::size_t>(pair.bond)].normal);
+    s.f_n = f_n / t.length;
+    s.f_t = f_t / t.length;
+    segments.push_back(s);
+  }
+  return segments;
+}
+
+}  // namespace cellbreak::fem

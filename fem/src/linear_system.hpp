@@ -1,0 +1,82 @@
+// The global system of a Newton iteration (private to fem/): the distributed tangent, the
+// residual and its derivative in the load parameter (dF/dlambda), both also gathered whole
+// on every rank, the constraints (fixed and driven edges), the sparsity of cells plus
+// interface pairs, and the partition-independent linear solve (root_solver.hpp).
+#pragma once
+
+#include <deal.II/base/index_set.h>
+#include <deal.II/dofs/dof_handler.h>
+#include <deal.II/lac/affine_constraints.h>
+#include <deal.II/lac/full_matrix.h>
+#include <deal.II/lac/petsc_sparse_matrix.h>
+#include <deal.II/lac/petsc_vector.h>
+#include <deal.II/lac/vector.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "face_pairs.hpp"
+#include "root_solver.hpp"
+
+namespace cellbreak::fem {
+
+// The assembly grid of this system (assembly_grid.hpp): the quanta local contributions are
+// rounded to before they are added.
+struct AssemblyGrid {
+  double force = 1.0;      // residuals, N
+  double stiffness = 1.0;  // tangent, N/m (also dF/dlambda, N per m of platen displacement)
+};
+
+class LinearSystem {
+ public:
+  LinearSystem(const dealii::DoFHandler<2>& dof_handler, RootSolver::Method method, MPI_Comm comm);
+
+  dealii::AffineConstraints<double>& constraints() { return constraints_; }
+  const dealii::AffineConstraints<double>& constraints() const { return constraints_; }
+  // After the constraints changed: the sparsity (every cell's block plus, for each face
+  // pair, the coupling of its two cells, which deal.II does not know about) and the matrix.
+  void rebuild(const std::vector<FacePair>& pairs);
+
+  // An assembly: zero, add the (rounded) local contributions, finish.
+  void begin_assembly(bool with_matrix);
+  bool with_matrix() const { return with_matrix_; }
+  void add(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
+           const std::vector<dealii::types::global_dof_index>& dofs);
+  void add(const dealii::Vector<double>& r,
+           const std::vector<dealii::types::global_dof_index>& dofs);
+  void add_lambda(const dealii::Vector<double>& r,
+                  const std::vector<dealii::types::global_dof_index>& dofs);
+  // `grounding` (on the grid) is added to the tangent's diagonal only (floating fragments).
+  void finish_assembly(double grounding);
+
+  const dealii::Vector<double>& residual() const { return residual_full_; }
+  const dealii::Vector<double>& residual_lambda() const { return residual_lambda_full_; }
+  // In the partition-independent order, so that every rank count takes the same decisions.
+  double residual_norm() const;
+
+  // Collective: solution = tangent^-1 rhs, full vectors; constrained entries set to zero.
+  // Rows of constrained dofs get `constrained_diagonal`. Returns the CG iterations (0 direct).
+  long solve(const dealii::Vector<double>& rhs, dealii::Vector<double>& solution,
+             double constrained_diagonal);
+
+ private:
+  void gather(const dealii::PETScWrappers::MPI::Vector& v, dealii::Vector<double>& full);
+
+  const dealii::DoFHandler<2>& dof_handler_;
+  MPI_Comm comm_;
+  dealii::IndexSet owned_;
+  dealii::AffineConstraints<double> constraints_;
+  dealii::PETScWrappers::MPI::SparseMatrix matrix_;
+  dealii::PETScWrappers::MPI::Vector residual_;
+  dealii::PETScWrappers::MPI::Vector residual_lambda_;
+  dealii::Vector<double> residual_full_;  // replicated on every rank, deal.II numbering
+  dealii::Vector<double> residual_lambda_full_;
+  dealii::PETScWrappers::MPI::Vector ghosted_;              // gather(): owned + all others
+  std::vector<dealii::types::global_dof_index> all_dofs_;   // 0 .. n_dofs - 1
+  std::vector<dealii::types::global_dof_index> dof_order_;  // partition-independent
+  RootSolver solver_;
+  bool with_matrix_ = false;
+};
+
+}  // namespace cellbreak::fem

@@ -1,0 +1,183 @@
+// Platen contact: the contact and friction law at one boundary point, and its assembly.
+#include "platen_contact.hpp"
+
+#include <deal.II/fe/fe_values.h>
+#include <deal.II/lac/full_matrix.h>
+
+#include <cmath>
+
+#include "assembly_grid.hpp"
+
+namespace cellbreak::fem {
+
+using namespace dealii;
+
+namespace {
+
+struct PlatenLaw {
+  double penalty = 0.0;
+  double friction = 0.0;
+  bool symmetric_tangent = false;
+};
+
+// Force on the body per unit length at one point and its derivatives in u_x, u_y, lambda.
+struct PlatenForce {
+  double fy = 0.0;  // fx is point.shear
+  double dfx_dux = 0.0, dfx_duy = 0.0, dfx_dl = 0.0;
+  double dfy_duy = 0.0, dfy_dl = 0.0;
+};
+
+// One boundary point against platen `side` (+1 top, -1 bottom) at `gap` (> 0: apart), u_x
+// = ux; `point` starts as the committed state and becomes the trial. Returns false when the
+// point carries nothing (off the platen, no IMPL-EX spring).
+bool platen_point(const PlatenLaw& law, int side, double gap, double ux,
+                  const PlatenPoint& committed, const PlatenPoint& previous, double ratio,
+                  bool friction_implex, PlatenPoint& point, PlatenForce& f) {
+  const double penalty = law.penalty;
+  point = committed;
+  // IMPL-EX friction (not for the probe step or a restored state: ratio 0): the shear is
+  // linear in u_x with the stick stiffness K about the slip extrapolated from the two last
+  // converged steps, or zero if the point was off the platen; what is committed is the
+  // implicit update below (slip, pressure, regime).
+  const ContactRegime was = committed.regime;  // used if friction_implex
+  if (gap > 0.0) {
+    point.slip = ux;
+    point.pressure = 0.0;
+    point.shear = 0.0;
+    point.regime = ContactRegime::kOpen;
+    if (!friction_implex || was == ContactRegime::kOpen) return false;
+  }
+  const double s = static_cast<double>(side);  // dp/du_y = s K (top: +, bottom: -)
+  if (gap <= 0.0) {
+    point.pressure = -penalty * gap;
+    const double shear_trial = penalty * (ux - point.slip);
+    const bool stick = std::abs(shear_trial) <= law.friction * point.pressure;
+    if (stick) {
+      point.shear = -shear_trial;
+      point.regime = ContactRegime::kStick;
+      f.dfx_dux = -penalty;
+    } else {
+      const double sign = shear_trial > 0.0 ? 1.0 : -1.0;
+      point.shear = -law.friction * point.pressure * sign;
+      point.slip = ux - law.friction * point.pressure * sign / penalty;
+      point.regime = ContactRegime::kSliding;
+      if (!law.symmetric_tangent) f.dfx_duy = -law.friction * sign * s * penalty;
+      f.dfx_dl = side > 0 ? -law.friction * sign * penalty : 0.0;
+    }
+  }
+  if (friction_implex) {
+    f.dfx_dux = f.dfx_duy = f.dfx_dl = 0.0;
+    point.shear = 0.0;
+    if (was != ContactRegime::kOpen) {
+      const double drift = was == ContactRegime::kSliding && previous.regime != ContactRegime::kOpen
+                               ? ratio * (committed.slip - previous.slip)
+                               : 0.0;
+      point.shear = -penalty * (ux - committed.slip - drift);
+      f.dfx_dux = -penalty;
+    }
+  }
+  f.fy = -s * point.pressure;
+  f.dfy_duy = gap <= 0.0 ? -penalty : 0.0;
+  f.dfy_dl = gap <= 0.0 && side > 0 ? -penalty : 0.0;
+  return true;
+}
+
+}  // namespace
+
+PlatenContact::PlatenContact(std::vector<OuterFace> outer, std::vector<double> weight, double top,
+                             double bottom, double penalty, bool symmetric_tangent)
+    : outer_(std::move(outer)),
+      weight_(std::move(weight)),
+      top_(top),
+      bottom_(bottom),
+      penalty_(penalty),
+      symmetric_tangent_(symmetric_tangent),
+      committed_(weight_.size()),
+      previous_(weight_.size()),
+      trial_(weight_.size()) {}
+
+void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, double lambda,
+                             double ratio, bool implex, const AssemblyGrid& grid,
+                             LinearSystem& system) {
+  const unsigned int n = d.fe.n_dofs_per_cell();
+  const unsigned int nq = d.face_quadrature.size();
+  const bool with_matrix = system.with_matrix();
+  const bool friction_implex = implex && ratio > 0.0;
+  const PlatenLaw law{penalty_, friction_, symmetric_tangent_};
+  FEFaceValues<2> boundary(d.mapping, d.fe, d.face_quadrature,
+                           update_values | update_quadrature_points);
+  std::vector<Vector<double>> values(nq, Vector<double>(2));
+  std::vector<types::global_dof_index> dofs(n);
+  Vector<double> face_r(n);
+  Vector<double> face_rl(n);
+  FullMatrix<double> face_k(n, n);
+  const double top = top_ - lambda;
+  top_force_ = 0.0;
+  bottom_force_ = 0.0;
+  for (std::size_t f = 0; f < outer_.size(); ++f) {
+    const auto& face = outer_[f];
+    boundary.reinit(face.cell, face.face);
+    boundary.get_function_values(u, values);
+    const bool mine = face.cell->is_locally_owned();
+    bool any = false;
+    face_r = 0.0;
+    face_rl = 0.0;
+    face_k = 0.0;
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t k = f * nq + q;
+      const double y = boundary.quadrature_point(q)[1] + values[q][1];
+      const double gap = face.platen > 0 ? top - y : y - bottom_;
+      PlatenForce force;
+      if (!platen_point(law, face.platen, gap, values[q][0], committed_[k], previous_[k], ratio,
+                        friction_implex, trial_[k], force))
+        continue;
+      any = true;
+      const PlatenPoint& point = trial_[k];
+      const double jxw = weight_[k];
+      (face.platen > 0 ? top_force_ : bottom_force_) += point.pressure * jxw;
+      if (!mine) continue;
+      for (unsigned int i = 0; i < n; ++i) {
+        const double nix = boundary.shape_value_component(i, q, 0);
+        const double niy = boundary.shape_value_component(i, q, 1);
+        face_r[i] -= (nix * point.shear + niy * force.fy) * jxw;
+        face_rl[i] -= (nix * force.dfx_dl + niy * force.dfy_dl) * jxw;
+        if (!with_matrix) continue;
+        for (unsigned int j = 0; j < n; ++j) {
+          const double njx = boundary.shape_value_component(j, q, 0);
+          const double njy = boundary.shape_value_component(j, q, 1);
+          face_k(i, j) -=
+              (nix * (force.dfx_dux * njx + force.dfx_duy * njy) + niy * force.dfy_duy * njy) * jxw;
+        }
+      }
+    }
+    if (!mine || !any) continue;
+    round_to_grid(face_r, grid.force);
+    round_to_grid(face_rl, grid.stiffness);  // N per m of platen displacement
+    if (with_matrix) round_to_grid(face_k, grid.stiffness);
+    face.cell->get_dof_indices(dofs);
+    system.add(face_k, face_r, dofs);
+    system.add_lambda(face_rl, dofs);
+  }
+}
+
+// Platen friction of the step, backward Euler: the sliding shear mu p times the move of the
+// slip reference (zero when the point sticks; p = 0 when it is open).
+void PlatenContact::commit(double& work) {
+  for (std::size_t k = 0; k < trial_.size(); ++k)
+    work +=
+        friction_ * trial_[k].pressure * std::abs(trial_[k].slip - committed_[k].slip) * weight_[k];
+  previous_ = committed_;
+  committed_ = trial_;
+}
+
+std::vector<double> PlatenContact::slips() const {
+  std::vector<double> slips;
+  for (const auto& p : committed_) slips.push_back(p.slip);
+  return slips;
+}
+
+void PlatenContact::restore_slips(const std::vector<double>& slips) {
+  for (std::size_t k = 0; k < committed_.size(); ++k) committed_[k].slip = slips[k];
+}
+
+}  // namespace cellbreak::fem

@@ -1,0 +1,62 @@
+// The rigid platens (private to fem/): penalty contact with Coulomb friction between the
+// outer boundary and two horizontal platens, the top one moved down by lambda, the bottom
+// one fixed; implicit friction, or IMPL-EX friction about the slip extrapolated from the
+// last two converged steps. Assembles the residual, dF/dlambda and the tangent, and
+// integrates the platen forces and their frictional work.
+#pragma once
+
+#include <deal.II/lac/vector.h>
+
+#include <array>
+#include <vector>
+
+#include "cellbreak/fem/interface_law.hpp"
+#include "discretisation.hpp"
+#include "face_pairs.hpp"
+#include "linear_system.hpp"
+
+namespace cellbreak::fem {
+
+struct PlatenPoint {
+  double slip = 0.0;                            // friction reference position of u_x
+  double pressure = 0.0;                        // normal force per unit length (compression > 0)
+  double shear = 0.0;                           // f_x on the body per unit length
+  ContactRegime regime = ContactRegime::kOpen;  // kOpen: not touching the platen
+};
+
+class PlatenContact {
+ public:
+  // top, bottom: the platens' initial heights (the highest and lowest mesh points).
+  PlatenContact(std::vector<OuterFace> outer, std::vector<double> weight, double top, double bottom,
+                double penalty, bool symmetric_tangent);
+
+  void set_friction(double friction) { friction_ = friction; }
+  double height() const { return top_ - bottom_; }
+  const std::vector<OuterFace>& faces() const { return outer_; }
+
+  // Every rank evaluates every point; faces of cells this rank owns are added. ratio:
+  // IMPL-EX extrapolation ratio (0: implicit friction).
+  void assemble(const Discretisation& d, const dealii::Vector<double>& u, double lambda,
+                double ratio, bool implex, const AssemblyGrid& grid, LinearSystem& system);
+  std::array<double, 2> forces() const { return {top_force_, bottom_force_}; }  // N
+  // Accepts the trial state; adds the step's frictional work (J) to `work`.
+  void commit(double& work);
+  std::vector<double> slips() const;  // committed
+  void restore_slips(const std::vector<double>& slips);
+
+ private:
+  std::vector<OuterFace> outer_;
+  std::vector<double> weight_;  // JxW, face * n_face_points + q
+  double top_ = 0.0;
+  double bottom_ = 0.0;
+  double penalty_ = 0.0;
+  bool symmetric_tangent_ = false;  // see InterfaceTerms
+  double friction_ = 0.4;
+  std::vector<PlatenPoint> committed_;
+  std::vector<PlatenPoint> previous_;  // IMPL-EX: the step before
+  std::vector<PlatenPoint> trial_;
+  double top_force_ = 0.0;
+  double bottom_force_ = 0.0;
+};
+
+}  // namespace cellbreak::fem
