@@ -13,8 +13,8 @@
 #include <limits>
 
 #include "assembly_grid.hpp"
-#include "bond_force.hpp"
 #include "bulk_elasticity.hpp"
+#include "cellbreak/meshes/bond_force.hpp"
 #include "discretisation.hpp"
 #include "face_pairs.hpp"
 #include "interface_assembler.hpp"
@@ -336,7 +336,7 @@ std::vector<meshes::BondResult> CohesiveModel::bond_results(std::size_t n_bonds)
     r.force = t.force_on_j;
     r.w = t.length > 0.0 ? t.w / t.length : t.w;
     if (b >= m.bonds.size()) continue;
-    const auto [f_n, f_t] = bond_force_components(r.force, m.bonds[b].normal);
+    const auto [f_n, f_t] = meshes::bond_force_components(r.force, m.bonds[b].normal);
     r.f_n = f_n;
     r.f_t = f_t;
   }

@@ -9,7 +9,7 @@
 #include <array>
 
 #include "assembly_grid.hpp"
-#include "bond_force.hpp"
+#include "cellbreak/meshes/bond_force.hpp"
 
 namespace cellbreak::fem {
 
@@ -243,8 +243,8 @@ std::vector<meshes::InterfaceSegment> InterfaceTerms::segments(
     s.bond = pair.bond;
     s.state = t.state();
     s.w_over_gc = t.w / t.length / law_.gc;
-    const auto [f_n, f_t] =
-        bond_force_components(t.force_on_j, bonds[static_cast<std::size_t>(pair.bond)].normal);
+    const auto [f_n, f_t] = meshes::bond_force_components(
+        t.force_on_j, bonds[static_cast<std::size_t>(pair.bond)].normal);
     s.f_n = f_n / t.length;
     s.f_t = f_t / t.length;
     segments.push_back(s);
