@@ -241,10 +241,6 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
     r.length = bond.length;
     r.branch = centroids[static_cast<std::size_t>(bond.cell_j)] -
                centroids[static_cast<std::size_t>(bond.cell_i)];
-    r.force = {-r.force.x, -r.force.y};  // bond_results gives the force on cell i
-    const meshes::BondForceComponents c = meshes::bond_force_components(r.force, bond.normal);
-    r.f_n = c.f_n;
-    r.f_t = c.f_t;
   }
 
   const auto& stats = model.statistics();

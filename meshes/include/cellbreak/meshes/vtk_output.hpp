@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
 class vtkPolyData;
@@ -27,8 +28,8 @@ void write_sample_vtp(const Sample& sample, const std::filesystem::path& path);
 struct InterfaceSegment {
   Vec2 p0;
   Vec2 p1;
-  int bond = 0;   // index in the sample's bond list
-  int state = 0;  // 0 intact, 1 yielding, 2 broken (BondStateKind order)
+  int bond = 0;                                  // index in the sample's bond list
+  BondStateKind state = BondStateKind::kIntact;  // written as 0 intact, 1 yielding, 2 broken
   double w_over_gc = 0;
   double f_n = 0;  // N per unit length of edge, compression > 0
   double f_t = 0;
