@@ -15,9 +15,9 @@
 
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
-#include "cellbreak/meshes/bond_force.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/failure_monitor.hpp"
+#include "cellbreak/meshes/fragments.hpp"
 #include "cellbreak/meshes/geometry.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
@@ -65,6 +65,273 @@ std::string curve_text(const std::vector<CurveRow>& rows) {
   return out.str();
 }
 
+// One Brazilian run, in the order of run(): set up, elastic probe, load steps to failure and
+// beyond, the state of Fc restored, result and files. Every rank runs the same steps.
+class BrazilianRun {
+ public:
+  BrazilianRun(const meshes::Sample& sample, const FemParameters& parameters,
+               const std::filesystem::path& output_dir, const std::string& sample_path)
+      : sample_(sample),
+        parameters_(parameters),
+        output_dir_(output_dir),
+        sample_path_(sample_path),
+        setup_(model_setup_for(sample, parameters)),
+        model_(setup_),
+        failure_(sample, {.split_fraction = parameters.split_fraction,
+                          .steps_after_failure = parameters.steps_after_failure}),
+        cohesive_(sample.bonds.size(), 1),
+        outputs_(!output_dir.empty()),
+        write_(model_.is_root() && outputs_) {
+    model_.use_platens(sample.loading.platen_friction);
+    if (write_) std::filesystem::create_directories(output_dir_ / "vtk");
+  }
+
+  meshes::Result run() {
+    probe();
+    load_to_failure();
+    const int last_step = step_;
+    const meshes::Energies final_energies = energies_now();
+    output(last_step, failure_.fragments().fragment_of_cell());
+    model_.restore(peak_);  // the state described by the result file
+    output(peak_step_, fragments_now());
+    meshes::Result result = make_result(last_step, final_energies);
+    if (write_) write_files(result);
+    return result;
+  }
+
+ private:
+  meshes::Energies energies_now() const {
+    return energies_of(model_, model_.interface_totals(), platen_work_);
+  }
+
+  // The cohesive flags of the committed state.
+  void update_cohesive() {
+    const std::vector<meshes::BondStateKind> states = model_.bond_states(sample_.bonds.size());
+    for (std::size_t b = 0; b < states.size(); ++b) cohesive_[b] = meshes::is_cohesive(states[b]);
+  }
+
+  std::vector<int> fragments_now() {
+    update_cohesive();
+    meshes::FragmentFinder finder(sample_);
+    finder.update(cohesive_);
+    return finder.fragment_of_cell();
+  }
+
+  // The failure criterion on the committed state of step_.
+  meshes::StepVerdict observe(double force) {
+    update_cohesive();
+    const bool lost =
+        failure_.peak_step() >= 0 && force < parameters_.stop_fraction * failure_.peak_force();
+    const meshes::StepVerdict v = failure_.observe({.step = step_,
+                                                    .cohesive = &cohesive_,
+                                                    .equilibrium_lost = lost,
+                                                    .counts_for_strength = true,
+                                                    .strength_force = force,
+                                                    .carried_force = force});
+    if (v.new_peak) {
+      peak_step_ = step_;
+      peak_ = model_.snapshot();
+      peak_energies_ = energies_now();
+    }
+    return v;
+  }
+
+  void record(int newton) {
+    const auto forces = model_.platen_forces();
+    const InterfaceTotals totals = model_.interface_totals();
+    const CurveRow& last = rows_.back();
+    platen_work_ += 0.5 * (forces[0] + last.force_top) * (model_.lambda() - last.lambda);
+    CurveRow row;
+    row.step = step_;
+    row.lambda = model_.lambda();
+    row.lateral = model_.lateral_expansion();
+    row.force_top = forces[0];
+    row.force_bottom = forces[1];
+    row.broken_bonds = totals.broken_bonds;
+    row.yielding_bonds = totals.yielding_bonds;
+    row.platen_work = platen_work_;
+    row.elastic = model_.bulk_elastic_energy() + totals.elastic;
+    row.dissipated = totals.dissipated;
+    row.friction = totals.friction + model_.platen_friction();
+    row.viscous = model_.viscous_dissipation();
+    row.newton = newton;
+    rows_.push_back(row);
+    newton_per_step_.push_back(newton);
+  }
+
+  void output(int step, const std::vector<int>& fragment_of_cell) {
+    if (!outputs_) return;
+    const std::string solution = fmt::format("solution_{:04d}.vtu", step);
+    const std::string interfaces = fmt::format("interfaces_{:04d}.vtp", step);
+    model_.write_solution_vtu(output_dir_ / "vtk" / solution, fragment_of_cell);
+    if (!write_) return;
+    meshes::write_interfaces_vtp(model_.interface_segments(), output_dir_ / "vtk" / interfaces);
+    std::erase_if(pvd_, [&](const auto& e) { return e.first == step; });  // written twice
+    // ParaView time = load-step number: unique and increasing (the load parameter is not
+    // monotonic past the peak).
+    pvd_.push_back({step, {static_cast<double>(step), solution, 0}});
+    pvd_.push_back({step, {static_cast<double>(step), interfaces, 1}});
+  }
+
+  // Elastic probe under platen displacement: gives the lateral expansion per unit force,
+  // hence the control's weight and its nominal increment.
+  void probe() {
+    const double force_estimate = 0.5 * std::numbers::pi * sample_.diameter * sample_.material.cn;
+    const double probe = 0.02 * force_estimate / sample_.material.young;
+    model_.set_step_size(0.0);
+    const NewtonReport report = model_.solve_displacement(probe);
+    if (!report.converged)
+      throw std::runtime_error("fem: Newton failed on the elastic probe step (check the mesh)");
+    model_.commit();
+    step_ = 1;
+    record(report.iterations);
+    const double probe_force = model_.platen_forces()[0];
+    if (!(probe_force > 0.0) || !(model_.lateral_expansion() > 0.0))
+      throw std::runtime_error("fem: the platens do not load the disk (no contact force)");
+    // Control: lateral expansion + weight * platen displacement, the weight a quarter of
+    // the elastic ratio (the lateral expansion dominates, as it must past the peak).
+    weight_ = 0.25 * model_.lateral_expansion() / model_.lambda();
+    nominal_ =
+        model_.control_value(weight_) / probe_force * force_estimate / parameters_.steps_to_peak;
+    peak_step_ = step_;
+    peak_ = model_.snapshot();
+    peak_energies_ = energies_now();
+    observe(probe_force);
+    if (parameters_.output_every > 0) output(step_, failure_.fragments().fragment_of_cell());
+  }
+
+  // Load steps under indirect control, halving the increment when Newton fails, until the
+  // run has failed and run its steps after failure, or a stop reason ends it.
+  void load_to_failure() {
+    double increment = nominal_;
+    int consecutive_cuts = 0;
+    while (step_ < parameters_.max_steps) {
+      model_.set_step_size(increment);
+      const NewtonReport report =
+          model_.solve_lateral(model_.control_value(weight_) + increment, weight_);
+      if (!report.converged) {
+        model_.revert();
+        ++step_cuts_;
+        if (++consecutive_cuts > parameters_.max_cuts) {
+          stop_reason_ = meshes::StopReason::kNewtonFailed;
+          return;
+        }
+        increment *= 0.5;
+        continue;
+      }
+      model_.commit();
+      ++step_;
+      record(report.iterations);
+      consecutive_cuts = 0;
+      increment = std::min(nominal_, 1.5 * increment);
+      const double force = model_.platen_forces()[0];
+      if (!std::isfinite(force) || !std::isfinite(model_.lambda()) ||
+          !std::isfinite(model_.lateral_expansion())) {
+        stop_reason_ = meshes::StopReason::kNonFinite;
+        return;
+      }
+      const meshes::StepVerdict verdict = observe(force);
+      const bool periodic = parameters_.output_every > 0 && step_ % parameters_.output_every == 0;
+      if (periodic || verdict.failed_now) output(step_, failure_.fragments().fragment_of_cell());
+      if (verdict.stop) {
+        stop_reason_ = meshes::StopReason::kFailed;
+        return;
+      }
+    }
+  }
+
+  meshes::Result make_result(int last_step, const meshes::Energies& final_energies) const {
+    meshes::Result result;
+    result.method = "fem";
+    result.law = sample_.material.law;
+    result.stop_reason = stop_reason_;
+    result.sample = meshes::summarise_sample(sample_, sample_path_);
+    failure_.fill(result.peak);
+    result.peak.time = model_.lambda();
+    result.peak.platen_displacement = model_.lambda();
+    result.peak.step = peak_step_;
+    meshes::fill_peak_stresses(result.peak, sample_.diameter, sample_.material.cn);
+    result.energies = final_energies;
+    result.energies_at_peak = peak_energies_;
+    // bond_results: force on cell j by cell i and its f_n, f_t (meshes/bond_force.hpp).
+    result.bonds = model_.bond_results(sample_.bonds.size());
+    std::vector<meshes::Vec2> centroids;
+    for (std::size_t c = 0; c < sample_.cells.size(); ++c)
+      centroids.push_back(meshes::centroid(meshes::cell_polygon(sample_, static_cast<int>(c))));
+    for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
+      const auto& bond = sample_.bonds[b];
+      auto& r = result.bonds[b];
+      r.cell_i = bond.cell_i;
+      r.cell_j = bond.cell_j;
+      r.length = bond.length;
+      r.branch = centroids[static_cast<std::size_t>(bond.cell_j)] -
+                 centroids[static_cast<std::size_t>(bond.cell_i)];
+    }
+    const auto& stats = model_.statistics();
+    long newton_total = 0;
+    for (const int n : newton_per_step_) newton_total += n;
+    result.solver_settings = to_json(parameters_);
+    result.solver_settings["interface_stiffness"] = model_.interface_stiffness();
+    result.solver_settings["cell_size"] = setup_.cell_size;
+    result.solver_settings["platen_friction"] = sample_.loading.platen_friction;
+    result.solver_settings["tangent_grounding"] = 1e-9 * sample_.material.young;
+    result.solver_statistics =
+        nlohmann::json{{"dofs", model_.n_dofs()},
+                       {"load_steps", last_step},
+                       {"newton_iterations", newton_total},
+                       {"newton_iterations_per_step", newton_per_step_},
+                       {"step_cuts", step_cuts_},
+                       {"linear_solves", stats.linear_solves},
+                       {"linear_iterations", stats.linear_iterations},
+                       {"mpi_ranks", model_.n_ranks()},
+                       {"interface_points", model_.interface_totals().points}};
+    result.timings = nlohmann::json{
+        {"assembly_seconds", stats.assembly_seconds},
+        {"solve_seconds", stats.solve_seconds},
+        {"wall_seconds",
+         std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count()}};
+    result.curve_csv = "curve.csv";
+    result.pvd = "vtk/fem.pvd";
+    return result;
+  }
+
+  void write_files(const meshes::Result& result) {
+    std::sort(pvd_.begin(), pvd_.end(), [](const auto& a, const auto& b) {
+      return a.first < b.first || (a.first == b.first && a.second.part < b.second.part);
+    });
+    std::vector<meshes::PvdEntry> entries;
+    for (const auto& e : pvd_) entries.push_back(e.second);
+    meshes::write_pvd(entries, output_dir_ / "vtk" / "fem.pvd");
+    write_file_atomically(output_dir_ / "curve.csv", curve_text(rows_));
+    meshes::write_result(result, output_dir_ / "result.json");
+  }
+
+  const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  const meshes::Sample& sample_;
+  const FemParameters& parameters_;
+  const std::filesystem::path output_dir_;
+  const std::string sample_path_;
+  const ModelSetup setup_;
+  CohesiveModel model_;
+  meshes::FailureMonitor failure_;
+  std::vector<char> cohesive_;
+  const bool outputs_;
+  const bool write_;
+
+  std::vector<CurveRow> rows_ = std::vector<CurveRow>(1);
+  std::vector<int> newton_per_step_;
+  std::vector<std::pair<int, meshes::PvdEntry>> pvd_;  // (step, entry)
+  double platen_work_ = 0.0;
+  int step_cuts_ = 0;
+  int step_ = 0;
+  double weight_ = 0.0;
+  double nominal_ = 0.0;
+  int peak_step_ = 0;
+  ModelSnapshot peak_;
+  meshes::Energies peak_energies_;
+  meshes::StopReason stop_reason_ = meshes::StopReason::kMaxSteps;
+};
+
 }  // namespace
 
 meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& parameters,
@@ -74,210 +341,7 @@ meshes::Result run_brazilian(const meshes::Sample& sample, const FemParameters& 
   if (sample.material.law != "plateau")
     throw InputError(sample_path + ": material.law: fem implements 'plateau' only, got '" +
                      sample.material.law + "'");
-  const auto wall_start = std::chrono::steady_clock::now();
-  const ModelSetup setup = model_setup_for(sample, parameters);
-  CohesiveModel model(setup);
-  model.use_platens(sample.loading.platen_friction);
-  const bool outputs = !output_dir.empty();
-  const bool write = model.is_root() && outputs;
-  const std::filesystem::path vtk_dir = output_dir / "vtk";
-  if (write) std::filesystem::create_directories(vtk_dir);
-
-  const double d = sample.diameter;
-  const double cn = sample.material.cn;
-  const double force_estimate = 0.5 * std::numbers::pi * d * cn;  // sigma_c = Cn
-
-  std::vector<CurveRow> rows(1);
-  std::vector<int> newton_per_step;
-  std::vector<std::pair<int, meshes::PvdEntry>> pvd;  // (step, entry)
-  double platen_work = 0.0;
-  int step_cuts = 0;
-  meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
-  meshes::FailureMonitor failure(sample, {.split_fraction = parameters.split_fraction,
-                                          .steps_after_failure = parameters.steps_after_failure});
-  std::vector<char> cohesive(sample.bonds.size(), 1);
-  // The failure criterion on the committed state of `step` (every rank alike).
-  const auto observe = [&](int step, double force) {
-    const auto bonds = model.bond_results(sample.bonds.size());
-    for (std::size_t b = 0; b < bonds.size(); ++b)
-      cohesive[b] = meshes::is_cohesive(bonds[b].state);
-    return failure.observe(
-        {.step = step,
-         .cohesive = &cohesive,
-         .equilibrium_lost =
-             failure.peak_step() >= 0 && force < parameters.stop_fraction * failure.peak_force(),
-         .counts_for_strength = true,
-         .strength_force = force,
-         .carried_force = force});
-  };
-
-  const auto record = [&](int step, int newton) {
-    const auto forces = model.platen_forces();
-    const InterfaceTotals totals = model.interface_totals();
-    const CurveRow& last = rows.back();
-    platen_work += 0.5 * (forces[0] + last.force_top) * (model.lambda() - last.lambda);
-    CurveRow row;
-    row.step = step;
-    row.lambda = model.lambda();
-    row.lateral = model.lateral_expansion();
-    row.force_top = forces[0];
-    row.force_bottom = forces[1];
-    row.broken_bonds = totals.broken_bonds;
-    row.yielding_bonds = totals.yielding_bonds;
-    row.platen_work = platen_work;
-    row.elastic = model.bulk_elastic_energy() + totals.elastic;
-    row.dissipated = totals.dissipated;
-    row.friction = totals.friction + model.platen_friction();
-    row.viscous = model.viscous_dissipation();
-    row.newton = newton;
-    rows.push_back(row);
-    newton_per_step.push_back(newton);
-  };
-  const auto output = [&](int step) {
-    if (!outputs) return;
-    const std::string solution = fmt::format("solution_{:04d}.vtu", step);
-    const std::string interfaces = fmt::format("interfaces_{:04d}.vtp", step);
-    model.write_solution_vtu(vtk_dir / solution);
-    if (!write) return;
-    meshes::write_interfaces_vtp(model.interface_segments(), vtk_dir / interfaces);
-    std::erase_if(pvd, [&](const auto& e) { return e.first == step; });  // written twice
-    // ParaView time = load-step number: unique and increasing (the load parameter is not
-    // monotonic past the peak).
-    pvd.push_back({step, {static_cast<double>(step), solution, 0}});
-    pvd.push_back({step, {static_cast<double>(step), interfaces, 1}});
-  };
-
-  // Elastic probe under platen displacement: gives the lateral expansion per unit force.
-  const double probe = 0.02 * force_estimate / sample.material.young;
-  model.set_step_size(0.0);
-  NewtonReport report = model.solve_displacement(probe);
-  if (!report.converged)
-    throw std::runtime_error("fem: Newton failed on the elastic probe step (check the mesh)");
-  model.commit();
-  int step = 1;
-  record(step, report.iterations);
-  const double probe_force = model.platen_forces()[0];
-  if (!(probe_force > 0.0) || !(model.lateral_expansion() > 0.0))
-    throw std::runtime_error("fem: the platens do not load the disk (no contact force)");
-  // Control: lateral expansion + weight * platen displacement, the weight a quarter of
-  // the elastic ratio (the lateral expansion dominates, as it must past the peak).
-  const double weight = 0.25 * model.lateral_expansion() / model.lambda();
-  const double nominal =
-      model.control_value(weight) / probe_force * force_estimate / parameters.steps_to_peak;
-
-  int peak_step = step;
-  ModelSnapshot peak = model.snapshot();
-  meshes::Energies peak_energies = energies_of(model, model.interface_totals(), platen_work);
-  observe(step, probe_force);
-  double increment = nominal;
-  int consecutive_cuts = 0;
-  if (parameters.output_every > 0) output(step);
-  while (step < parameters.max_steps) {
-    model.set_step_size(increment);
-    report = model.solve_lateral(model.control_value(weight) + increment, weight);
-    if (!report.converged) {
-      model.revert();
-      ++step_cuts;
-      if (++consecutive_cuts > parameters.max_cuts) {
-        stop_reason = meshes::StopReason::kNewtonFailed;
-        break;
-      }
-      increment *= 0.5;
-      continue;
-    }
-    model.commit();
-    ++step;
-    record(step, report.iterations);
-    consecutive_cuts = 0;
-    increment = std::min(nominal, 1.5 * increment);
-    const double force = model.platen_forces()[0];
-    if (!std::isfinite(force) || !std::isfinite(model.lambda()) ||
-        !std::isfinite(model.lateral_expansion())) {
-      stop_reason = meshes::StopReason::kNonFinite;
-      break;
-    }
-    const meshes::StepVerdict verdict = observe(step, force);
-    if (verdict.new_peak) {
-      peak_step = step;
-      peak = model.snapshot();
-      peak_energies = energies_of(model, model.interface_totals(), platen_work);
-    }
-    const bool periodic = parameters.output_every > 0 && step % parameters.output_every == 0;
-    if (periodic || verdict.failed_now) output(step);
-    if (verdict.stop) {
-      stop_reason = meshes::StopReason::kFailed;
-      break;
-    }
-  }
-  const int last_step = step;
-  const meshes::Energies final_energies = energies_of(model, model.interface_totals(), platen_work);
-  output(last_step);
-
-  // The state described by the result file is the peak.
-  model.restore(peak);
-  output(peak_step);
-
-  meshes::Result result;
-  result.method = "fem";
-  result.law = sample.material.law;
-  result.stop_reason = stop_reason;
-  result.sample = meshes::summarise_sample(sample, sample_path);
-  failure.fill(result.peak);
-  result.peak.time = model.lambda();
-  result.peak.platen_displacement = model.lambda();
-  result.peak.step = peak_step;
-  meshes::fill_peak_stresses(result.peak, d, cn);
-  result.energies = final_energies;
-  result.energies_at_peak = peak_energies;
-  result.bonds = model.bond_results(sample.bonds.size());
-  std::vector<meshes::Vec2> centroids;
-  for (std::size_t c = 0; c < sample.cells.size(); ++c)
-    centroids.push_back(meshes::centroid(meshes::cell_polygon(sample, static_cast<int>(c))));
-  for (std::size_t b = 0; b < sample.bonds.size(); ++b) {
-    const auto& bond = sample.bonds[b];
-    auto& r = result.bonds[b];
-    r.cell_i = bond.cell_i;
-    r.cell_j = bond.cell_j;
-    r.length = bond.length;
-    r.branch = centroids[static_cast<std::size_t>(bond.cell_j)] -
-               centroids[static_cast<std::size_t>(bond.cell_i)];
-  }
-
-  const auto& stats = model.statistics();
-  long newton_total = 0;
-  for (const int n : newton_per_step) newton_total += n;
-  result.solver_settings = to_json(parameters);
-  result.solver_settings["interface_stiffness"] = model.interface_stiffness();
-  result.solver_settings["cell_size"] = setup.cell_size;
-  result.solver_settings["platen_friction"] = sample.loading.platen_friction;
-  result.solver_settings["tangent_grounding"] = 1e-9 * sample.material.young;
-  result.solver_statistics = nlohmann::json{{"dofs", model.n_dofs()},
-                                            {"load_steps", last_step},
-                                            {"newton_iterations", newton_total},
-                                            {"newton_iterations_per_step", newton_per_step},
-                                            {"step_cuts", step_cuts},
-                                            {"linear_solves", stats.linear_solves},
-                                            {"linear_iterations", stats.linear_iterations},
-                                            {"mpi_ranks", model.n_ranks()},
-                                            {"interface_points", model.interface_totals().points}};
-  result.timings = nlohmann::json{
-      {"assembly_seconds", stats.assembly_seconds},
-      {"solve_seconds", stats.solve_seconds},
-      {"wall_seconds",
-       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count()}};
-  result.curve_csv = "curve.csv";
-  result.pvd = "vtk/fem.pvd";
-  if (write) {
-    std::sort(pvd.begin(), pvd.end(), [](const auto& a, const auto& b) {
-      return a.first < b.first || (a.first == b.first && a.second.part < b.second.part);
-    });
-    std::vector<meshes::PvdEntry> entries;
-    for (const auto& e : pvd) entries.push_back(e.second);
-    meshes::write_pvd(entries, vtk_dir / "fem.pvd");
-    write_file_atomically(output_dir / "curve.csv", curve_text(rows));
-    meshes::write_result(result, output_dir / "result.json");
-  }
-  return result;
+  return BrazilianRun(sample, parameters, output_dir, sample_path).run();
 }
 
 }  // namespace cellbreak::fem
