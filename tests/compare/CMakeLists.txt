@@ -18,3 +18,12 @@ add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
 cellbreak_add_test(compare_report_tests
   SOURCES report_test.cpp
   LIBS cellbreak_compare)
+
+# Both methods through the CLI on one sheared bond (the bond-force convention): needs the
+# `cellbreak fem` subcommand.
+if(CELLBREAK_BUILD_FEM)
+  cellbreak_add_test(compare_bond_force_convention_tests
+    SOURCES bond_force_convention_test.cpp
+    LIBS cellbreak_meshes ${VTK_LIBRARIES})
+  add_dependencies(compare_bond_force_convention_tests cellbreak)
+endif()
