@@ -23,3 +23,12 @@ cellbreak_add_test(compare_command_tests
   SOURCES compare_command_test.cpp
   LIBS cellbreak_compare)
 add_dependencies(compare_command_tests cellbreak)
+
+# Both methods through the CLI on one sheared bond (the bond-force convention): needs the
+# `cellbreak fem` subcommand.
+if(CELLBREAK_BUILD_FEM)
+  cellbreak_add_test(compare_bond_force_convention_tests
+    SOURCES bond_force_convention_test.cpp
+    LIBS cellbreak_meshes ${VTK_LIBRARIES})
+  add_dependencies(compare_bond_force_convention_tests cellbreak)
+endif()
