@@ -29,6 +29,7 @@
 // (segments in current coordinates, strains ~1e-6: 1e-4). Each method runs once for the
 // whole suite (a few seconds): DEM 50 load steps, FEM the probe and two load steps.
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <vtkCell.h>
 #include <vtkCellData.h>
 #include <vtkDataArray.h>
@@ -187,7 +188,9 @@ class BondForceConvention : public ::testing::Test {
   static void SetUpTestSuite() {
     const char* exe = std::getenv("CELLBREAK_EXE");
     if (exe == nullptr) return;
-    const fs::path dir = fs::temp_directory_path() / "cellbreak_bond_force_convention";
+    // One directory per test process: ctest runs the tests of this suite in parallel.
+    const fs::path dir = fs::temp_directory_path() /
+                         ("cellbreak_bond_force_convention_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::create_directories(dir);
     sample_ = split_disk_sample(0.05);
