@@ -152,6 +152,83 @@ bool step_is_finite(const Simulation& sim, const StepReport& report, double disp
   return std::isfinite(sum);
 }
 
+// NLGS figures over the run.
+struct SolverTally {
+  std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
+  std::int64_t first_unconverged = -1;
+  int max_iterations = 0;
+  double max_residual = 0.0;
+
+  void add(const StepReport& report, std::int64_t step) {
+    iterations += report.nlgs.iterations;
+    local_solves += report.nlgs.local_solves;
+    max_iterations = std::max(max_iterations, report.nlgs.iterations);
+    max_residual = std::max(max_residual, report.nlgs.residual);
+    if (!report.nlgs.converged && unconverged++ == 0) first_unconverged = step;
+  }
+};
+
+// Per bond (sample order) at the frame `peak`; broke_at_load from the applied force of the
+// step at which the bond lost its last point.
+std::vector<meshes::BondResult> bond_results(const meshes::Sample& sample, const Frame& peak,
+                                             const std::vector<double>& step_load) {
+  std::vector<meshes::BondResult> bonds;
+  for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
+    const BondFrame& b = peak.bonds[k];
+    const int i = sample.bonds[k].cell_i, j = sample.bonds[k].cell_j;
+    meshes::BondResult br;
+    br.cell_i = i;
+    br.cell_j = j;
+    br.state = b.state;
+    br.force = b.force;
+    br.branch = {peak.x[j] - peak.x[i], peak.y[j] - peak.y[i]};
+    br.length = sample.bonds[k].length;
+    br.w = b.w;
+    br.f_n = b.f_n;
+    br.f_t = b.f_t;
+    if (b.broke_step >= 0) {
+      br.broke_at_load = step_load.at(static_cast<std::size_t>(b.broke_step));
+      br.break_mode = to_string(b.mode);
+    }
+    bonds.push_back(br);
+  }
+  return bonds;
+}
+
+nlohmann::json statistics_json(std::int64_t steps, const SolverTally& t,
+                               const AdaptiveLoad& control, const Frame& peak, const Frame& last) {
+  nlohmann::json stats = nlohmann::json::object();
+  stats["steps"] = steps;
+  stats["total_iterations"] = t.iterations;
+  stats["mean_iterations"] = steps > 0 ? static_cast<double>(t.iterations) / steps : 0.0;
+  stats["max_iterations_in_a_step"] = t.max_iterations;
+  stats["unconverged_steps"] = t.unconverged;
+  stats["coarse_steps"] = control.coarse_steps();
+  stats["redone_steps"] = control.redone_steps();
+  stats["max_final_residual"] = t.max_residual;
+  stats["local_solves"] = t.local_solves;
+  stats["broken_bonds_at_peak"] = peak.broken_bonds;
+  stats["broken_bonds_at_end"] = last.broken_bonds;
+  return stats;
+}
+
+void fill_info(BrazilianRunInfo& info, const Simulation& sim, std::int64_t steps,
+               const SolverTally& t, const AdaptiveLoad& control, const Frame& last) {
+  info.steps = steps;
+  info.local_solves = t.local_solves;
+  info.mean_iterations = steps > 0 ? static_cast<double>(t.iterations) / steps : 0.0;
+  info.unconverged_steps = t.unconverged;
+  info.coarse_steps = control.coarse_steps();
+  info.redone_steps = control.redone_steps();
+  info.first_unconverged_step = t.first_unconverged;
+  info.broken_at_end.clear();
+  info.w_at_end.clear();
+  for (std::size_t k = 0; k < last.bonds.size(); ++k) {
+    if (sim.bond_broken(static_cast<int>(k))) info.broken_at_end.push_back(static_cast<int>(k));
+    info.w_at_end.push_back(last.bonds[k].w);
+  }
+}
+
 }  // namespace
 
 meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,
@@ -187,11 +264,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   Frame peak;
   bool have_peak = false;
   meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
-  std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
-  int max_iter = 0;
-  std::int64_t first_unconverged = -1;
+  SolverTally tally;
   int lost_run = 0;  // consecutive converged steps out of equilibrium
-  double max_residual = 0.0;
   StepReport report;
   std::int64_t step = 0;
   while (step < settings.max_steps) {
@@ -216,11 +290,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
       stop_reason = meshes::StopReason::kNonFinite;
       break;
     }
-    iterations += report.nlgs.iterations;
-    local_solves += report.nlgs.local_solves;
-    max_iter = std::max(max_iter, report.nlgs.iterations);
-    max_residual = std::max(max_residual, report.nlgs.residual);
-    if (!report.nlgs.converged && unconverged++ == 0) first_unconverged = step;
+    tally.add(report, step);
 
     const bool equilibrium =
         std::abs(report.bottom_force - load) <= settings.equilibrium_tolerance * load;
@@ -273,19 +343,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.method = "dem";
   r.law = to_string(settings.simulation.law);
   r.solver_settings = settings_to_json(settings);
-  nlohmann::json stats = nlohmann::json::object();
-  stats["steps"] = step;
-  stats["total_iterations"] = iterations;
-  stats["mean_iterations"] = step > 0 ? static_cast<double>(iterations) / step : 0.0;
-  stats["max_iterations_in_a_step"] = max_iter;
-  stats["unconverged_steps"] = unconverged;
-  stats["coarse_steps"] = control.coarse_steps();
-  stats["redone_steps"] = control.redone_steps();
-  stats["max_final_residual"] = max_residual;
-  stats["local_solves"] = local_solves;
-  stats["broken_bonds_at_peak"] = peak.broken_bonds;
-  stats["broken_bonds_at_end"] = last.broken_bonds;
-  r.solver_statistics = stats;
+  r.solver_statistics = statistics_json(step, tally, control, peak, last);
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
   // Fc is the largest applied force in equilibrium before the failure step; without a
@@ -297,25 +355,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   meshes::fill_peak_stresses(r.peak, d, sample.material.cn);
   r.energies = to_energies(last.energies);
   r.energies_at_peak = to_energies(peak.energies);
-  for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
-    const BondFrame& b = peak.bonds[k];
-    const int i = sample.bonds[k].cell_i, j = sample.bonds[k].cell_j;
-    meshes::BondResult br;
-    br.cell_i = i;
-    br.cell_j = j;
-    br.state = b.state;
-    br.force = b.force;
-    br.branch = {peak.x[j] - peak.x[i], peak.y[j] - peak.y[i]};
-    br.length = sample.bonds[k].length;
-    br.w = b.w;
-    br.f_n = b.f_n;
-    br.f_t = b.f_t;
-    if (b.broke_step >= 0) {
-      br.broke_at_load = step_load.at(b.broke_step);
-      br.break_mode = to_string(b.mode);
-    }
-    r.bonds.push_back(br);
-  }
+  r.bonds = bond_results(sample, peak, step_load);
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/dem.pvd";
   if (settings.write_files) {
@@ -327,21 +367,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     write_file_atomically(out_dir / "curve.csv", curve.str());
     meshes::write_result(r, out_dir / "result.json");
   }
-  if (info != nullptr) {
-    info->steps = step;
-    info->local_solves = local_solves;
-    info->mean_iterations = step > 0 ? static_cast<double>(iterations) / step : 0.0;
-    info->unconverged_steps = unconverged;
-    info->coarse_steps = control.coarse_steps();
-    info->redone_steps = control.redone_steps();
-    info->first_unconverged_step = first_unconverged;
-    info->broken_at_end.clear();
-    info->w_at_end.clear();
-    for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
-      if (sim.bond_broken(static_cast<int>(k))) info->broken_at_end.push_back(static_cast<int>(k));
-      info->w_at_end.push_back(last.bonds[k].w);
-    }
-  }
+  if (info != nullptr) fill_info(*info, sim, step, tally, control, last);
   return r;
 }
 
