@@ -1,8 +1,10 @@
-# The one `cellbreak` executable: argument parsing and dispatch to the modules.
-add_executable(cellbreak main.cpp sample_command.cpp)
-target_link_libraries(cellbreak PRIVATE cellbreak_meshes CLI11::CLI11 fmt::fmt)
-target_compile_definitions(cellbreak PRIVATE CELLBREAK_VERSION="${CELLBREAK_VERSION_STRING}")
-cellbreak_warnings(cellbreak)
+# The one `cellbreak` executable: argument parsing and dispatch to the modules. The
+# subcommands are a library (cellbreak_cli) so that the tests walk the same option
+# definitions the executable parses (tests/app).
+add_library(cellbreak_cli STATIC cli.cpp numeric_option.cpp run_directory.cpp sample_command.cpp)
+target_include_directories(cellbreak_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cellbreak_cli PUBLIC cellbreak_meshes CLI11::CLI11 PRIVATE fmt::fmt)
+cellbreak_warnings(cellbreak_cli)
 
 # Subcommands of the solver and analysis modules: <module>_command.cpp links cellbreak_<module>.
 foreach(module dem fem compare)
@@ -10,9 +12,14 @@ foreach(module dem fem compare)
     continue()
   endif()
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}_command.cpp)
-    target_sources(cellbreak PRIVATE ${module}_command.cpp)
-    target_link_libraries(cellbreak PRIVATE cellbreak_${module})
+    target_sources(cellbreak_cli PRIVATE ${module}_command.cpp)
+    target_link_libraries(cellbreak_cli PUBLIC cellbreak_${module})
     string(TOUPPER ${module} upper)
-    target_compile_definitions(cellbreak PRIVATE CELLBREAK_HAVE_${upper}_COMMAND=1)
+    target_compile_definitions(cellbreak_cli PUBLIC CELLBREAK_HAVE_${upper}_COMMAND=1)
   endif()
 endforeach()
+
+add_executable(cellbreak main.cpp)
+target_link_libraries(cellbreak PRIVATE cellbreak_cli)
+target_compile_definitions(cellbreak PRIVATE CELLBREAK_VERSION="${CELLBREAK_VERSION_STRING}")
+cellbreak_warnings(cellbreak)

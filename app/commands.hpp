@@ -4,6 +4,8 @@
 // cellbreak::InputError (one line, caught in main).
 #pragma once
 
+#include <string>
+
 #include <CLI/CLI.hpp>
 
 namespace cellbreak::app {
@@ -13,5 +15,18 @@ void add_dem_command(CLI::App& app, int& status);
 void add_fem_command(CLI::App& app, int& status);
 // compare, campaign and validate
 void add_compare_commands(CLI::App& app, int& status);
+
+// Every subcommand this build has, on `app` (the one definition of the CLI: main runs it,
+// the tests walk its options).
+void add_all_commands(CLI::App& app, int& status);
+
+// Parses and runs; returns the exit status (0 ok, 1 verdict failed, 2 bad input, 3 solver
+// failure) after printing any error as one line.
+int run_cli(CLI::App& app, int argc, char** argv);
+
+// A run's stop_reason that means the solver failed (exit 3) rather than the test ended.
+inline bool solver_failed(const std::string& stop_reason) {
+  return stop_reason == "newton-failed" || stop_reason == "non-finite";
+}
 
 }  // namespace cellbreak::app

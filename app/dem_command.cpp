@@ -1,75 +1,114 @@
 // `cellbreak dem sample.json -o DIR`: the Contact Dynamics Brazilian test of one sample.
-// Every solver parameter can be set here; the values used are recorded in result.json.
-// Bad input (invalid sample, non-positive time step or tolerance, ...) is reported before
-// any output is written.
+// Every solver option is bound to the field of dem::BrazilianSettings it sets, so each
+// default exists once (in the settings structs; the sample's own law, time step, load
+// increment and frictions unless overridden). Every number carries its range; the derived
+// quantities (force increment, platen travel per step) are checked before the run, and
+// bad input is reported before any output is written. Exit 3 when the solver stopped on
+// a non-finite state.
+#include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 #include <optional>
 #include <string>
+
+#include <fmt/format.h>
 
 #include "cellbreak/dem/bond_law.hpp"
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
+#include "numeric_option.hpp"
+#include "run_directory.hpp"
 
 namespace cellbreak::app {
 
 namespace {
 
+using meshes::QuantityRange;
+
+// Ranges of the DEM's own settings (the sample's quantities are in quantity_range.hpp).
+constexpr QuantityRange kThetaMethod{0.5, 1.0};
+constexpr QuantityRange kTolerance{1e-14, 1.0};
+constexpr QuantityRange kIterations{1.0, 1e6, false, false, true};
+constexpr QuantityRange kAlertDistance{1e-9, 1.0, false, false, false, true};  // m; 0: auto
+constexpr QuantityRange kParallelSine{1e-6, 0.5};
+constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  // m; 0: auto
+constexpr QuantityRange kPlatenMass{1e-9, 1e9, false, false, false, true};      // kg/m; 0: auto
+constexpr QuantityRange kEquilibriumTolerance{1e-6, 1.0};
+constexpr QuantityRange kStopFraction{0.01, 0.99};
+constexpr QuantityRange kTravelFraction{1e-6, 1.0};
+constexpr QuantityRange kSteps{1.0, 1e9, false, false, true};
+constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
+constexpr QuantityRange kStep{0.0, 1e9, false, false, true};
+
 struct DemOptions {
   std::string sample;
   std::string output = "dem";
+  dem::BrazilianSettings settings;  // the defaults of every solver option
+  // Defaults taken from the sample unless given.
   std::optional<std::string> law;
   std::optional<double> time_step, load_increment, platen_friction, mu;
-  double theta = 0.5;
-  double tolerance = 1e-5;
-  int max_iterations = 2000;
-  double alert_distance = 0.0;
-  double parallel_sine = 1e-2;
-  double viability_gap = 0.0;
-  bool unscaled_warm_start = false;
-  double platen_mass = 0.0;
-  double equilibrium_tolerance = 0.02;
-  double stop_fraction = 0.5;
-  double travel_fraction = 0.01;
-  std::int64_t max_steps = 1000000;
-  int output_every = 2000;
-  int dump_step = -1;
+  std::optional<std::int64_t> dump_step;
+  bool overwrite = false;
+  bool dry_run = false;
   bool quiet = false;
 };
+
+// The numbers the run derives from the sample and the settings, all finite before it
+// starts: the force increment per step and the platen's free travel in one step under it
+// (a time step so large that the platen would cross a tenth of the disk in one step
+// cannot resolve the test).
+void check_derived(const meshes::Sample& sample, const dem::BrazilianSettings& s) {
+  const double d = sample.diameter;
+  const double h = s.simulation.time_step;
+  const double df = s.load_increment * sample.material.cn * d;
+  const double cells_mass = sample.material.density * std::numbers::pi * 0.25 * d * d;
+  const double platen_mass = s.simulation.platen_mass > 0.0 ? s.simulation.platen_mass : cells_mass;
+  const double travel = h * h * df / platen_mass;
+  if (!std::isfinite(df) || !(df > 0.0) || !std::isfinite(df / h)) {
+    throw InputError(fmt::format(
+        "cellbreak dem: load increment: the force increment load_increment * Cn * d = {} N is "
+        "not a positive finite number",
+        df));
+  }
+  if (!std::isfinite(cells_mass) || !(cells_mass > 0.0) || !std::isfinite(travel)) {
+    throw InputError("cellbreak dem: the sample's mass (density * disk area) is not finite");
+  }
+  if (travel > 0.1 * d) {
+    throw InputError(fmt::format(
+        "--time-step: the platen would travel {:.3g} d in one step under one load increment "
+        "(h^2 dF / m must stay below 0.1 d): time step or load increment too large for this "
+        "sample",
+        travel / d));
+  }
+}
 
 void run(const DemOptions& o, int& status) {
   meshes::Sample sample = meshes::read_sample(o.sample);
   if (o.platen_friction) sample.loading.platen_friction = *o.platen_friction;
   if (o.mu) sample.material.mu = *o.mu;
   if (o.law) {
-    dem::bond_law_from_string(*o.law, "cellbreak dem: --law");
+    dem::bond_law_from_string(*o.law, "--law");
     sample.material.law = *o.law;
   }
-  if (sample.loading.platen_friction < 0.0 || sample.material.mu < 0.0) {
-    throw InputError("cellbreak dem: friction coefficients must be >= 0");
-  }
-  dem::BrazilianSettings s = dem::settings_from_sample(sample);
-  if (o.time_step) s.simulation.time_step = *o.time_step;
-  if (o.load_increment) s.load_increment = *o.load_increment;
-  s.simulation.theta = o.theta;
-  s.simulation.nlgs.tolerance = o.tolerance;
-  s.simulation.nlgs.max_iterations = o.max_iterations;
-  s.simulation.alert_distance = o.alert_distance;
-  s.simulation.parallel_sine = o.parallel_sine;
-  s.simulation.viability_gap = o.viability_gap;
-  s.simulation.scale_warm_start = !o.unscaled_warm_start;
-  s.simulation.platen_mass = o.platen_mass;
-  s.equilibrium_tolerance = o.equilibrium_tolerance;
-  s.stop_reaction_fraction = o.stop_fraction;
-  s.travel_fraction = o.travel_fraction;
-  s.max_steps = o.max_steps;
-  s.output_every = o.output_every;
-  s.dump_local_problem_step = o.dump_step;
+  dem::BrazilianSettings s = o.settings;
+  const dem::BrazilianSettings from_sample = dem::settings_from_sample(sample);
+  s.simulation.law = from_sample.simulation.law;
+  s.simulation.time_step = o.time_step.value_or(from_sample.simulation.time_step);
+  s.load_increment = o.load_increment.value_or(from_sample.load_increment);
+  s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
   dem::validate_settings(s, "cellbreak dem");
+  check_derived(sample, s);
+  claim_run_directory(o.output, "dem", sample, o.overwrite, o.dry_run);
+  if (o.dry_run) {
+    status = 0;
+    return;
+  }
 
   dem::BrazilianRunInfo info;
   const meshes::Result r = dem::run_brazilian_test(sample, o.sample, s, o.output, &info);
@@ -81,58 +120,82 @@ void run(const DemOptions& o, int& status) {
         static_cast<long long>(info.steps), info.mean_iterations,
         static_cast<long long>(info.unconverged_steps), r.stop_reason.c_str());
   }
-  status = 0;
+  status = solver_failed(r.stop_reason) ? 3 : 0;
+  if (status == 3) {
+    std::fprintf(stderr,
+                 "cellbreak: dem: the solver stopped on %s; result.json holds the last finite "
+                 "state\n",
+                 r.stop_reason.c_str());
+  }
 }
 
 }  // namespace
 
 void add_dem_command(CLI::App& app, int& status) {
+  namespace r = meshes::ranges;
   auto o = std::make_shared<DemOptions>();
+  dem::BrazilianSettings& s = o->settings;
   CLI::App* cmd = app.add_subcommand(
       "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
   cmd->add_option("sample", o->sample, "Sample file (sample.json)")->required();
   cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
   cmd->add_option("--law", o->law, "Bond law: plateau or mohr-brittle (default: the sample's)");
-  cmd->add_option("--time-step", o->time_step, "Time step h, s (default: the sample's)");
-  cmd->add_option("--load-increment", o->load_increment,
-                  "Platen force increment per step, in units of Cn*d (default: the sample's)");
-  cmd->add_option("--platen-friction", o->platen_friction,
-                  "Cell-platen friction (default: sample)");
-  cmd->add_option("--mu", o->mu, "Friction after rupture (default: sample)");
-  cmd->add_option("--theta", o->theta, "Moreau-Jean theta, in [0.5, 1]")->capture_default_str();
-  cmd->add_option("--tolerance", o->tolerance,
-                  "NLGS tolerance on the quadratic-mean relative impulse change")
+  add_quantity(cmd, "--time-step", o->time_step, "Time step h, s (default: the sample's)",
+               r::time_step);
+  add_quantity(cmd, "--load-increment", o->load_increment,
+               "Platen force increment per step, in units of Cn*d (default: the sample's)",
+               r::load_increment);
+  add_quantity(cmd, "--platen-friction", o->platen_friction,
+               "Cell-platen friction (default: the sample's)", r::friction);
+  add_quantity(cmd, "--mu", o->mu, "Friction after rupture (default: the sample's)", r::friction);
+  add_quantity(cmd, "--theta-method", s.simulation.theta,
+               "Moreau-Jean theta of the time integration", kThetaMethod)
       ->capture_default_str();
-  cmd->add_option("--max-iterations", o->max_iterations, "NLGS iteration cap per step")
+  add_quantity(cmd, "--tolerance", s.simulation.nlgs.tolerance,
+               "NLGS tolerance on the quadratic-mean relative impulse change", kTolerance)
       ->capture_default_str();
-  cmd->add_option("--alert-distance", o->alert_distance,
-                  "Contact detection alert distance, m (0: 1e-3 d)")
+  add_quantity(cmd, "--max-iterations", s.simulation.nlgs.max_iterations,
+               "NLGS iteration cap per step", kIterations)
       ->capture_default_str();
-  cmd->add_option("--parallel-sine", o->parallel_sine,
-                  "Edges closer than this sine of angle form edge-edge contacts")
+  add_quantity(cmd, "--alert-distance", s.simulation.alert_distance,
+               "Contact detection alert distance, m (0: 1e-3 d)", kAlertDistance)
       ->capture_default_str();
-  cmd->add_option("--viability-gap", o->viability_gap,
-                  "Contacts take part when their predicted gap is below this, m (0: 1e-3 alert)")
+  add_quantity(cmd, "--parallel-sine", s.simulation.parallel_sine,
+               "Edges closer than this sine of angle form edge-edge contacts", kParallelSine)
       ->capture_default_str();
-  cmd->add_flag("--unscaled-warm-start", o->unscaled_warm_start,
-                "Warm start from the last step's impulses as they are (default: scaled by the "
-                "load ratio)");
-  cmd->add_option("--platen-mass", o->platen_mass, "Top platen mass, kg/m (0: the cells' mass)")
+  add_quantity(cmd, "--viability-gap", s.simulation.viability_gap,
+               "Contacts take part when their predicted gap is below this, m (0: 1e-3 alert)",
+               kViabilityGap)
       ->capture_default_str();
-  cmd->add_option("--equilibrium-tolerance", o->equilibrium_tolerance,
-                  "Peak: bottom reaction equals the applied force within this fraction")
+  cmd->add_flag(
+      "--unscaled-warm-start", [&s](std::int64_t) { s.simulation.scale_warm_start = false; },
+      "Warm start from the last step's impulses as they are (default: scaled by the load "
+      "ratio)");
+  add_quantity(cmd, "--platen-mass", s.simulation.platen_mass,
+               "Top platen mass, kg/m (0: the cells' mass)", kPlatenMass)
       ->capture_default_str();
-  cmd->add_option("--stop-fraction", o->stop_fraction,
-                  "Stop when the reaction falls below this fraction of Fc after the peak")
+  add_quantity(cmd, "--equilibrium-tolerance", s.equilibrium_tolerance,
+               "Peak: bottom reaction equals the applied force within this fraction",
+               kEquilibriumTolerance)
       ->capture_default_str();
-  cmd->add_option("--travel-fraction", o->travel_fraction,
-                  "Stop when the platen has travelled this fraction of d")
+  add_quantity(cmd, "--stop-fraction", s.stop_reaction_fraction,
+               "Stop when the reaction falls below this fraction of Fc after the peak",
+               kStopFraction)
       ->capture_default_str();
-  cmd->add_option("--max-steps", o->max_steps, "Step budget")->capture_default_str();
-  cmd->add_option("--output-every", o->output_every, "VTK frame every k steps (0: peak only)")
+  add_quantity(cmd, "--travel-fraction", s.travel_fraction,
+               "Stop when the platen has travelled this fraction of d", kTravelFraction)
       ->capture_default_str();
-  cmd->add_option("--dump-local-problem", o->dump_step,
-                  "Write the local problem of step STEP to DIR/local_problem_STEP.txt");
+  add_quantity(cmd, "--max-steps", s.max_steps, "Step budget", kSteps)->capture_default_str();
+  add_quantity(cmd, "--output-every", s.output_every, "VTK frame every k steps (0: peak only)",
+               kOutputEvery)
+      ->capture_default_str();
+  add_quantity(cmd, "--dump-local-problem", o->dump_step,
+               "Write the local problem of step STEP to DIR/local_problem_STEP.txt", kStep);
+  cmd->add_flag("--overwrite", o->overwrite,
+                "Replace the result of another run in the output directory");
+  cmd->add_flag("--dry-run", o->dry_run,
+                "Check the sample, every option and the output directory, then exit (0 or 2) "
+                "without running or writing anything");
   cmd->add_flag("-q,--quiet", o->quiet, "No summary line");
   cmd->callback([o, &status]() { run(*o, status); });
 }

@@ -1,23 +1,56 @@
 // `cellbreak fem sample.json -o DIR`: the Brazilian test of a sample by the cohesive-zone
 // FEM model (fem/): DIR/result.json, DIR/curve.csv, DIR/vtk/fem.pvd. Runs under mpirun too.
+// Options are bound to fem::FemParameters (its defaults) and carry their ranges; the
+// options, the sample and the output directory are checked before MPI starts. Exit 3 when
+// Newton failed at the smallest step or the state became non-finite.
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
+#include "numeric_option.hpp"
+#include "run_directory.hpp"
 
 namespace cellbreak::app {
 
 namespace {
 
+using meshes::QuantityRange;
+
+constexpr QuantityRange kRefine{0.0, 6.0, false, false, true};
+constexpr QuantityRange kDegree{1.0, 2.0, false, false, true};
+constexpr QuantityRange kAlpha{1.0, 1e6};
+constexpr QuantityRange kDrop{0.0, 1.0};
+constexpr QuantityRange kViscosity{0.0, 100.0};
+constexpr QuantityRange kStepsToPeak{2.0, 1e6, false, false, true};
+constexpr QuantityRange kMaxSteps{1.0, 1e7, false, false, true};
+constexpr QuantityRange kMaxCuts{0.0, 40.0, false, false, true};
+constexpr QuantityRange kMaxNewton{1.0, 1000.0, false, false, true};
+constexpr QuantityRange kNewtonTolerance{1e-11, 1.0};
+constexpr QuantityRange kStopFraction{0.01, 0.99};
+constexpr QuantityRange kOutputEvery{0.0, 1e7, false, false, true};
+
 struct FemOptions {
   std::string sample;
   std::string output = "fem";
   fem::FemParameters parameters;
+  bool overwrite = false;
+  bool dry_run = false;
 };
+
+// The MPI rank from the launcher's environment (MPI is not started yet when the output
+// directory is claimed): only rank 0 clears and checks it.
+bool first_rank() {
+  for (const char* name : {"OMPI_COMM_WORLD_RANK", "PMIX_RANK", "PMI_RANK"}) {
+    if (const char* v = std::getenv(name)) return std::string(v) == "0";
+  }
+  return true;
+}
 
 }  // namespace
 
@@ -28,39 +61,55 @@ void add_fem_command(CLI::App& app, int& status) {
       "fem", "Brazilian test by the deal.II cohesive-zone model: result.json, curve.csv, vtk/");
   cmd->add_option("sample", options->sample, "sample.json (from `cellbreak sample`)")->required();
   cmd->add_option("-o,--output", options->output, "Output directory")->capture_default_str();
-  cmd->add_option("--refine", p.refine, "Global refinements of the quad mesh")
+  add_quantity(cmd, "--refine", p.refine, "Global refinements of the quad mesh", kRefine)
       ->capture_default_str();
-  cmd->add_option("--degree", p.degree, "Polynomial degree p of FE_Q(p): 1 or 2")
+  add_quantity(cmd, "--degree", p.degree, "Polynomial degree p of FE_Q(p)", kDegree)
       ->capture_default_str();
-  cmd->add_option("--alpha", p.alpha, "Penalty factor: K = alpha E / dcl")->capture_default_str();
-  cmd->add_option("--drop", p.drop_fraction,
-                  "Dissipation of the law's final linear drop, in units of Gc/2")
+  add_quantity(cmd, "--alpha", p.alpha, "Penalty factor: K = alpha E / dcl", kAlpha)
       ->capture_default_str();
-  cmd->add_option("--viscosity", p.viscosity,
-                  "Viscous regularisation: traction viscosity*K*(jump increment per step)")
+  add_quantity(cmd, "--drop", p.drop_fraction,
+               "Dissipation of the law's final linear drop, in units of Gc/2", kDrop)
+      ->capture_default_str();
+  add_quantity(cmd, "--viscosity", p.viscosity,
+               "Viscous regularisation: traction viscosity*K*(jump increment per step)", kViscosity)
       ->capture_default_str();
   cmd->add_option("--solver", p.solver, "Linear solver: mumps or cg-amg")->capture_default_str();
   cmd->add_option("--integration", p.integration,
                   "Interface law: implex (extrapolated in the step) or implicit")
       ->capture_default_str();
-  cmd->add_option("--steps-to-peak", p.steps_to_peak, "Nominal load steps up to the peak")
+  add_quantity(cmd, "--steps-to-peak", p.steps_to_peak, "Nominal load steps up to the peak",
+               kStepsToPeak)
       ->capture_default_str();
-  cmd->add_option("--max-steps", p.max_steps, "Load-step budget")->capture_default_str();
-  cmd->add_option("--max-cuts", p.max_cuts, "Successive step halvings before giving up")
+  add_quantity(cmd, "--max-steps", p.max_steps, "Load-step budget", kMaxSteps)
       ->capture_default_str();
-  cmd->add_option("--max-newton", p.max_newton, "Newton iterations per attempt")
+  add_quantity(cmd, "--max-cuts", p.max_cuts, "Successive step halvings before giving up", kMaxCuts)
       ->capture_default_str();
-  cmd->add_option("--newton-tolerance", p.newton_tolerance, "Residual tolerance / (Cn d)")
+  add_quantity(cmd, "--max-newton", p.max_newton, "Newton iterations per attempt", kMaxNewton)
       ->capture_default_str();
-  cmd->add_option("--stop-fraction", p.stop_fraction,
-                  "Stop when the force fell below this fraction of the peak")
+  add_quantity(cmd, "--newton-tolerance", p.newton_tolerance, "Residual tolerance / (Cn d)",
+               kNewtonTolerance)
       ->capture_default_str();
-  cmd->add_option("--output-every", p.output_every,
-                  "VTK output every this many steps (0: peak and end)")
+  add_quantity(cmd, "--stop-fraction", p.stop_fraction,
+               "Stop when the force fell below this fraction of the peak", kStopFraction)
       ->capture_default_str();
+  add_quantity(cmd, "--output-every", p.output_every,
+               "VTK output every this many steps (0: peak and end)", kOutputEvery)
+      ->capture_default_str();
+  cmd->add_flag("--overwrite", options->overwrite,
+                "Replace the result of another run in the output directory");
+  cmd->add_flag("--dry-run", options->dry_run,
+                "Check the sample, every option and the output directory, then exit (0 or 2) "
+                "without running or writing anything");
   cmd->callback([options, &status]() {
     fem::validate(options->parameters);  // before MPI starts: bad options fail fast
     const meshes::Sample sample = meshes::read_sample(options->sample);
+    if (first_rank()) {
+      claim_run_directory(options->output, "fem", sample, options->overwrite, options->dry_run);
+    }
+    if (options->dry_run) {
+      status = 0;
+      return;
+    }
     const fem::MpiSession mpi;
     const meshes::Result result =
         fem::run_brazilian(sample, options->parameters, options->output, options->sample);
@@ -69,11 +118,12 @@ void add_fem_command(CLI::App& app, int& status) {
                   result.stop_reason.c_str(), result.peak.force, result.peak.sigma_c_over_cn,
                   result.peak.step,
                   (std::filesystem::path(options->output) / "result.json").c_str());
-    if (result.stop_reason == "newton-failed") {
+    status = solver_failed(result.stop_reason) ? 3 : 0;
+    if (status == 3 && mpi.rank() == 0) {
       std::fprintf(stderr,
-                   "cellbreak: fem: Newton failed at the smallest load step; the result "
-                   "holds the last converged state\n");
-      status = 3;
+                   "cellbreak: fem: the solver stopped on %s; result.json holds the last "
+                   "converged state\n",
+                   result.stop_reason.c_str());
     }
   });
 }

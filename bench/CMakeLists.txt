@@ -10,3 +10,10 @@ foreach(source ${bench_sources})
   target_link_libraries(${name} PRIVATE cellbreak_${module} benchmark::benchmark)
   cellbreak_warnings(${name})
 endforeach()
+
+# The sample.json fuzz driver: thousands of seeded mutants through `cellbreak dem`
+# (the suite runs a few hundred, tests/app/test_sample_mutation.cpp).
+add_executable(fuzz_sample_json fuzz_sample_json.cpp)
+target_link_libraries(fuzz_sample_json PRIVATE cellbreak_cli cellbreak_meshes)
+target_include_directories(fuzz_sample_json PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
+cellbreak_warnings(fuzz_sample_json)

@@ -7,6 +7,7 @@ add_library(cellbreak_meshes
   src/material_json.cpp
   src/sample_io.cpp
   src/sample_validation.cpp
+  src/quantity_range.cpp
   src/result.cpp
   src/result_io.cpp
   src/fragments.cpp

@@ -9,12 +9,26 @@
 #include <fmt/format.h>
 
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/json_file.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
+#include "cellbreak/meshes/sample_validation.hpp"
 
 namespace cellbreak::compare {
 
 namespace {
 
 using nlohmann::json;
+namespace ranges = meshes::ranges;
+
+// Ranges of the campaign's own quantities (the sample's are meshes::ranges).
+constexpr meshes::QuantityRange kThetaDeg{0.0, 90.0};
+constexpr meshes::QuantityRange kConfigurations{1.0, 1e4, false, false, true};
+constexpr meshes::QuantityRange kTimeout{0.0, 1e7};  // s; 0: no limit
+constexpr meshes::QuantityRange kYoungOverCn{0.0, 1e6, true};
+constexpr meshes::QuantityRange kStrengthRatio{0.0, 10.0};
+constexpr meshes::QuantityRange kThetaCDeg{0.0, 90.0};
+constexpr meshes::QuantityRange kHiramatsu{0.0, 10.0};
+constexpr meshes::QuantityRange kVersion{0.0, 1e6, false, false, true};
 
 // A JSON object whose keys are checked off as they are read; leftovers are errors.
 class StrictObject {
@@ -47,14 +61,22 @@ class StrictObject {
     if (!std::isfinite(x)) fail(key, "must be finite");
     return x;
   }
-  int integer(const std::string& key, int fallback, bool required = false) {
+  // Checked against the range before it is narrowed to int.
+  int integer(const std::string& key, int fallback, const meshes::QuantityRange& range,
+              bool required = false) {
     if (!has(key)) {
       if (required) fail(key, "missing");
       return fallback;
     }
     const json& v = j_.at(key);
-    if (!v.is_number_integer()) fail(key, "must be an integer");
-    return v.get<int>();
+    if (!v.is_number()) fail(key, "must be " + range.text());
+    return static_cast<int>(
+        meshes::require_integer_in_range(v.get<double>(), range, source_, child(key)));
+  }
+  double quantity(const std::string& key, double fallback, const meshes::QuantityRange& range) {
+    const double x = number(key, fallback);
+    meshes::require_in_range(x, range, source_, child(key));
+    return x;
   }
   std::string text(const std::string& key, const std::string& fallback) {
     if (!has(key)) return fallback;
@@ -107,8 +129,7 @@ StepCommand read_step(const json& j, const std::string& where, const std::string
   StepCommand s;
   s.executable = o.text("executable", "");
   s.args = o.texts("args");
-  s.timeout_seconds = o.number("timeout_seconds", 0.0);
-  if (s.timeout_seconds < 0) o.fail("timeout_seconds", "must be >= 0");
+  s.timeout_seconds = o.quantity("timeout_seconds", 0.0, kTimeout);
   o.finish();
   return s;
 }
@@ -125,7 +146,7 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   if (o.text("format", "") != kCampaignFormat) {
     o.fail("format", fmt::format("must be \"{}\"", kCampaignFormat));
   }
-  if (o.integer("version", 0, true) != kCampaignVersion) {
+  if (o.integer("version", 0, kVersion, true) != kCampaignVersion) {
     o.fail("version", fmt::format("must be {}", kCampaignVersion));
   }
   CampaignSpec c;
@@ -133,15 +154,14 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   if (c.name.empty()) o.fail("name", "must not be empty");
   c.eta = o.numbers("eta", true);
   if (c.eta.empty()) o.fail("eta", "must not be empty");
-  for (double e : c.eta) {
-    if (e < 1.0) o.fail("eta", fmt::format("{} < 1 (eta is long over short size)", e));
+  for (std::size_t i = 0; i < c.eta.size(); ++i) {
+    meshes::require_in_range(c.eta[i], ranges::eta, source, fmt::format("eta[{}]", i));
   }
-  c.configurations = o.integer("configurations", 1, true);
-  if (c.configurations < 1) o.fail("configurations", "must be >= 1");
+  c.configurations = o.integer("configurations", 1, kConfigurations, true);
   c.theta_deg = o.numbers("theta_deg", true);
   if (c.theta_deg.empty()) o.fail("theta_deg", "must not be empty");
-  for (double t : c.theta_deg) {
-    if (t < 0 || t > 90) o.fail("theta_deg", fmt::format("{} outside [0, 90]", t));
+  for (std::size_t i = 0; i < c.theta_deg.size(); ++i) {
+    meshes::require_in_range(c.theta_deg[i], kThetaDeg, source, fmt::format("theta_deg[{}]", i));
   }
   for (std::size_t i = 1; i < c.theta_deg.size(); ++i) {
     if (!(c.theta_deg[i] > c.theta_deg[i - 1])) o.fail("theta_deg", "must increase strictly");
@@ -149,8 +169,7 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   for (std::size_t i = 1; i < c.eta.size(); ++i) {
     if (!(c.eta[i] > c.eta[i - 1])) o.fail("eta", "must increase strictly");
   }
-  c.n_reference = o.integer("n_reference", 100, true);
-  if (c.n_reference < 4) o.fail("n_reference", "must be >= 4");
+  c.n_reference = o.integer("n_reference", 100, ranges::n_reference, true);
   c.methods = o.texts("methods");
   if (c.methods.empty()) o.fail("methods", "must name at least one of dem, fem");
   {
@@ -173,42 +192,30 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     if (!s.is_number_unsigned()) o.fail("seed", "must be a non-negative integer");
     c.seed = s.get<std::uint64_t>();
   }
-  c.diameter = o.number("diameter", c.diameter);
-  if (!(c.diameter > 0)) o.fail("diameter", "must be > 0");
-  c.lloyd_iterations = o.integer("lloyd_iterations", c.lloyd_iterations);
-  if (c.lloyd_iterations < 0) o.fail("lloyd_iterations", "must be >= 0");
-  c.boundary_segments = o.integer("boundary_segments", c.boundary_segments);
-  if (c.boundary_segments < 8) o.fail("boundary_segments", "must be >= 8");
+  c.diameter = o.quantity("diameter", c.diameter, ranges::diameter);
+  c.lloyd_iterations = o.integer("lloyd_iterations", c.lloyd_iterations, ranges::lloyd_iterations);
+  c.boundary_segments =
+      o.integer("boundary_segments", c.boundary_segments, ranges::boundary_segments);
   if (o.has("material")) {
     StrictObject m(o.at("material"), "material", source);
     auto& mat = c.material;
     mat.law = m.text("law", mat.law);
-    if (mat.law != "plateau" && mat.law != "mohr-brittle")
-      m.fail("law", "must be plateau or mohr-brittle");
-    const auto positive = [&](const char* key, double& v) {
-      v = m.number(key, v);
-      if (!(v > 0)) m.fail(key, "must be > 0");
-    };
-    positive("cn", mat.cn);
-    positive("ct", mat.ct);
-    positive("gamma", mat.gamma);
-    positive("density", mat.density);
-    positive("young", mat.young);
-    mat.mu = m.number("mu", mat.mu);
-    if (mat.mu < 0) m.fail("mu", "must be >= 0");
-    mat.poisson = m.number("poisson", mat.poisson);
-    if (!(mat.poisson > -1 && mat.poisson < 0.5)) m.fail("poisson", "must lie in (-1, 0.5)");
+    for (const auto& [key, value] :
+         {std::pair{"cn", &mat.cn}, std::pair{"ct", &mat.ct}, std::pair{"gamma", &mat.gamma},
+          std::pair{"mu", &mat.mu}, std::pair{"density", &mat.density},
+          std::pair{"young", &mat.young}, std::pair{"poisson", &mat.poisson}}) {
+      *value = m.number(key, *value);
+    }
+    meshes::validate_material(mat, source);  // the one material check (ranges, law)
     m.finish();
   }
   if (o.has("loading")) {
     StrictObject l(o.at("loading"), "loading", source);
     auto& ld = c.loading;
     ld.load_increment = l.number("load_increment", ld.load_increment);
-    if (!(ld.load_increment > 0)) l.fail("load_increment", "must be > 0");
     ld.time_step = l.number("time_step", ld.time_step);
-    if (!(ld.time_step > 0)) l.fail("time_step", "must be > 0");
     ld.platen_friction = l.number("platen_friction", ld.platen_friction);
-    if (ld.platen_friction < 0) l.fail("platen_friction", "must be >= 0");
+    meshes::validate_loading(ld, source);
     l.finish();
   }
   if (o.has("commands")) {
@@ -219,8 +226,9 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     s.finish();
   }
   c.fem_young_over_cn = o.numbers("fem_young_over_cn", false);
-  for (double v : c.fem_young_over_cn) {
-    if (!(v > 0)) o.fail("fem_young_over_cn", fmt::format("{} must be > 0", v));
+  for (std::size_t i = 0; i < c.fem_young_over_cn.size(); ++i) {
+    meshes::require_in_range(c.fem_young_over_cn[i], kYoungOverCn, source,
+                             fmt::format("fem_young_over_cn[{}]", i));
   }
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
@@ -234,13 +242,9 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   if (o.has("tolerances")) {
     StrictObject t(o.at("tolerances"), "tolerances", source);
     auto& tol = c.tolerances;
-    const auto nonnegative = [&](const char* key, double& v) {
-      v = t.number(key, v);
-      if (v < 0) t.fail(key, fmt::format("{} < 0", v));
-    };
-    nonnegative("strength_ratio", tol.strength_ratio);
-    nonnegative("theta_c_deg", tol.theta_c_deg);
-    nonnegative("hiramatsu_eta1", tol.hiramatsu_eta1);
+    tol.strength_ratio = t.quantity("strength_ratio", tol.strength_ratio, kStrengthRatio);
+    tol.theta_c_deg = t.quantity("theta_c_deg", tol.theta_c_deg, kThetaCDeg);
+    tol.hiramatsu_eta1 = t.quantity("hiramatsu_eta1", tol.hiramatsu_eta1, kHiramatsu);
     t.finish();
   }
   o.finish();
@@ -248,17 +252,7 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
 }
 
 CampaignSpec read_campaign_file(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(fmt::format("{}: cannot open campaign file", path.string()));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  json j;
-  try {
-    j = json::parse(buffer.str());
-  } catch (const json::parse_error& e) {
-    throw InputError(fmt::format("{}: not valid JSON: {}", path.string(), e.what()));
-  }
-  return campaign_from_json(j, path.string());
+  return campaign_from_json(meshes::read_json_file(path), path.string());
 }
 
 json campaign_to_json(const CampaignSpec& c) {

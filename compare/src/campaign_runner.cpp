@@ -1,6 +1,9 @@
 #include "cellbreak/compare/campaign_runner.hpp"
 
+#include <signal.h>
 #include <unistd.h>
+
+#include <cerrno>
 
 #include <atomic>
 #include <chrono>
@@ -277,6 +280,36 @@ void remove_leftover_partials(const CampaignSpec& spec, const fs::path& root) {
   }
 }
 
+// The temporary files of atomic writes (NAME.tmp.PID) and private sample directories
+// (sample.partial.PID) of processes that no longer run: a kill between write and rename
+// (in a run or in the report phase) leaves them behind, and a resume removes them. Those of
+// live processes (other ranks at work) are left alone.
+bool stale_temporary(const std::string& name) {
+  for (const char* marker : {".tmp.", "sample.partial."}) {
+    const auto at = name.rfind(marker);
+    if (at == std::string::npos) continue;
+    const std::string pid = name.substr(at + std::string(marker).size());
+    if (pid.empty() || pid.find_first_not_of("0123456789") != std::string::npos) continue;
+    const long value = std::strtol(pid.c_str(), nullptr, 10);
+    if (value == static_cast<long>(::getpid())) return true;  // nothing written yet
+    return ::kill(static_cast<pid_t>(value), 0) != 0 && errno == ESRCH;
+  }
+  return false;
+}
+
+void remove_stale_temporaries(const fs::path& root) {
+  std::vector<fs::path> stale;
+  std::error_code ec;
+  for (auto it = fs::recursive_directory_iterator(root, ec); !ec && it != fs::end(it);
+       it.increment(ec)) {
+    if (stale_temporary(it->path().filename().string())) {
+      stale.push_back(it->path());
+      if (it->is_directory()) it.disable_recursion_pending();
+    }
+  }
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
 }  // namespace
 
 RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& options_in) {
@@ -287,6 +320,7 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
     throw InputError(fmt::format("rank {} of {}: invalid", options.rank, options.ranks));
   }
   record_spec(spec, options.output);
+  remove_stale_temporaries(options.output);
 
   const std::vector<Job> jobs = campaign_jobs(spec);
   const auto job_dir = [&](const Job& j) {

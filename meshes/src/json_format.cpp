@@ -5,12 +5,33 @@
 #include <sstream>
 
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/json_file.hpp"
 
 namespace cellbreak::meshes::json_format {
 
 std::string dump(const Ordered& document) {
   return document.dump(2) + "\n";
 }
+
+namespace {
+
+// "line L, column C" of the first occurrence of `token` in `text` (nlohmann's overflow
+// error names the number but not where it is).
+std::string position_of(const std::string& text, const std::string& token) {
+  const std::size_t at = text.find(token);
+  if (token.empty() || at == std::string::npos) return "";
+  std::size_t line = 1;
+  std::size_t line_start = 0;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      line_start = i + 1;
+    }
+  }
+  return " at line " + std::to_string(line) + ", column " + std::to_string(at - line_start + 1);
+}
+
+}  // namespace
 
 nlohmann::json parse(const std::string& text, const std::string& source) {
   try {
@@ -21,6 +42,17 @@ nlohmann::json parse(const std::string& text, const std::string& source) {
     const auto pos = what.find("parse error");
     throw InputError(source +
                      ": malformed JSON: " + (pos == std::string::npos ? what : what.substr(pos)));
+  } catch (const nlohmann::json::out_of_range& e) {
+    // A number beyond the double range (1e999): "number overflow parsing '1e999'".
+    const std::string what = e.what();
+    const auto open = what.find('\'');
+    const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+    const std::string token =
+        close == std::string::npos ? std::string() : what.substr(open + 1, close - open - 1);
+    throw InputError(source + ": malformed JSON: number '" + token + "'" +
+                     position_of(text, token) + " is beyond the range of a finite double");
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(source + ": malformed JSON: " + e.what());
   }
 }
 
@@ -141,3 +173,15 @@ std::int64_t integer_at(const nlohmann::json& array, std::size_t i, const std::s
 }
 
 }  // namespace cellbreak::meshes::json_format
+
+namespace cellbreak::meshes {
+
+nlohmann::json parse_json_text(const std::string& text, const std::string& source) {
+  return json_format::parse(text, source);
+}
+
+nlohmann::json read_json_file(const std::filesystem::path& path) {
+  return json_format::parse(json_format::read_text_file(path), path.string());
+}
+
+}  // namespace cellbreak::meshes

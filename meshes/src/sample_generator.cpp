@@ -14,6 +14,7 @@
 #include "bond_list.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/geometry.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
 #include "cellbreak/meshes/sample_validation.hpp"
 #include "clipped_voronoi.hpp"
 #include "short_edge_collapse.hpp"
@@ -33,37 +34,6 @@ constexpr double kCollapseFraction = 0.01;  // DESIGN.md meshes/ item 6
 constexpr int kMaxEvaluations = 24;
 constexpr int kMaxStretchSteps = 6;
 
-void check_parameters(const GeneratorParameters& p) {
-  const std::string where = "sample parameters: ";
-  if (!std::isfinite(p.eta) || p.eta < 1.0 || p.eta > 10.0) {
-    throw InputError(where + "eta must lie in [1, 10]");
-  }
-  if (p.configuration < 0) throw InputError(where + "configuration must be >= 0");
-  if (!std::isfinite(p.theta_deg)) throw InputError(where + "theta must be finite");
-  if (p.n_reference < 4 || p.n_reference > 1000000) {
-    throw InputError(where + "cells (N0) must lie in [4, 1000000]");
-  }
-  if (!std::isfinite(p.diameter) || !(p.diameter > 0.0)) {
-    throw InputError(where + "diameter must be a positive finite number");
-  }
-  if (p.lloyd_iterations < 0 || p.lloyd_iterations > 100000) {
-    throw InputError(where + "lloyd iterations must lie in [0, 100000]");
-  }
-  if (p.boundary_segments < 8 || p.boundary_segments > 100000) {
-    throw InputError(where + "boundary segments must lie in [8, 100000]");
-  }
-  validate_material(p.material, "sample parameters");
-  if (!std::isfinite(p.loading.load_increment) || !(p.loading.load_increment > 0.0)) {
-    throw InputError(where + "load increment must be a positive finite number");
-  }
-  if (!std::isfinite(p.loading.time_step) || !(p.loading.time_step > 0.0)) {
-    throw InputError(where + "time step must be a positive finite number");
-  }
-  if (!std::isfinite(p.loading.platen_friction) || p.loading.platen_friction < 0.0) {
-    throw InputError(where + "platen friction must be a non-negative finite number");
-  }
-}
-
 // Uniform in [0, 1) from the top 53 bits: std::uniform_real_distribution is not
 // specified bit for bit across standard libraries.
 double unit_uniform(std::mt19937_64& rng) {
@@ -82,7 +52,16 @@ std::vector<Vec2> initial_seeds(const GeneratorParameters& p, const StretchedPol
   std::vector<Vec2> seeds;
   seeds.reserve(static_cast<std::size_t>(n));
   const double r = polygon.radius;
+  // The polygon fills ~pi/4 of its square, so ~1.3 n draws are needed; the cap turns a
+  // degenerate polygon (no interior at this scale) into an error instead of a hang.
+  const std::int64_t max_draws = 1000 * static_cast<std::int64_t>(n) + 1000;
+  std::int64_t draws = 0;
   while (static_cast<int>(seeds.size()) < n) {
+    if (++draws > max_draws) {
+      throw InputError("sample parameters: diameter: no room for " + std::to_string(n) +
+                       " seeds in the boundary polygon after " + std::to_string(max_draws) +
+                       " draws (degenerate disk)");
+    }
     const Vec2 u{r * (2.0 * unit_uniform(rng) - 1.0), r * (2.0 * unit_uniform(rng) - 1.0)};
     if (detail::strictly_inside_unit_polygon(polygon, u)) {
       seeds.push_back({polygon.stretch * u.x, u.y});
@@ -270,8 +249,20 @@ Candidate calibrate(const GeneratorParameters& p, Candidate reference) {
 
 }  // namespace
 
+void validate_generator_parameters(const GeneratorParameters& p, const std::string& source) {
+  require_in_range(p.eta, ranges::eta, source, "eta");
+  require_in_range(p.configuration, ranges::configuration, source, "configuration");
+  require_in_range(p.theta_deg, ranges::theta_deg, source, "theta");
+  require_in_range(p.n_reference, ranges::n_reference, source, "cells");
+  require_in_range(p.diameter, ranges::diameter, source, "diameter");
+  require_in_range(p.lloyd_iterations, ranges::lloyd_iterations, source, "lloyd");
+  require_in_range(p.boundary_segments, ranges::boundary_segments, source, "boundary segments");
+  validate_material(p.material, source);
+  validate_loading(p.loading, source);
+}
+
 Sample generate_sample(const GeneratorParameters& parameters) {
-  check_parameters(parameters);
+  validate_generator_parameters(parameters, "sample parameters");
   Candidate reference = evaluate(parameters, parameters.n_reference, 1.0);
   const double reference_bond_length = reference.bond_length;
   Candidate chosen = calibrate(parameters, std::move(reference));

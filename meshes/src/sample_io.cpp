@@ -4,6 +4,7 @@
 
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
 #include "cellbreak/meshes/sample_validation.hpp"
 #include "json_format.hpp"
 #include "material_json.hpp"
@@ -56,6 +57,11 @@ int read_index(const nlohmann::json& array, std::size_t i, const std::string& so
     throw InputError(source + ": " + field + "[" + std::to_string(i) + "]: index out of range");
   }
   return static_cast<int>(k);
+}
+
+// An integer field checked against its range before it is narrowed to int.
+int read_int(const Object& o, const std::string& key, const QuantityRange& range) {
+  return static_cast<int>(require_integer_in_range(o.number(key), range, o.source(), o.field(key)));
 }
 
 }  // namespace
@@ -140,12 +146,12 @@ Sample sample_from_json_text(const std::string& text, const std::string& source)
   gen.eta_measured = g.number("eta_measured");
   gen.stretch = g.number("stretch");
   gen.seed = g.unsigned_integer("seed");
-  gen.configuration = static_cast<int>(g.integer("configuration"));
+  gen.configuration = read_int(g, "configuration", ranges::configuration);
   gen.theta_deg = g.number("theta_deg");
-  gen.n_reference = static_cast<int>(g.integer("n_reference"));
-  gen.n_cells = static_cast<int>(g.integer("n_cells"));
-  gen.lloyd_iterations = static_cast<int>(g.integer("lloyd_iterations"));
-  gen.boundary_segments = static_cast<int>(g.integer("boundary_segments"));
+  gen.n_reference = read_int(g, "n_reference", ranges::n_reference);
+  gen.n_cells = read_int(g, "n_cells", ranges::n_cells);
+  gen.lloyd_iterations = read_int(g, "lloyd_iterations", ranges::lloyd_iterations);
+  gen.boundary_segments = read_int(g, "boundary_segments", ranges::polygon_sides);
   gen.total_bond_length = g.number("total_bond_length");
   gen.reference_bond_length = g.number("reference_bond_length");
 

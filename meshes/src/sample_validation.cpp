@@ -8,6 +8,7 @@
 
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/geometry.hpp"
+#include "cellbreak/meshes/quantity_range.hpp"
 
 namespace cellbreak::meshes {
 
@@ -16,14 +17,6 @@ namespace {
 [[noreturn]] void fail(const std::string& source, const std::string& field,
                        const std::string& what) {
   throw InputError(source + ": " + field + ": " + what);
-}
-
-void require_positive(double x, const std::string& source, const std::string& field) {
-  if (!std::isfinite(x) || !(x > 0.0)) fail(source, field, "must be a positive finite number");
-}
-
-void require_non_negative(double x, const std::string& source, const std::string& field) {
-  if (!std::isfinite(x) || x < 0.0) fail(source, field, "must be a non-negative finite number");
 }
 
 std::string idx(const std::string& name, std::size_t i) {
@@ -43,28 +36,41 @@ void validate_material(const Material& m, const std::string& source) {
   if (m.law != "plateau" && m.law != "mohr-brittle") {
     fail(source, "material.law", "unknown bond law '" + m.law + "' (plateau, mohr-brittle)");
   }
-  require_positive(m.cn, source, "material.cn");
-  require_positive(m.ct, source, "material.ct");
-  require_positive(m.gamma, source, "material.gamma");
-  require_non_negative(m.mu, source, "material.mu");
-  require_positive(m.density, source, "material.density");
-  require_positive(m.young, source, "material.young");
-  if (!std::isfinite(m.poisson) || m.poisson <= -1.0 || m.poisson >= 0.5) {
-    fail(source, "material.poisson", "must lie in (-1, 0.5)");
-  }
+  require_in_range(m.cn, ranges::cn, source, "material.cn");
+  require_in_range(m.ct, ranges::ct, source, "material.ct");
+  require_in_range(m.gamma, ranges::gamma, source, "material.gamma");
+  require_in_range(m.mu, ranges::friction, source, "material.mu");
+  require_in_range(m.density, ranges::density, source, "material.density");
+  require_in_range(m.young, ranges::young, source, "material.young");
+  require_in_range(m.poisson, ranges::poisson, source, "material.poisson");
+}
+
+void validate_loading(const Loading& l, const std::string& source) {
+  require_in_range(l.load_increment, ranges::load_increment, source, "loading.load_increment");
+  require_in_range(l.time_step, ranges::time_step, source, "loading.time_step");
+  require_in_range(l.platen_friction, ranges::friction, source, "loading.platen_friction");
 }
 
 void validate_sample(const Sample& s, const std::string& source) {
-  require_positive(s.diameter, source, "geometry.diameter");
+  require_in_range(s.diameter, ranges::diameter, source, "geometry.diameter");
   validate_material(s.material, source);
-  require_positive(s.loading.load_increment, source, "loading.load_increment");
-  require_positive(s.loading.time_step, source, "loading.time_step");
-  require_non_negative(s.loading.platen_friction, source, "loading.platen_friction");
+  validate_loading(s.loading, source);
   const Generation& g = s.generation;
-  if (!std::isfinite(g.eta_target) || g.eta_target < 1.0 || g.eta_target > 10.0) {
-    fail(source, "generation.eta_target", "must lie in [1, 10]");
-  }
-  if (!std::isfinite(g.theta_deg)) fail(source, "generation.theta_deg", "must be finite");
+  require_in_range(g.eta_target, ranges::eta, source, "generation.eta_target");
+  require_in_range(g.eta_measured, ranges::eta_measured, source, "generation.eta_measured");
+  require_in_range(g.stretch, ranges::stretch, source, "generation.stretch");
+  require_in_range(g.theta_deg, ranges::theta_deg, source, "generation.theta_deg");
+  require_in_range(g.configuration, ranges::configuration, source, "generation.configuration");
+  require_in_range(g.n_reference, ranges::n_reference, source, "generation.n_reference");
+  require_in_range(g.n_cells, ranges::n_cells, source, "generation.n_cells");
+  require_in_range(g.lloyd_iterations, ranges::lloyd_iterations, source,
+                   "generation.lloyd_iterations");
+  require_in_range(g.boundary_segments, ranges::polygon_sides, source,
+                   "generation.boundary_segments");
+  require_in_range(g.total_bond_length, ranges::bond_length_total, source,
+                   "generation.total_bond_length");
+  require_in_range(g.reference_bond_length, ranges::bond_length_total, source,
+                   "generation.reference_bond_length");
 
   const double radius = 0.5 * s.diameter;
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
@@ -137,14 +143,16 @@ void validate_sample(const Sample& s, const std::string& source) {
     fail(source, "geometry.cells", "cells do not tile the disk (holes or several pieces)");
   }
   const double boundary_area = signed_area(loop);
-  if (!(std::abs(cell_area_sum - boundary_area) <= 1e-9 * boundary_area)) {
+  // Non-finite sums (overflowing coordinates) fail too: inf <= inf would pass.
+  if (!std::isfinite(boundary_area) || !std::isfinite(cell_area_sum) ||
+      !(std::abs(cell_area_sum - boundary_area) <= 1e-9 * boundary_area)) {
     fail(source, "geometry.cells", "cell areas do not sum to the area they enclose (overlap)");
   }
   // The region tiled is the disk: the regular boundary polygon inscribed in the circle.
   const int m = g.boundary_segments;
-  if (m < 3) fail(source, "generation.boundary_segments", "must be at least 3");
   const double polygon_area = 0.5 * m * radius * radius * std::sin(2.0 * std::numbers::pi / m);
-  if (!(std::abs(boundary_area - polygon_area) <= 1e-9 * polygon_area)) {
+  if (!std::isfinite(polygon_area) ||
+      !(std::abs(boundary_area - polygon_area) <= 1e-9 * polygon_area)) {
     fail(source, "geometry.cells",
          "cells do not tile the disk (area " + std::to_string(boundary_area) + " m^2 instead of " +
              std::to_string(polygon_area) + " m^2)");

@@ -71,7 +71,8 @@ int lines(const std::string& s) {
 
 TEST_F(DemCli, NegativeTimeStep) {
   const Outcome o = run(sample() + " -o " + out() + " --time-step -1e-7");
-  expect_one_line_error(o, "time step");
+  expect_one_line_error(o, "--time-step");
+  EXPECT_EQ(o.status, 2);
   EXPECT_EQ(lines(o.err), 1);
   EXPECT_FALSE(fs::exists(out()));
 }

@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "cellbreak/meshes/sample.hpp"
 
@@ -25,7 +26,11 @@ struct GeneratorParameters {
   Loading loading;
 };
 
-// Throws InputError on parameters out of range (eta outside [1, 10], N0 < 4, ...).
+// Throws InputError("<source>: <quantity>: must be <range> (got x)") on the first
+// parameter outside its range (quantity_range.hpp).
+void validate_generator_parameters(const GeneratorParameters& parameters,
+                                   const std::string& source);
+// Validates (source "sample parameters"), then generates.
 Sample generate_sample(const GeneratorParameters& parameters);
 
 }  // namespace cellbreak::meshes

@@ -11,7 +11,10 @@
 
 namespace cellbreak::meshes {
 
+// The one check of each block, used by every reader and command (ranges in
+// quantity_range.hpp); fields are named "material.cn", "loading.time_step".
 void validate_material(const Material& material, const std::string& source);
+void validate_loading(const Loading& loading, const std::string& source);
 void validate_sample(const Sample& sample, const std::string& source);
 
 }  // namespace cellbreak::meshes

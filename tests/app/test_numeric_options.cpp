@@ -1,0 +1,134 @@
+// The table-driven test of every numeric option of `cellbreak sample`, `dem` and `fem`,
+// taken from the CLI definitions themselves (a new option is covered without a change
+// here): each must state its range in its help text, and each of NaN, +-inf, 0, -1,
+// 1e300, 1e-300 and 2^32+1 is fed to it. A value outside the stated range must give exit 2,
+// one line on stderr naming the option and no output, within 10 s; a value inside it
+// must pass every check (the run's --dry-run: options, sample, derived quantities, output
+// directory) with exit 0.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "cellbreak/meshes/sample_generator.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+#include "cli_in_fork.hpp"
+#include "commands.hpp"
+#include "numeric_option.hpp"
+#include "range_text.hpp"
+
+namespace cellbreak::testing {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::vector<std::string> kValues = {"nan", "inf",   "-inf",   "0",
+                                          "-1",  "1e300", "1e-300", "4294967297"};
+
+struct NumericOption {
+  std::string name;  // --cells
+  DocumentedRange range;
+};
+
+// Every option of the subcommand that takes a number, with the range its help states.
+std::vector<NumericOption> numeric_options(const std::string& command) {
+  CLI::App app;
+  int status = 0;
+  app::add_all_commands(app, status);
+  const CLI::App* sub = app.get_subcommand(command);
+  std::vector<NumericOption> out;
+  const std::set<std::string> numeric_types = {"FLOAT", "INT", "UINT", "NUMBER"};
+  for (const CLI::Option* opt : sub->get_options()) {
+    if (opt->get_expected_min() == 0) continue;  // a flag
+    if (!numeric_types.contains(opt->get_type_name())) continue;
+    const std::string description = opt->get_description();
+    const auto at = description.find(app::kRangeMarker);
+    const std::string name = opt->get_name();
+    if (at == std::string::npos) {
+      ADD_FAILURE() << command << " " << name << ": numeric option without a stated range";
+      continue;
+    }
+    const auto range = parse_range(description.substr(at + std::string(app::kRangeMarker).size()));
+    if (!range) {
+      ADD_FAILURE() << command << " " << name << ": unreadable range in '" << description << "'";
+      continue;
+    }
+    out.push_back({name, *range});
+  }
+  return out;
+}
+
+class NumericOptions : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("cellbreak_numeric_options_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+    meshes::GeneratorParameters p;
+    p.n_reference = 20;
+    p.lloyd_iterations = 5;
+    meshes::write_sample(meshes::generate_sample(p), dir_ / "s.json");
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  // Feeds every value to every numeric option of `command`.
+  void check_command(const std::string& command) {
+    const std::vector<NumericOption> options = numeric_options(command);
+    ASSERT_FALSE(options.empty());
+    int cases = 0, rejected = 0;
+    for (const NumericOption& option : options) {
+      for (const std::string& value : kValues) {
+        const fs::path case_dir = dir_ / ("case_" + std::to_string(cases++));
+        const fs::path out = case_dir / "out";
+        std::vector<std::string> argv{command};
+        if (command == "sample") {
+          argv.insert(argv.end(), {"-o", (out / "s.json").string()});
+        } else {
+          argv.insert(argv.end(), {(dir_ / "s.json").string(), "-o", out.string()});
+        }
+        argv.push_back(option.name + "=" + value);
+        const bool inside = option.range.contains(std::strtod(value.c_str(), nullptr));
+        if (inside) argv.push_back("--dry-run");
+        const ProcessOutcome o = run_cellbreak(argv, case_dir / "io", 10.0);
+        const std::string what = command + " " + option.name + "=" + value;
+        ASSERT_FALSE(o.timed_out) << what << ": still running after 10 s";
+        if (inside) {
+          EXPECT_EQ(o.exit_code, 0) << what << " lies in the stated range but: " << o.err;
+        } else {
+          ++rejected;
+          EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
+          EXPECT_TRUE(one_line(o.err)) << what << ": stderr '" << o.err << "'";
+          EXPECT_NE(o.err.find(option.name), std::string::npos) << what << ": " << o.err;
+          EXPECT_FALSE(fs::exists(out)) << what << ": wrote " << out;
+        }
+      }
+    }
+    std::printf("cellbreak %s: %zu numeric options, %d cases, %d rejected, %d accepted\n",
+                command.c_str(), options.size(), cases, rejected, cases - rejected);
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(NumericOptions, Sample) {
+  check_command("sample");
+}
+TEST_F(NumericOptions, Dem) {
+  check_command("dem");
+}
+#ifdef CELLBREAK_HAVE_FEM_COMMAND
+TEST_F(NumericOptions, Fem) {
+  check_command("fem");
+}
+#endif
+
+}  // namespace
+}  // namespace cellbreak::testing
