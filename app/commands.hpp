@@ -24,9 +24,4 @@ void add_all_commands(CLI::App& app, int& status);
 // failure) after printing any error as one line.
 int run_cli(CLI::App& app, int argc, char** argv);
 
-// A run's stop_reason that means the solver failed (exit 3) rather than the test ended.
-inline bool solver_failed(const std::string& stop_reason) {
-  return stop_reason == "newton-failed" || stop_reason == "non-finite";
-}
-
 }  // namespace cellbreak::app

@@ -40,7 +40,9 @@ constexpr QuantityRange kParallelSine{1e-6, 0.5};
 constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  // m; 0: auto
 constexpr QuantityRange kPlatenMass{1e-9, 1e9, false, false, false, true};      // kg/m; 0: auto
 constexpr QuantityRange kEquilibriumTolerance{1e-6, 1.0};
-constexpr QuantityRange kStopFraction{0.01, 0.99};
+constexpr QuantityRange kLostEquilibriumSteps{1.0, 1e6, false, false, true};
+constexpr QuantityRange kSplitFraction{0.001, 0.5};
+constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
 constexpr QuantityRange kTravelFraction{1e-6, 1.0};
 constexpr QuantityRange kSteps{1.0, 1e9, false, false, true};
 constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
@@ -114,18 +116,19 @@ void run(const DemOptions& o, int& status) {
   const meshes::Result r = dem::run_brazilian_test(sample, o.sample, s, o.output, &info);
   if (!o.quiet) {
     std::printf(
-        "dem (%s): Fc = %.6g N, sigma_c/Cn = %.4f, peak at step %d; %lld steps, %.1f mean "
-        "iterations, %lld unconverged; stop: %s\n",
+        "dem (%s): Fc = %.6g N, sigma_c/Cn = %.4f, peak at step %d, failure: %s at step %d; "
+        "%lld steps, %.1f mean iterations, %lld unconverged; stop: %s\n",
         r.law.c_str(), r.peak.force, r.peak.sigma_c_over_cn, r.peak.step,
+        meshes::to_string(r.peak.criterion), r.peak.failure_step,
         static_cast<long long>(info.steps), info.mean_iterations,
-        static_cast<long long>(info.unconverged_steps), r.stop_reason.c_str());
+        static_cast<long long>(info.unconverged_steps), meshes::to_string(r.stop_reason));
   }
-  status = solver_failed(r.stop_reason) ? 3 : 0;
+  status = meshes::is_solver_failure(r.stop_reason) ? 3 : 0;
   if (status == 3) {
     std::fprintf(stderr,
-                 "cellbreak: dem: the solver stopped on %s; result.json holds the last finite "
-                 "state\n",
-                 r.stop_reason.c_str());
+                 "cellbreak: dem: %s: the solver stopped on %s; the result holds the last "
+                 "state that counted\n",
+                 o.sample.c_str(), meshes::to_string(r.stop_reason));
   }
 }
 
@@ -175,15 +178,23 @@ void add_dem_command(CLI::App& app, int& status) {
                "Top platen mass, kg/m (0: the cells' mass)", kPlatenMass)
       ->capture_default_str();
   add_quantity(cmd, "--equilibrium-tolerance", s.equilibrium_tolerance,
-               "Peak: bottom reaction equals the applied force within this fraction",
+               "Equilibrium: bottom reaction equals the applied force within this fraction",
                kEquilibriumTolerance)
       ->capture_default_str();
-  add_quantity(cmd, "--stop-fraction", s.stop_reaction_fraction,
-               "Stop when the reaction falls below this fraction of Fc after the peak",
-               kStopFraction)
+  add_quantity(cmd, "--lost-equilibrium-steps", s.lost_equilibrium_steps,
+               "Failure: this many consecutive converged steps out of equilibrium",
+               kLostEquilibriumSteps)
+      ->capture_default_str();
+  add_quantity(cmd, "--split-fraction", s.failure.split_fraction,
+               "Failure: two cohesive fragments of at least this fraction of the disk area",
+               kSplitFraction)
+      ->capture_default_str();
+  add_quantity(cmd, "--steps-after-failure", s.failure.steps_after_failure,
+               "Steps run after failure (crack pattern), then stop", kStepsAfterFailure)
       ->capture_default_str();
   add_quantity(cmd, "--travel-fraction", s.travel_fraction,
-               "Stop when the platen has travelled this fraction of d", kTravelFraction)
+               "Failure (or stop, after failure) when the platen has travelled this fraction of d",
+               kTravelFraction)
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", s.max_steps, "Step budget", kSteps)->capture_default_str();
   add_quantity(cmd, "--output-every", s.output_every, "VTK frame every k steps (0: peak only)",

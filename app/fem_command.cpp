@@ -11,6 +11,7 @@
 
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/quantity_range.hpp"
+#include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
 #include "numeric_option.hpp"
@@ -33,6 +34,8 @@ constexpr QuantityRange kMaxCuts{0.0, 40.0, false, false, true};
 constexpr QuantityRange kMaxNewton{1.0, 1000.0, false, false, true};
 constexpr QuantityRange kNewtonTolerance{1e-11, 1.0};
 constexpr QuantityRange kStopFraction{0.01, 0.99};
+constexpr QuantityRange kSplitFraction{0.001, 0.5};
+constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
 constexpr QuantityRange kOutputEvery{0.0, 1e7, false, false, true};
 
 struct FemOptions {
@@ -89,8 +92,15 @@ void add_fem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--newton-tolerance", p.newton_tolerance, "Residual tolerance / (Cn d)",
                kNewtonTolerance)
       ->capture_default_str();
+  add_quantity(cmd, "--split-fraction", p.split_fraction,
+               "Failure: two cohesive fragments of at least this fraction of the disk area",
+               kSplitFraction)
+      ->capture_default_str();
+  add_quantity(cmd, "--steps-after-failure", p.steps_after_failure,
+               "Load steps run after failure (crack pattern), then stop", kStepsAfterFailure)
+      ->capture_default_str();
   add_quantity(cmd, "--stop-fraction", p.stop_fraction,
-               "Stop when the force fell below this fraction of the peak", kStopFraction)
+               "Failure: the force fell below this fraction of its maximum", kStopFraction)
       ->capture_default_str();
   add_quantity(cmd, "--output-every", p.output_every,
                "VTK output every this many steps (0: peak and end)", kOutputEvery)
@@ -115,16 +125,17 @@ void add_fem_command(CLI::App& app, int& status) {
         fem::run_brazilian(sample, options->parameters, options->output, options->sample);
     if (mpi.rank() == 0)
       std::printf("fem: %s, Fc = %.6g N, sigma_c/Cn = %.4f at step %d; %s\n",
-                  result.stop_reason.c_str(), result.peak.force, result.peak.sigma_c_over_cn,
-                  result.peak.step,
+                  meshes::to_string(result.stop_reason), result.peak.force,
+                  result.peak.sigma_c_over_cn, result.peak.step,
                   (std::filesystem::path(options->output) / "result.json").c_str());
-    status = solver_failed(result.stop_reason) ? 3 : 0;
-    if (status == 3 && mpi.rank() == 0) {
-      std::fprintf(stderr,
-                   "cellbreak: fem: the solver stopped on %s; result.json holds the last "
-                   "converged state\n",
-                   result.stop_reason.c_str());
+    if (meshes::is_solver_failure(result.stop_reason) && mpi.rank() == 0) {
+      const bool newton = result.stop_reason == meshes::StopReason::kNewtonFailed;
+      std::fprintf(stderr, "cellbreak: fem: %s: %s; the result holds the last converged state\n",
+                   options->sample.c_str(),
+                   newton ? "Newton failed at the smallest load step"
+                          : "a non-finite number in the solution");
     }
+    status = meshes::is_solver_failure(result.stop_reason) ? 3 : 0;
   });
 }
 

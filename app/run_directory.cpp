@@ -8,7 +8,7 @@
 
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/json_file.hpp"
-#include "cellbreak/meshes/result.hpp"
+#include "cellbreak/meshes/sample_fingerprint.hpp"
 
 namespace cellbreak::app {
 
@@ -50,16 +50,9 @@ bool same_run(const fs::path& result_path, const std::string& method, const mesh
     why = fmt::format("a {} result", found_method.empty() ? "non-cellbreak" : found_method);
     return false;
   }
+  // result.json v2 names its sample by fingerprint (geometry and material, bit for bit).
   const nlohmann::json block = doc.contains("sample") ? doc["sample"] : nlohmann::json();
-  const meshes::SampleSummary s = meshes::summarise_sample(sample, "");
-  const std::string fingerprint = text(block, "fingerprint");
-  const bool same = block.is_object() && block.value("n_cells", -1) == s.n_cells &&
-                    block.value("n_bonds", -1) == s.n_bonds &&
-                    block.value("configuration", -1) == s.configuration &&
-                    block.value("eta_target", -1.0) == s.eta_target &&
-                    block.value("theta_deg", -1e9) == s.theta_deg &&
-                    block.value("diameter", -1.0) == s.diameter &&
-                    block.value("total_bond_length", -1.0) == s.total_bond_length;
+  const bool same = text(block, "fingerprint") == meshes::sample_fingerprint(sample);
   if (!same) why = fmt::format("a {} result of another sample", method);
   return same;
 }

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "cellbreak/compare/anisotropy_tensors.hpp"
+#include "cellbreak/compare/micro_stress_model.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "synthetic_branches.hpp"
 
@@ -35,7 +36,7 @@ TEST(AnisotropyTensors, FabricTensorRecoversBranchOrientationAnisotropy) {
   const auto an = branch_frame_anisotropies(branches, d);
   EXPECT_NEAR(an.contacts.a, 0.6, 0.02);
   EXPECT_LT(axial_difference_deg(an.contacts.direction, pc.direction), 1.0);
-  // Eigenvalues 1/2 +- a/4 (REFERENCES.md), trace 1.
+  // Eigenvalues 1/2 +- a/4 (docs/design.md), trace 1.
   EXPECT_NEAR(an.fabric.xx + an.fabric.yy, 1.0, 1e-12);
   // The binned Pc integrates to 1/2 over [0, pi) (full-circle normalisation).
   double integral = 0;
@@ -98,10 +99,61 @@ TEST(AnisotropyTensors, MakeBranchSplitsForceInBranchFrame) {
   EXPECT_NEAR(b.f_t, -3.0, 1e-15);
 }
 
+TEST(AnisotropyTensors, ResultBondForceIsTheForceOnCellJ) {
+  // result.json v2: `force` is exerted on cell j by cell i. A bond whose j sits above i
+  // (branch +y) pushed further up is in compression: f'_n > 0, and the granular stress
+  // (1/V) sum f_i l_j is compressive-positive.
+  meshes::Result r;
+  meshes::BondResult bond;
+  bond.branch = {0.0, 2.0};
+  bond.force = {0.5, 3.0};
+  r.bonds = {bond};
+  const auto branches = cohesive_branches(r);
+  ASSERT_EQ(branches.size(), 1u);
+  EXPECT_EQ(branches[0].f_n, 3.0);
+  EXPECT_EQ(branches[0].f_t, 0.5);  // f = f'_n n' - f'_t t' with t' = (-1, 0)
+  EXPECT_EQ(granular_stress(branches, 1.0).yy, 6.0);
+  EXPECT_EQ(granular_stress(branches, 1.0).xy, 0.5);
+}
+
 TEST(AnisotropyTensors, BinWidthMustDivideHalfTurn) {
   EXPECT_THROW(bin_branches({}, 7.0), InputError);
   EXPECT_THROW(bin_branches({}, 0.0), InputError);
   EXPECT_EQ(bin_branches({}, 10.0).bins.size(), 18u);
+}
+
+TEST(AnisotropyTensors, BinCountIsCappedWithAMessageNamingTheRange) {
+  // 0.00018 deg would be 10^6 bins: refused, the message names the option and the range.
+  try {
+    check_bin_width("--bin-width", 0.00018);
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("--bin-width: 0.00018 deg gives 1e+06 bins"), std::string::npos) << m;
+    EXPECT_NE(m.find("4 to 1800 bins"), std::string::npos) << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  }
+  EXPECT_THROW(check_bin_width("w", std::nan("")), InputError);
+  EXPECT_THROW(check_bin_width("w", INFINITY), InputError);
+  EXPECT_THROW(check_bin_width("w", -5.0), InputError);
+  EXPECT_THROW(check_bin_width("w", 90.0), InputError);  // 2 bins
+  EXPECT_NO_THROW(check_bin_width("w", 45.0));
+  EXPECT_EQ(bin_branches({}, 0.1).bins.size(), 1800u);
+}
+
+TEST(AnisotropyTensors, SparseBinsAreInterpolatedAcrossTheWrapAround) {
+  // Two branches at 30 and 120 deg with lengths 1 and 3, 1800 bins of 0.1 deg: the filled
+  // <l>(Theta) is the periodic piecewise-linear function through both, whose mean over the
+  // half turn is 2 (trapezoids), so tr H^l = 2. Between them (90 deg apart both ways) the
+  // interpolation is symmetric: H^l is isotropic up to the bin discretisation.
+  const std::vector<Branch> branches{testing::branch_at(30 * kDeg, 1.0, 1.0, 0.0),
+                                     testing::branch_at(120 * kDeg, 3.0, 1.0, 0.0)};
+  const auto an = branch_frame_anisotropies(branches, bin_branches(branches, 0.1));
+  EXPECT_NEAR(an.mean_length, 2.0, 1e-3);
+  // l = 2 + a triangle wave of amplitude 1 peaking at 120 deg; its cos 2(Theta - 120 deg)
+  // component is 8/pi^2, so a'_l = (8/pi^2) / 2 (the nodes sit at bin centres, +0.05 deg).
+  EXPECT_NEAR(an.length.a, 8.0 / (std::numbers::pi * std::numbers::pi) / 2, 2e-3);
+  EXPECT_NEAR(an.length.direction, 120 * kDeg, 2e-3);
 }
 
 TEST(AnisotropyTensors, EmptyBinsAreInterpolated) {

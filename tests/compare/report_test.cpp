@@ -7,6 +7,7 @@
 #include <unistd.h>
 
 #include <fstream>
+#include <map>
 #include <regex>
 #include <set>
 #include <sstream>
@@ -16,7 +17,10 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_layout.hpp"
 #include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/compare/force_curves.hpp"
+#include "cellbreak/compare/report_figures.hpp"
 #include "cellbreak/compare/report_writer.hpp"
+#include "cellbreak/compare/summary_json.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
@@ -95,22 +99,26 @@ class Report : public ::testing::Test {
   static void SetUpTestSuite() {
     spec_ = new CampaignSpec(synthetic_spec());
     root_ = new fs::path(make_synthetic_campaign(*spec_));
-    summary_ = new json(analyse_campaign(*spec_, *root_));
-    passed_ = write_report(*spec_, *summary_, *root_);
+    typed_ = new CampaignSummary(analyse_campaign(*spec_, *root_));
+    summary_ = new json(summary_to_json(*typed_));
+    passed_ = write_report(*typed_, *root_);
   }
   static void TearDownTestSuite() {
     fs::remove_all(*root_);
     delete spec_;
     delete root_;
     delete summary_;
+    delete typed_;
   }
   static CampaignSpec* spec_;
   static fs::path* root_;
+  static CampaignSummary* typed_;
   static json* summary_;
   static bool passed_;
 };
 CampaignSpec* Report::spec_ = nullptr;
 fs::path* Report::root_ = nullptr;
+CampaignSummary* Report::typed_ = nullptr;
 json* Report::summary_ = nullptr;
 bool Report::passed_ = false;
 
@@ -148,7 +156,7 @@ TEST_F(Report, SummaryNumbersFollowTheSyntheticRuns) {
 TEST_F(Report, EveryFigureIsPresentWithItsData) {
   const fs::path dir = *root_ / "report";
   const std::string html = read_text(dir / "index.html");
-  for (const auto& name : report_figure_names(*spec_)) {
+  for (const auto& name : report_figure_names(*typed_)) {
     EXPECT_NE(html.find("id=\"fig-" + name + "\""), std::string::npos) << name;
     EXPECT_TRUE(fs::exists(dir / (name + ".svg"))) << name;
     const std::string csv = read_text(dir / (name + ".csv"));
@@ -160,7 +168,7 @@ TEST_F(Report, EveryFigureIsPresentWithItsData) {
        at = html.find("<svg", at + 1)) {
     ++svgs;
   }
-  EXPECT_GE(svgs, report_figure_names(*spec_).size() + 28);
+  EXPECT_GE(svgs, report_figure_names(*typed_).size() + 28);
   EXPECT_NE(html.find("The paper's observations"), std::string::npos);
   EXPECT_TRUE(json::parse(read_text(dir / "summary.json")) == *summary_);
 }
@@ -181,6 +189,96 @@ TEST_F(Report, NoBrokenLocalLink) {
   }
   EXPECT_GT(local, 40);
   EXPECT_EQ(pvd, 56 + 28);  // runs table (every run) + thumbnails (configuration 0)
+}
+
+// Splits one data line of a figure CSV (series_id, series, x, y, err, low, high).
+std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::stringstream in(line);
+  for (std::string x; std::getline(in, x, ',');) f.push_back(x);
+  return f;
+}
+
+TEST_F(Report, ForceCurvesOfBothMethodsPerSampleAreNormalisedAtFailure) {
+  const fs::path dir = *root_ / "report";
+  const std::string html = read_text(dir / "index.html");
+  int samples = 0;
+  for (const RunKey& key : campaign_runs(*spec_)) {
+    const fs::path csv = dir / kForceCurveDir / (force_curve_figure_name(key) + ".csv");
+    ASSERT_TRUE(fs::exists(dir / kForceCurveDir / (force_curve_figure_name(key) + ".svg")));
+    const double dem = testing::synthetic_strength(key.eta, key.theta_deg, key.configuration, 1.0);
+    std::map<int, std::vector<std::pair<double, double>>> series;
+    std::map<int, std::string> titles;
+    std::stringstream in(read_text(csv));
+    std::string line;
+    std::getline(in, line);
+    while (std::getline(in, line)) {
+      const auto f = csv_fields(line);
+      series[std::stoi(f[0])].push_back({std::stod(f[2]), std::stod(f[3])});
+      titles[std::stoi(f[0])] = f[1];
+    }
+    // dem curve, dem failure, fem curve, fem failure.
+    ASSERT_EQ(series.size(), 4u) << csv;
+    EXPECT_EQ(titles[1], "dem failure at step 2");
+    // F / (Cn d) at failure is sigma_yy/Cn (F = Fc there): 1 x for DEM, 0.9 x for FEM.
+    EXPECT_NEAR(series[1][0].first, 1.0, 0);
+    EXPECT_NEAR(series[1][0].second, dem, 1e-6 * dem);
+    EXPECT_NEAR(series[3][0].second, 0.9 * dem, 1e-6 * dem);
+    // DEM t = time (1e-5 (step + 1)), FEM t = step: the last rows are at 5/3 and 2.
+    EXPECT_NEAR(series[0].back().first, 5.0 / 3.0, 1e-6);
+    EXPECT_NEAR(series[2].back().first, 2.0, 1e-12);
+    ++samples;
+  }
+  EXPECT_EQ(samples, 28);
+  // Linked from every run of the table (56 runs), and the first one is inline.
+  std::size_t links = 0;
+  for (std::size_t at = html.find(">F(t)</a>"); at != std::string::npos;
+       at = html.find(">F(t)</a>", at + 1)) {
+    ++links;
+  }
+  EXPECT_EQ(links, 56u);
+  EXPECT_NE(html.find("id=\"fig-force_eta_1_config_0_theta_0\""), std::string::npos);
+}
+
+TEST_F(Report, RunTableShowsEachRunsFailureCriterionAndStopReason) {
+  const std::string html = read_text(*root_ / "report" / "index.html");
+  for (const LoadedRun& r : typed_->runs) {
+    EXPECT_NE(html.find("<td>" + r.label + "</td><td>split (failed)</td>"), std::string::npos)
+        << r.label;
+  }
+}
+
+TEST(CampaignStages, RunsWithoutFailureAreCountedNotAveragedAndFailTheBudgetVerdict) {
+  CampaignSpec spec;
+  spec.eta = {1};
+  spec.theta_deg = {0};
+  spec.configurations = 3;
+  spec.methods = {"dem"};
+  CampaignSummary s;
+  s.spec = spec;
+  for (int c = 0; c < 3; ++c) {
+    LoadedRun r;
+    r.job = Job{c, RunKey{1, c, 0}, "dem", 0, true, "dem"};
+    r.ok = true;
+    // Configuration 2 reached its budget (criterion none): 1.2 is only a lower bound.
+    r.analysis.peak_found = c != 2;
+    r.analysis.sigma_yy_over_cn = c == 2 ? 1.2 : 1.5 + 0.1 * c;
+    r.criterion = c == 2 ? "none" : "split";
+    s.runs.push_back(r);
+  }
+  s.per_eta = eta_curves(spec, s.runs);
+  const ThetaPoint& p = s.per_eta[0].find("dem")->curve[0];
+  EXPECT_EQ(p.runs_without_failure, 1);
+  EXPECT_EQ(p.sigma_yy_over_cn.n, 2);
+  EXPECT_NEAR(p.sigma_yy_over_cn.mean, 1.55, 1e-12);
+  add_verdicts(s);
+  const auto budget = std::find_if(s.verdicts.begin(), s.verdicts.end(), [](const Verdict& v) {
+    return v.check == "every run failed within its budget";
+  });
+  ASSERT_NE(budget, s.verdicts.end());
+  EXPECT_EQ(budget->value, 1.0);
+  EXPECT_FALSE(budget->passed);
+  EXPECT_FALSE(s.all_passed);
 }
 
 TEST_F(Report, RendersInHeadlessChromium) {
@@ -207,7 +305,7 @@ TEST_F(Report, RendersInHeadlessChromium) {
       dir, {"--dump-dom", "file://" + (*root_ / "report" / "index.html").string()});
   ASSERT_TRUE(run_child_process(dump, dir / "dom.html", dir / "err.txt", 120).ok());
   const std::string dom = read_text(dir / "dom.html");
-  for (const auto& name : report_figure_names(*spec_)) {
+  for (const auto& name : report_figure_names(*typed_)) {
     EXPECT_NE(dom.find("id=\"fig-" + name + "\""), std::string::npos) << name;
   }
 }

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "cellbreak/meshes/result.hpp"
@@ -26,8 +27,9 @@ struct Branch {
 // A branch from its vector l (i -> j) and the force f_ij exerted by i on j.
 Branch make_branch(meshes::Vec2 branch_vector, meshes::Vec2 force_on_j);
 
-// The branches of the bonds still cohesive (intact or yielding) at the peak. A bond's
-// `force` in the result file is the force on cell i by cell j, hence f_ij = -force.
+// The branches of the bonds still cohesive (intact or yielding) at the onset of failure.
+// A bond's `force` in result.json (version 2, bond_force.hpp) is the force exerted on
+// cell j by cell i: it is f_ij as it stands.
 std::vector<Branch> cohesive_branches(const meshes::Result& result);
 // Every bond that carries a force at the peak (cohesive, or broken and in contact).
 std::vector<Branch> loaded_branches(const meshes::Result& result);
@@ -47,7 +49,16 @@ struct AngularDistribution {
   std::vector<AngularBin> bins;
 };
 
-// Throws InputError unless 180 / bin_width_deg is a whole number of at least 4 bins.
+// Bounds on the number of angular bins over 180 deg (widths 45 to 0.1 deg): beyond a few
+// thousand bins a run's few thousand branches leave almost every bin empty.
+inline constexpr int kMinAngularBins = 4;
+inline constexpr int kMaxAngularBins = 1800;
+
+// Throws InputError naming `what` unless bin_width_deg is finite and 180 / bin_width_deg
+// is a whole number of kMinAngularBins to kMaxAngularBins bins.
+void check_bin_width(const std::string& what, double bin_width_deg);
+
+// Throws InputError on a bin width check_bin_width refuses. Linear in the branches and bins.
 AngularDistribution bin_branches(const std::vector<Branch>& branches, double bin_width_deg);
 
 // Columns: theta_deg (bin centre), count, p_c, mean_length, mean_f_n, mean_f_t.

@@ -1,4 +1,4 @@
-// Everything compare/ derives from one result.json (DESIGN.md, compare/, "Per run"):
+// Everything compare/ derives from one result.json (docs/compare.md, "Per-run analysis"):
 // sigma_yy/Cn and sigma_c/Cn, Z* over the bonds cohesive at the peak, <d_cl>, the
 // branch-frame anisotropies, eq:micro_model with its terms, the exact granular stress,
 // the fragmentation energy, and the binned angular distributions.
@@ -17,8 +17,8 @@ struct RunAnalysis {
   double eta = 0;
   double theta_deg = 0;
   int configuration = 0;
-  bool peak_found = false;
-  double cn = 0;  // Pa
+  bool peak_found = false;  // peak.criterion != none: a strength, not a lower bound
+  double cn = 0;            // Pa
   double sigma_yy_over_cn = 0;
   double sigma_c_over_cn = 0;
   int n_cells = 0;
