@@ -161,13 +161,13 @@ TEST_F(Campaign, BadCampaignFileRunsNothing) {
   cases.push_back({j, "theta: unknown key"});
   j = tiny_campaign();
   j["eta"] = {0.5};
-  cases.push_back({j, "eta: 0.5 < 1"});
+  cases.push_back({j, "eta[0]: must be in [1, 10] (got 0.5)"});
   j = tiny_campaign();
   j["theta_deg"] = json::array();
   cases.push_back({j, "theta_deg: must not be empty"});
   j = tiny_campaign();
   j["tolerances"] = {{"theta_c_deg", -1}};
-  cases.push_back({j, "tolerances.theta_c_deg: -1 < 0"});
+  cases.push_back({j, "tolerances.theta_c_deg: must be in [0, 90] (got -1)"});
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const fs::path file = write_campaign(dir / ("in" + std::to_string(k)), cases[k].first);
     const fs::path out = dir / ("out" + std::to_string(k));
