@@ -152,6 +152,54 @@ bool step_is_finite(const Simulation& sim, const StepReport& report, double disp
   return std::isfinite(sum);
 }
 
+constexpr const char* kCurveHeader =
+    "step,time,platen_displacement,applied_force,top_force,bottom_force,broken_bonds,"
+    "platen_work,kinetic,bond_dissipation,friction_dissipation,impact_loss,iterations,"
+    "residual,fragments\n";
+
+std::string curve_row(const Simulation& sim, const StepReport& report, std::int64_t step,
+                      double displacement, double load, const meshes::FailureMonitor& failure) {
+  const EnergyTotals& e = sim.energies();
+  return fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, sim.time(),
+                     displacement, load, report.top_force, report.bottom_force,
+                     sim.broken_bond_count(), e.external_work, e.kinetic, e.bond, e.friction,
+                     e.impact, report.nlgs.iterations, report.nlgs.residual,
+                     failure.fragments().fragments().size());
+}
+
+// The DEM's side of the failure criterion: a step is in equilibrium when the bottom
+// reaction equals the applied force within the tolerance; equilibrium is lost for good
+// after lost_equilibrium_steps consecutive converged steps out of it (an unconverged
+// step's reaction is not trusted either way: it neither starts nor ends such a run), or
+// when the platen has travelled its limit.
+class EquilibriumWatch {
+ public:
+  EquilibriumWatch(const meshes::Sample& sample, const BrazilianSettings& settings)
+      : settings_(settings), cohesive_(sample.bonds.size(), 1) {}
+
+  meshes::StepVerdict observe(meshes::FailureMonitor& failure, const Simulation& sim,
+                              const StepReport& report, int step, double load, bool travelled) {
+    const bool equilibrium =
+        std::abs(report.bottom_force - load) <= settings_.equilibrium_tolerance * load;
+    if (report.nlgs.converged) lost_run_ = equilibrium ? 0 : lost_run_ + 1;
+    for (std::size_t k = 0; k < cohesive_.size(); ++k) {
+      cohesive_[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
+    }
+    return failure.observe(
+        {.step = step,
+         .cohesive = &cohesive_,
+         .equilibrium_lost = lost_run_ >= settings_.lost_equilibrium_steps || travelled,
+         .counts_for_strength = equilibrium,
+         .strength_force = load,
+         .carried_force = report.bottom_force});
+  }
+
+ private:
+  const BrazilianSettings& settings_;
+  std::vector<char> cohesive_;
+  int lost_run_ = 0;  // consecutive converged steps out of equilibrium
+};
+
 // NLGS figures over the run.
 struct SolverTally {
   std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
@@ -256,16 +304,13 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   FrameWriter frames{out_dir / "vtk", sample, sim.bodies(), {}, 0};
 
   std::ostringstream curve;
-  curve << "step,time,platen_displacement,applied_force,top_force,bottom_force,broken_bonds,"
-           "platen_work,kinetic,bond_dissipation,friction_dissipation,impact_loss,iterations,"
-           "residual,fragments\n";
+  curve << kCurveHeader;
   meshes::FailureMonitor failure(sample, settings.failure);
-  std::vector<char> cohesive(sample.bonds.size(), 1);
+  EquilibriumWatch equilibrium(sample, settings);
   Frame peak;
   bool have_peak = false;
   meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
   SolverTally tally;
-  int lost_run = 0;  // consecutive converged steps out of equilibrium
   StepReport report;
   std::int64_t step = 0;
   while (step < settings.max_steps) {
@@ -292,30 +337,12 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     }
     tally.add(report, step);
 
-    const bool equilibrium =
-        std::abs(report.bottom_force - load) <= settings.equilibrium_tolerance * load;
-    // Only converged steps judge equilibrium: an unconverged NLGS step's reaction is not
-    // trusted either way (it neither starts nor ends a loss of equilibrium).
-    if (report.nlgs.converged) lost_run = equilibrium ? 0 : lost_run + 1;
     const bool travelled = displacement >= settings.travel_fraction * d;
-    for (std::size_t k = 0; k < cohesive.size(); ++k) {
-      cohesive[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
-    }
-    const meshes::StepVerdict verdict = failure.observe(
-        {.step = static_cast<int>(step),
-         .cohesive = &cohesive,
-         .equilibrium_lost = lost_run >= settings.lost_equilibrium_steps || travelled,
-         .counts_for_strength = equilibrium,
-         .strength_force = load,
-         .carried_force = report.bottom_force});
+    const meshes::StepVerdict verdict =
+        equilibrium.observe(failure, sim, report, static_cast<int>(step), load, travelled);
     const std::vector<int>& fragment_of_cell = failure.fragments().fragment_of_cell();
 
-    const EnergyTotals& e = sim.energies();
-    curve << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, sim.time(),
-                         displacement, load, report.top_force, report.bottom_force,
-                         sim.broken_bond_count(), e.external_work, e.kinetic, e.bond, e.friction,
-                         e.impact, report.nlgs.iterations, report.nlgs.residual,
-                         failure.fragments().fragments().size());
+    curve << curve_row(sim, report, step, displacement, load, failure);
     if (verdict.new_peak) {
       peak = make_frame(sim, report, load, displacement, fragment_of_cell);
       have_peak = true;

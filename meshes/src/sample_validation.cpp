@@ -51,10 +51,11 @@ void validate_loading(const Loading& l, const std::string& source) {
   require_in_range(l.platen_friction, ranges::friction, source, "loading.platen_friction");
 }
 
-void validate_sample(const Sample& s, const std::string& source) {
-  require_in_range(s.diameter, ranges::diameter, source, "geometry.diameter");
-  validate_material(s.material, source);
-  validate_loading(s.loading, source);
+namespace {
+
+using EdgeMap = std::map<std::pair<int, int>, std::vector<EdgeUse>>;  // ordered: deterministic
+
+void validate_generation(const Sample& s, const std::string& source) {
   const Generation& g = s.generation;
   require_in_range(g.eta_target, ranges::eta, source, "generation.eta_target");
   require_in_range(g.eta_measured, ranges::eta_measured, source, "generation.eta_measured");
@@ -71,7 +72,9 @@ void validate_sample(const Sample& s, const std::string& source) {
                    "generation.total_bond_length");
   require_in_range(g.reference_bond_length, ranges::bond_length_total, source,
                    "generation.reference_bond_length");
+}
 
+void validate_vertices(const Sample& s, const std::string& source) {
   const double radius = 0.5 * s.diameter;
   for (std::size_t i = 0; i < s.vertices.size(); ++i) {
     const Vec2 v = s.vertices[i];
@@ -83,10 +86,13 @@ void validate_sample(const Sample& s, const std::string& source) {
     }
   }
   if (s.cells.empty()) fail(source, "geometry.cells", "no cells");
+}
 
+// Every cell convex, counter-clockwise and of positive area; its edges collected.
+EdgeMap validate_cells(const Sample& s, const std::string& source, double& cell_area_sum) {
   const int nv = static_cast<int>(s.vertices.size());
-  std::map<std::pair<int, int>, std::vector<EdgeUse>> edges;  // ordered: deterministic errors
-  double cell_area_sum = 0.0;
+  EdgeMap edges;
+  cell_area_sum = 0.0;
   for (std::size_t c = 0; c < s.cells.size(); ++c) {
     const auto& cell = s.cells[c];
     const std::string field = idx("geometry.cells", c);
@@ -107,6 +113,13 @@ void validate_sample(const Sample& s, const std::string& source) {
     }
   }
 
+  return edges;
+}
+
+void validate_tiling(const Sample& s, const std::string& source, const EdgeMap& edges,
+                     double cell_area_sum) {
+  const double radius = 0.5 * s.diameter;
+  const Generation& g = s.generation;
   // Tiling: every edge is used once (boundary) or twice in opposite directions (interior);
   // the boundary edges form one closed loop whose area equals the sum of cell areas.
   std::map<std::pair<int, int>, const EdgeUse*> interior;  // (cell_i, cell_j) pairs below
@@ -157,7 +170,10 @@ void validate_sample(const Sample& s, const std::string& source) {
          "cells do not tile the disk (area " + std::to_string(boundary_area) + " m^2 instead of " +
              std::to_string(polygon_area) + " m^2)");
   }
+}
 
+void validate_bonds(const Sample& s, const std::string& source, const EdgeMap& edges) {
+  const int nv = static_cast<int>(s.vertices.size());
   // Bonds: exactly the interior edges, each once, cell_i < cell_j, v0 -> v1 CCW around i.
   const int nc = static_cast<int>(s.cells.size());
   std::map<std::pair<int, int>, int> seen;  // edge -> bond index
@@ -206,4 +222,17 @@ void validate_sample(const Sample& s, const std::string& source) {
   }
 }
 
+}  // namespace
+
+void validate_sample(const Sample& s, const std::string& source) {
+  require_in_range(s.diameter, ranges::diameter, source, "geometry.diameter");
+  validate_material(s.material, source);
+  validate_loading(s.loading, source);
+  validate_generation(s, source);
+  validate_vertices(s, source);
+  double cell_area_sum = 0.0;
+  const EdgeMap edges = validate_cells(s, source, cell_area_sum);
+  validate_tiling(s, source, edges, cell_area_sum);
+  validate_bonds(s, source, edges);
+}
 }  // namespace cellbreak::meshes
