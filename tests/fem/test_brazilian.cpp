@@ -150,7 +150,8 @@ TEST(BrazilianRun, BadOptionsGiveOneLineErrorsAndNonZeroExit) {
     const Command c = run(base + bad);
     EXPECT_NE(c.status, 0) << bad;
     EXPECT_EQ(std::count(c.output.begin(), c.output.end(), '\n'), 1) << c.output;
-    EXPECT_NE(c.output.find("fem: --"), std::string::npos) << c.output;
+    const std::string option = bad.substr(1, bad.find(' ', 1) - 1);  // " --degree 3" -> --degree
+    EXPECT_NE(c.output.find(option), std::string::npos) << c.output;
   }
   const Command missing = run(std::string(exe) + " fem " + (dir / "none.json").string());
   EXPECT_NE(missing.status, 0);
