@@ -3,9 +3,22 @@
 // one. Header-only, tests only.
 #pragma once
 
+#include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
 namespace cellbreak::dem::testing {
+
+// Settings for hand-loaded cells: no platens, a small time step and a tight NLGS.
+inline SimulationSettings free_settings(BondLaw law = BondLaw::kPlateau) {
+  SimulationSettings s;
+  s.law = law;
+  s.time_step = 5e-8;
+  s.nlgs.tolerance = 1e-12;
+  s.nlgs.max_iterations = 200;
+  s.bottom_platen = false;
+  s.top_platen = false;
+  return s;
+}
 
 // Two squares side by side, [0, L] x [0, L] and [L, 2L] x [0, L], with `bonded` one bond
 // along x = L (cell 0 -> cell 1, normal +x).

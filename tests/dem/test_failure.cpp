@@ -11,20 +11,10 @@
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "dem_test_samples.hpp"
 
 namespace cellbreak::dem {
 namespace {
-
-SimulationSettings free_settings() {
-  SimulationSettings s;
-  s.law = BondLaw::kPlateau;
-  s.time_step = 5e-8;
-  s.nlgs.tolerance = 1e-12;
-  s.nlgs.max_iterations = 200;
-  s.bottom_platen = false;
-  s.top_platen = false;
-  return s;
-}
 
 struct PullOutcome {
   int first_broken_step = -1;  // first step at which a bond was broken
@@ -37,7 +27,7 @@ struct PullOutcome {
 // Pulls cell 0 along -x with a force ramp (and `opposite` along +x on the last cell), feeding
 // a FailureMonitor every step as the Brazilian run does, for `steps` steps.
 PullOutcome pull(const meshes::Sample& sample, bool opposite, int steps) {
-  Simulation sim(sample, free_settings());
+  Simulation sim(sample, testing::free_settings());
   const double rate = 1e6 * sample.bonds[0].length / 1e-4;  // Cn lc reached after 1e-4 s
   sim.add_load({.body = 0, .fx1 = -rate});
   if (opposite) sim.add_load({.body = static_cast<int>(sample.cells.size()) - 1, .fx1 = rate});
@@ -65,7 +55,7 @@ PullOutcome pull(const meshes::Sample& sample, bool opposite, int steps) {
 }
 
 TEST(DemFailure, TwoCellsPulledApartSplitAtTheRuptureStep) {
-  meshes::Sample s = testing::strip_sample({5e-3, 5e-3}, 5e-3);
+  meshes::Sample s = cellbreak::testing::strip_sample({5e-3, 5e-3}, 5e-3);
   s.material.cn = s.material.ct = 1e6;
   const PullOutcome o = pull(s, true, 4000);
   ASSERT_GE(o.first_broken_step, 0) << "the bond never broke";
@@ -80,7 +70,7 @@ TEST(DemFailure, SmallEndCellPulledOffAStripIsNoSplit) {
   // Cell 0 holds 0.5 / 10.5 = 4.8 % of the area: below split_fraction = 0.1. Only cell 0 is
   // pulled, so bond 0 carries more than bond 1 (which only accelerates cell 2) and breaks
   // alone.
-  meshes::Sample s = testing::strip_sample({0.5e-3, 5e-3, 5e-3}, 5e-3);
+  meshes::Sample s = cellbreak::testing::strip_sample({0.5e-3, 5e-3, 5e-3}, 5e-3);
   s.material.cn = s.material.ct = 1e6;
   const PullOutcome o = pull(s, false, 4000);
   ASSERT_GE(o.first_broken_step, 0) << "no bond broke";

@@ -17,17 +17,6 @@ namespace {
 
 constexpr double kSide = 5e-3;  // lc, m
 
-SimulationSettings free_settings(BondLaw law) {
-  SimulationSettings s;
-  s.law = law;
-  s.time_step = 5e-8;
-  s.nlgs.tolerance = 1e-12;
-  s.nlgs.max_iterations = 200;
-  s.bottom_platen = false;
-  s.top_platen = false;
-  return s;
-}
-
 // Force on cell 1 by cell 0 (bond points and, after rupture, detected contacts) in the
 // bond frame n = +x, t = +y: f_n > 0 compression.
 void bond_force(const Simulation& sim, double& f_n, double& f_t) {
@@ -73,7 +62,7 @@ struct RampResult {
 RampResult run_ramp(BondLaw law, int dir, double f_start, double rate, double squeeze,
                     int after = 200) {
   const meshes::Sample sample = testing::two_squares(kSide);
-  Simulation sim(sample, free_settings(law));
+  Simulation sim(sample, testing::free_settings(law));
   ExternalLoad l0{.body = 0}, l1{.body = 1};
   if (dir == 0) {
     l0.fx0 = -f_start;
