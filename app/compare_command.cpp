@@ -18,6 +18,7 @@
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "commands.hpp"
+#include "numeric_option.hpp"
 
 namespace cellbreak::app {
 
@@ -25,7 +26,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
-constexpr int kMaxThreads = 1024;
+// The ranges of the options (numeric_option.hpp states them in the help text).
+constexpr meshes::QuantityRange kJobs{1.0, 1024.0, false, false, true};
+constexpr meshes::QuantityRange kTolerance{0.0, 1.0};
+// 180 / width must also be a whole number of bins (compare::check_bin_width).
+constexpr meshes::QuantityRange kBinWidthDeg{180.0 / compare::kMaxAngularBins,
+                                             180.0 / compare::kMinAngularBins};
 
 void print_verdicts(const std::vector<compare::Verdict>& verdicts) {
   for (const compare::Verdict& v : verdicts) {
@@ -36,38 +42,19 @@ void print_verdicts(const std::vector<compare::Verdict>& verdicts) {
   }
 }
 
-// OPTION: value (allowed range), unless lo <= value <= hi and finite.
-void check_range(const char* option, double value, double lo, double hi) {
-  if (!(std::isfinite(value) && value >= lo && value <= hi)) {
-    throw InputError(
-        fmt::format("{}: {} is out of range (allowed: finite, {} to {})", option, value, lo, hi));
-  }
-}
-
-void check_threads(int threads) {
-  if (threads < 1 || threads > kMaxThreads) {
-    throw InputError(
-        fmt::format("-j,--jobs: {} is out of range (allowed: 1 to {})", threads, kMaxThreads));
-  }
-}
-
 struct CompareOptions {
   std::string dem, fem, output, csv_dir;
   double bin_width_deg = 5.0;
   compare::Tolerances tolerances;
+  bool dry_run = false;
 };
 
-void check_compare_options(const CompareOptions& o) {
-  check_range("--tolerance-ratio", o.tolerances.strength_ratio, 0, 1);
-  check_range("--tolerance-hiramatsu", o.tolerances.hiramatsu_eta1, 0, 1);
-  compare::check_bin_width("--bin-width", o.bin_width_deg);
-}
-
 int run_compare_command(const CompareOptions& o) {
-  check_compare_options(o);
+  compare::check_bin_width("--bin-width", o.bin_width_deg);
   const meshes::Result dem = meshes::read_result(fs::path(o.dem) / "result.json");
   const meshes::Result fem = meshes::read_result(fs::path(o.fem) / "result.json");
   compare::check_pair(o.dem, dem, o.fem, fem);
+  if (o.dry_run) return 0;
   const compare::PairComparison c = compare::compare_pair(dem, fem, o.tolerances, o.bin_width_deg);
   if (!o.csv_dir.empty()) {
     fs::create_directories(o.csv_dir);
@@ -96,10 +83,14 @@ struct CampaignOptions {
   std::string output;
   int threads = 1;
   bool retry_failed = false;
+  bool dry_run = false;
 };
 
 int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOptions& o) {
-  check_threads(o.threads);
+  if (o.dry_run) {
+    std::printf("campaign: %zu jobs, not run (--dry-run)\n", compare::campaign_jobs(spec).size());
+    return 0;
+  }
   compare::RunnerOptions r;
   r.output = o.output;
   r.threads = o.threads;
@@ -128,15 +119,18 @@ void add_compare_commands(CLI::App& app, int& status) {
     cmd->add_option("FEMDIR", o->fem, "Directory with the FEM result.json")->required();
     cmd->add_option("-o,--output", o->output, "Write the comparison as JSON to this file");
     cmd->add_option("--csv-dir", o->csv_dir, "Write the binned angular distributions here");
-    cmd->add_option("--bin-width", o->bin_width_deg,
-                    "Angular bin width, degrees (180 / width a whole number of 4 to 1800 bins)")
+    add_quantity(cmd, "--bin-width", o->bin_width_deg,
+                 "Angular bin width, degrees (180 / width a whole number of bins)", kBinWidthDeg)
         ->capture_default_str();
-    cmd->add_option("--tolerance-ratio", o->tolerances.strength_ratio,
-                    "Tolerance on |FEM/DEM - 1| (0 to 1)")
+    add_quantity(cmd, "--tolerance-ratio", o->tolerances.strength_ratio,
+                 "Tolerance on |FEM/DEM - 1|", kTolerance)
         ->capture_default_str();
-    cmd->add_option("--tolerance-hiramatsu", o->tolerances.hiramatsu_eta1,
-                    "Tolerance on |sigma_c/Cn - 1| at eta = 1 (0 to 1)")
+    add_quantity(cmd, "--tolerance-hiramatsu", o->tolerances.hiramatsu_eta1,
+                 "Tolerance on |sigma_c/Cn - 1| at eta = 1", kTolerance)
         ->capture_default_str();
+    cmd->add_flag("--dry-run", o->dry_run,
+                  "Check the options and both results (same sample, the methods claimed), "
+                  "compare nothing, write nothing");
     cmd->callback([o, &status] { status = run_compare_command(*o); });
   }
   {
@@ -146,13 +140,14 @@ void add_compare_commands(CLI::App& app, int& status) {
     cmd->add_option("FILE", o->file, "Campaign file (JSON, docs/campaign-file.md)");
     cmd->add_option("--preset", o->preset, "Built-in campaign: quick or paper");
     cmd->add_option("-o,--output", o->output, "Campaign directory")->required();
-    cmd->add_option("-j,--jobs", o->threads, "Runs at a time (1 to 1024)")->capture_default_str();
+    add_quantity(cmd, "-j,--jobs", o->threads, "Runs at a time", kJobs)->capture_default_str();
     cmd->add_flag("--retry-failed", o->retry_failed, "Run again the jobs recorded as failed");
+    cmd->add_flag("--dry-run", o->dry_run,
+                  "Read and check the campaign, count its jobs, run and write nothing");
     cmd->callback([o, &status] {
       if (o->file.empty() == o->preset.empty()) {
         throw InputError("campaign: give exactly one of FILE and --preset NAME");
       }
-      check_threads(o->threads);
       const auto spec = o->file.empty() ? compare::campaign_preset(o->preset)
                                         : compare::read_campaign_file(o->file);
       status = run_campaign_command(spec, *o);
@@ -165,7 +160,9 @@ void add_compare_commands(CLI::App& app, int& status) {
     o->output = "cellbreak-validation";
     o->threads = 2;
     cmd->add_option("-o,--output", o->output, "Campaign directory")->capture_default_str();
-    cmd->add_option("-j,--jobs", o->threads, "Runs at a time (1 to 1024)")->capture_default_str();
+    add_quantity(cmd, "-j,--jobs", o->threads, "Runs at a time", kJobs)->capture_default_str();
+    cmd->add_flag("--dry-run", o->dry_run,
+                  "Count the quick campaign's jobs, run and write nothing");
     cmd->callback(
         [o, &status] { status = run_campaign_command(compare::campaign_preset("quick"), *o); });
   }

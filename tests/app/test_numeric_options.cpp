@@ -1,9 +1,10 @@
-// The table-driven test of every numeric option of `cellbreak sample`, `dem` and `fem`,
-// taken from the CLI definitions themselves (a new option is covered without a change
-// here): each must state its range in its help text, and each of NaN, +-inf, 0, -1,
-// 1e300, 1e-300 and 2^32+1 is fed to it. A value outside the stated range must give exit 2,
-// one line on stderr naming the option and no output, within 10 s; a value inside it
-// must pass every check (the run's --dry-run: options, sample, derived quantities, output
+// The table-driven test of every numeric option of every subcommand (`sample`, `dem`,
+// `fem`, `compare`, `campaign`, `validate`), taken from the CLI definitions themselves (a
+// new option is covered without a change here; a subcommand without a case here fails):
+// each must state its range in its help text, and each of NaN, +-inf, 0, -1, 1e300,
+// 1e-300 and 2^32+1 is fed to it. A value outside the stated range must give exit 2, one
+// line on stderr naming the option and no output, within 10 s; a value inside it must pass
+// every check (the command's --dry-run: options, inputs, derived quantities, output
 // directory) with exit 0.
 #include <gtest/gtest.h>
 
@@ -16,6 +17,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "../compare/synthetic_result.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "cli_in_fork.hpp"
@@ -75,7 +77,11 @@ class NumericOptions : public ::testing::Test {
     meshes::GeneratorParameters p;
     p.n_reference = 20;
     p.lloyd_iterations = 5;
-    meshes::write_sample(meshes::generate_sample(p), dir_ / "s.json");
+    const meshes::Sample sample = meshes::generate_sample(p);
+    meshes::write_sample(sample, dir_ / "s.json");
+    // Two results of that sample, for `compare` (its --dry-run reads and checks them).
+    compare::testing::write_synthetic_run(sample, dir_ / "s.json", "dem", 1.0, dir_ / "dem");
+    compare::testing::write_synthetic_run(sample, dir_ / "s.json", "fem", 0.8, dir_ / "fem");
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -88,12 +94,7 @@ class NumericOptions : public ::testing::Test {
       for (const std::string& value : kValues) {
         const fs::path case_dir = dir_ / ("case_" + std::to_string(cases++));
         const fs::path out = case_dir / "out";
-        std::vector<std::string> argv{command};
-        if (command == "sample") {
-          argv.insert(argv.end(), {"-o", (out / "s.json").string()});
-        } else {
-          argv.insert(argv.end(), {(dir_ / "s.json").string(), "-o", out.string()});
-        }
+        std::vector<std::string> argv = arguments(command, out);
         argv.push_back(option.name + "=" + value);
         const bool inside = option.range.contains(std::strtod(value.c_str(), nullptr));
         if (inside) argv.push_back("--dry-run");
@@ -115,8 +116,38 @@ class NumericOptions : public ::testing::Test {
                 command.c_str(), options.size(), cases, rejected, cases - rejected);
   }
 
+  // The command's required arguments, its output under `out`.
+  std::vector<std::string> arguments(const std::string& command, const fs::path& out) const {
+    if (command == "sample") return {command, "-o", (out / "s.json").string()};
+    if (command == "dem" || command == "fem")
+      return {command, (dir_ / "s.json").string(), "-o", out.string()};
+    if (command == "compare")
+      return {command,
+              (dir_ / "dem").string(),
+              (dir_ / "fem").string(),
+              "-o",
+              (out / "c.json").string(),
+              "--csv-dir",
+              (out / "csv").string()};
+    if (command == "campaign") return {command, "--preset", "quick", "-o", out.string()};
+    if (command == "validate") return {command, "-o", out.string()};
+    ADD_FAILURE() << "no arguments known for subcommand " << command;
+    return {command};
+  }
+
   fs::path dir_;
 };
+
+// Every subcommand has its case below: a new one fails here until it has.
+TEST(NumericOptionsCoverage, EverySubcommandIsTested) {
+  CLI::App app;
+  int status = 0;
+  app::add_all_commands(app, status);
+  std::set<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) names.insert(sub->get_name());
+  const std::set<std::string> tested = {"sample", "dem", "fem", "compare", "campaign", "validate"};
+  for (const std::string& name : names) EXPECT_TRUE(tested.contains(name)) << name;
+}
 
 TEST_F(NumericOptions, Sample) {
   check_command("sample");
@@ -129,6 +160,23 @@ TEST_F(NumericOptions, Fem) {
   check_command("fem");
 }
 #endif
+TEST_F(NumericOptions, Compare) {
+  check_command("compare");
+}
+TEST_F(NumericOptions, Campaign) {
+  check_command("campaign");
+  // In range: the dry run reads the preset, counts its jobs and writes nothing.
+  const fs::path out = dir_ / "dry" / "out";
+  const ProcessOutcome o =
+      run_cellbreak({"campaign", "--preset", "quick", "-o", out.string(), "-j", "2", "--dry-run"},
+                    dir_ / "dry" / "io", 10.0);
+  EXPECT_EQ(o.exit_code, 0) << o.err;
+  EXPECT_NE(o.out.find(" jobs, not run"), std::string::npos) << o.out;
+  EXPECT_FALSE(fs::exists(out));
+}
+TEST_F(NumericOptions, Validate) {
+  check_command("validate");
+}
 
 }  // namespace
 }  // namespace cellbreak::testing

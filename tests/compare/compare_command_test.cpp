@@ -125,15 +125,16 @@ TEST_F(CompareCommand, NonsensicalPairsAreRefused) {
 TEST_F(CompareCommand, NumericOptionsAreRangeChecked) {
   const std::string a = dir("a/dem"), b = dir("a/fem");
   expect_refused({a, b, "--tolerance-ratio", "nan"},
-                 "--tolerance-ratio: nan is out of range (allowed: finite, 0 to 1)");
-  expect_refused({a, b, "--tolerance-ratio", "-0.1"}, "--tolerance-ratio: -0.1 is out of range");
+                 "--tolerance-ratio: must be in [0, 1] (got nan)");
+  expect_refused({a, b, "--tolerance-ratio", "-0.1"},
+                 "--tolerance-ratio: must be in [0, 1] (got -0.1)");
   expect_refused({a, b, "--tolerance-hiramatsu", "inf"},
-                 "--tolerance-hiramatsu: inf is out of range (allowed: finite, 0 to 1)");
+                 "--tolerance-hiramatsu: must be in [0, 1] (got inf)");
   expect_refused({a, b, "--bin-width", "0.00018"},
-                 "--bin-width: 0.00018 deg gives 1e+06 bins over 180 deg (allowed: a whole "
-                 "number of 4 to 1800 bins");
+                 "--bin-width: must be in [0.1, 45] (got 0.00018)");
+  // In the range but not dividing 180 degrees.
   expect_refused({a, b, "--bin-width", "7"}, "--bin-width: 7 deg gives 25.7143 bins");
-  expect_refused({a, b, "--bin-width", "nan"}, "--bin-width: nan deg gives no bins");
+  expect_refused({a, b, "--bin-width", "nan"}, "--bin-width: must be in [0.1, 45] (got nan)");
   EXPECT_EQ(compare({a, b, "--bin-width", "0.1"}).exit_code, 0);
 }
 
@@ -148,7 +149,7 @@ TEST(CampaignCommand, ThreadCountIsRangeChecked) {
         dir / "stdout.txt", dir / "stderr.txt", 60);
     EXPECT_EQ(o.exit_code, 2) << j;
     EXPECT_NE(read_text(dir / "stderr.txt")
-                  .find("-j,--jobs: " + std::string(j) + " is out of range (allowed: 1 to 1024)"),
+                  .find("--jobs: must be an integer in [1, 1024] (got " + std::string(j) + ")"),
               std::string::npos)
         << read_text(dir / "stderr.txt");
     EXPECT_FALSE(fs::exists(dir / "out"));
