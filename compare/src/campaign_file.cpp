@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "cellbreak/compare/branch_frame.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/json_file.hpp"
 #include "cellbreak/meshes/quantity_range.hpp"
@@ -232,10 +233,13 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   }
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
+    // The range of `compare --bin-width`, and 180 / width a whole number of bins.
+    constexpr meshes::QuantityRange kBinWidthDeg{180.0 / kMaxAngularBins, 180.0 / kMinAngularBins};
     c.bin_width_deg = a.number("bin_width_deg", c.bin_width_deg);
+    meshes::require_in_range(c.bin_width_deg, kBinWidthDeg, source, "analysis.bin_width_deg");
     const double bins = 180.0 / c.bin_width_deg;
-    if (!(c.bin_width_deg > 0) || std::abs(bins - std::round(bins)) > 1e-9 || bins < 4) {
-      a.fail("bin_width_deg", "180 must hold a whole number (>= 4) of bins");
+    if (std::abs(bins - std::round(bins)) > 1e-9) {
+      a.fail("bin_width_deg", "180 must hold a whole number of bins");
     }
     a.finish();
   }

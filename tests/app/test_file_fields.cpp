@@ -180,11 +180,8 @@ TEST_F(FileFields, CampaignFile) {
   const ordered_json doc = ordered_json::parse(compare::campaign_to_json(spec).dump());
 
   std::vector<std::string> fields;
-  // analysis.bin_width_deg has its own rule (180 / w a whole number of bins, docs/compare.md).
   numeric_leaves(
-      doc, "",
-      [](const std::string& path) { return path == "version" || path == "analysis.bin_width_deg"; },
-      fields);
+      doc, "", [](const std::string& path) { return path == "version"; }, fields);
   const auto documented = [&](const std::string& f) -> const DocumentedRange* {
     std::string key = f;
     if (const auto b = key.find('['); b != std::string::npos) key = key.substr(0, b) + "[i]";
