@@ -16,6 +16,7 @@ add_library(cellbreak_compare
   src/campaign_analysis.cpp
   src/campaign_curves.cpp
   src/campaign_verdicts.cpp
+  src/rigid_limit.cpp
   src/paper_observations.cpp
   src/summary_json.cpp
   src/pair_comparison.cpp

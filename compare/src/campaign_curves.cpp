@@ -186,14 +186,23 @@ std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<Lo
   for (double v : spec.fem_young_over_cn) {
     for (double eta : spec.eta) {
       for (double theta : spec.theta_deg) {
+        SweepPoint p{v, eta, theta, {}, 0, 0, kMissing};
         std::vector<double> s;
         for (const LoadedRun& r : runs) {
-          if (r.ok && r.job.method == "fem" && r.job.young_over_cn == v && r.job.run.eta == eta &&
-              r.job.run.theta_deg == theta) {
+          if (r.job.method != "fem" || r.job.young_over_cn != v || r.job.run.eta != eta ||
+              r.job.run.theta_deg != theta) {
+            continue;
+          }
+          if (!r.ok) {
+            ++p.missing;
+          } else if (!r.analysis.peak_found) {
+            ++p.runs_without_failure;  // a lower bound only: as in the curves, not averaged
+          } else {
             s.push_back(r.analysis.sigma_yy_over_cn);
           }
         }
-        out.push_back({v, eta, theta, stats_of(s)});
+        p.sigma_yy_over_cn = stats_of(s);
+        out.push_back(p);
       }
     }
   }

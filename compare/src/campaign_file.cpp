@@ -229,6 +229,14 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
   for (std::size_t i = 0; i < c.fem_young_over_cn.size(); ++i) {
     meshes::require_in_range(c.fem_young_over_cn[i], kYoungOverCn, source,
                              fmt::format("fem_young_over_cn[{}]", i));
+    // Each value is its own job directory (fem/ or fem_ecn_<v>/): a repeat would share it.
+    for (std::size_t k = 0; k < i; ++k) {
+      if (c.fem_young_over_cn[k] == c.fem_young_over_cn[i]) {
+        o.fail(fmt::format("fem_young_over_cn[{}]", i),
+               fmt::format("{} repeats fem_young_over_cn[{}] (values must be distinct)",
+                           c.fem_young_over_cn[i], k));
+      }
+    }
   }
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
@@ -304,6 +312,9 @@ CampaignSpec campaign_preset(const std::string& name) {
     // a budget of 1e5 steps (sigma_yy up to 10 Cn at the default increment) bounds them.
     c.dem.args = {"--max-steps", "100000"};
     c.fem.timeout_seconds = 240;
+    // The headline verdict is the FEM/DEM ratio as E/Cn -> inf (docs/compare.md): three
+    // decades of stiffness give the limit and a check of its first-order extrapolation.
+    c.fem_young_over_cn = {5e3, 5e4, 5e5};
   } else if (name == "paper") {
     c.name = "paper";
     c.eta = {1, 2, 3, 4, 5, 6};

@@ -1,5 +1,6 @@
 #include "cellbreak/compare/report_figures.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -140,7 +141,7 @@ PlotFigure hiramatsu_figure(const CampaignSummary& s) {
 
 PlotFigure strength_ratio_figure(const CampaignSummary& s) {
   PlotFigure f{"strength_ratio",
-               "FEM/DEM strength ratio (band: tolerance)",
+               "FEM/DEM strength ratio at the first E/Cn (information; band: tolerance)",
                "loading angle theta (deg)",
                "sigma_yy(FEM) / sigma_yy(DEM)",
                false,
@@ -158,6 +159,56 @@ PlotFigure strength_ratio_figure(const CampaignSummary& s) {
   const double x0 = s.spec.theta_deg.front(), x1 = s.spec.theta_deg.back();
   f.series.push_back({"1 + tolerance", "lines", {x0, x1}, {1 + t, 1 + t}, {}, {}, {}});
   f.series.push_back({"1 - tolerance", "lines", {x0, x1}, {1 - t, 1 - t}, {}, {}, {}});
+  return f;
+}
+
+// The headline: FEM/DEM against E/Cn (log axis), one line per (eta, theta), and each limit
+// E/Cn -> inf drawn with its uncertainty at 10 x the stiffest E/Cn (infinity has no place
+// on a log axis).
+PlotFigure ratio_limit_figure(const CampaignSummary& s) {
+  PlotFigure f{"strength_ratio_vs_young_over_cn",
+               "FEM/DEM strength ratio against E/Cn; limits E/Cn -> inf (+- uncertainty) "
+               "drawn at 10 x the stiffest E/Cn",
+               "E/Cn (log)",
+               "sigma_yy(FEM) / sigma_yy(DEM)",
+               true,
+               {}};
+  double stiffest = 0, softest = 1e300;
+  for (double v : s.spec.fem_young_over_cn) {
+    stiffest = std::max(stiffest, v);
+    softest = std::min(softest, v);
+  }
+  const double at_infinity = 10 * stiffest;
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
+    const std::string label = fmt::format("eta {} theta {}", l.eta, l.theta_deg);
+    // gnuplot joins the points in the order given: in stiffness order.
+    std::vector<std::pair<double, double>> points;
+    for (const SweepPoint& p : s.fem_sweep) {
+      if (p.eta == l.eta && p.theta_deg == l.theta_deg)
+        points.push_back({p.young_over_cn, p.ratio});
+    }
+    std::sort(points.begin(), points.end());
+    PlotSeries line{label, "linespoints", {}, {}, {}, {}, {}};
+    for (const auto& [x, y] : points) {
+      line.x.push_back(x);
+      line.y.push_back(y);
+    }
+    f.series.push_back(line);
+    if (!l.fit.has_limit()) continue;
+    const double u = l.fit.has_uncertainty() ? l.fit.uncertainty : 0.0;
+    f.series.push_back({label + " limit",
+                        "yrange",
+                        {at_infinity},
+                        {l.fit.limit},
+                        {},
+                        {l.fit.limit - u},
+                        {l.fit.limit + u}});
+  }
+  const double t = s.spec.tolerances.strength_ratio;
+  f.series.push_back(
+      {"1 + tolerance", "lines", {softest, at_infinity}, {1 + t, 1 + t}, {}, {}, {}});
+  f.series.push_back(
+      {"1 - tolerance", "lines", {softest, at_infinity}, {1 - t, 1 - t}, {}, {}, {}});
   return f;
 }
 
@@ -267,6 +318,9 @@ std::vector<PlotFigure> report_figures(const CampaignSummary& s) {
   figs.push_back(weibull_modulus_figure(s));
   figs.push_back(hiramatsu_figure(s));
   figs.push_back(strength_ratio_figure(s));
+  if (!s.spec.fem_young_over_cn.empty() && !s.strength_ratio_limit.empty()) {
+    figs.push_back(ratio_limit_figure(s));
+  }
   add_per_theta_figures(s, figs);
   figs.push_back(p_c_figure(s));
   figs.push_back(micro_model_figure(s));

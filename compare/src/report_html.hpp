@@ -19,7 +19,12 @@ std::string flat_name(const std::string& label);
 std::string verdict_table(const CampaignSummary& summary);
 std::string observations_table(const CampaignSummary& summary);
 std::string ratio_map(const CampaignSummary& summary);
+// The FEM strength at each E/Cn per (eta, theta), with the runs left out of each mean.
 std::string sweep_table(const CampaignSummary& summary);
+// The headline: per (eta, theta) the FEM/DEM ratio at each E/Cn, its E/Cn -> inf limit,
+// the fit's slope, the next pair's limit, the uncertainty, the observed order, the value
+// judged and the verdict.
+std::string ratio_limit_table(const CampaignSummary& summary);
 // Thumbnails of configuration 0 at the failure state, DEM and FEM side by side.
 std::string crack_patterns(const CampaignSummary& summary, const std::filesystem::path& root);
 // Every run with its failure criterion, stop reason, numbers and links; a sample's force

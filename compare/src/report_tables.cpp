@@ -97,6 +97,26 @@ std::string ratio_map(const CampaignSummary& s) {
   return h + "</table>\n";
 }
 
+namespace {
+
+const SweepPoint* find_sweep_point(const CampaignSummary& s, double eta, double theta, double v) {
+  for (const SweepPoint& p : s.fem_sweep) {
+    if (p.eta == eta && p.theta_deg == theta && p.young_over_cn == v) return &p;
+  }
+  return nullptr;
+}
+
+// "value" with the runs left out of it: without failure (a lower bound) and missing.
+std::string sweep_cell(const SweepPoint* p, double value) {
+  if (p == nullptr) return "<td>&ndash;</td>";
+  std::string cell = number(value, 4);
+  if (p->runs_without_failure > 0) cell += fmt::format(" ({} no failure)", p->runs_without_failure);
+  if (p->missing > 0) cell += fmt::format(" ({} missing)", p->missing);
+  return "<td>" + cell + "</td>";
+}
+
+}  // namespace
+
 std::string sweep_table(const CampaignSummary& s) {
   std::string h = "<table><tr><th>eta</th><th>theta</th>";
   for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>E/Cn = {}</th>", v);
@@ -105,16 +125,43 @@ std::string sweep_table(const CampaignSummary& s) {
     for (double t : s.spec.theta_deg) {
       h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, t);
       for (double v : s.spec.fem_young_over_cn) {
-        std::string cell = "&ndash;";
-        for (const SweepPoint& p : s.fem_sweep) {
-          if (p.eta == eta && p.theta_deg == t && p.young_over_cn == v) {
-            cell = number(p.sigma_yy_over_cn.mean, 4);
-          }
-        }
-        h += "<td>" + cell + "</td>";
+        const SweepPoint* p = find_sweep_point(s, eta, t, v);
+        h += sweep_cell(p, p != nullptr ? p->sigma_yy_over_cn.mean : kMissing);
       }
       h += "</tr>\n";
     }
+  }
+  return h + "</table>\n";
+}
+
+std::string ratio_limit_table(const CampaignSummary& s) {
+  if (s.strength_ratio_limit.empty()) return "<p>one method only: no cross-method ratio</p>\n";
+  const double tol = s.spec.tolerances.strength_ratio;
+  std::string h = "<table class=\"verdicts\"><tr><th>eta</th><th>theta</th>";
+  for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>FEM/DEM at E/Cn = {}</th>", v);
+  h += "<th>r&infin; (two stiffest)</th><th>slope a</th><th>r&infin; (next pair)</th>"
+       "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>verdict</th></tr>\n";
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
+    bool passed = verdict("", "", l.judged, 1.0, tol).passed;
+    if (l.fit.has_uncertainty())
+      passed = passed && verdict("", "", l.fit.uncertainty, 0, tol).passed;
+    h += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td>", passed ? "pass" : "fail", l.eta,
+                     l.theta_deg);
+    for (double v : s.spec.fem_young_over_cn) {
+      const SweepPoint* p = find_sweep_point(s, l.eta, l.theta_deg, v);
+      h += sweep_cell(p, p != nullptr ? p->ratio : kMissing);
+    }
+    const std::string judged =
+        l.basis == "limit"      ? std::string("E/Cn &rarr; &infin;")
+        : l.basis == "one E/Cn" ? (l.judged_young_over_cn > 0
+                                       ? fmt::format("E/Cn = {} (no limit)", l.judged_young_over_cn)
+                                       : std::string("sample's E (no limit)"))
+                                : std::string("nothing (no limit)");
+    h += fmt::format(
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}</td></tr>\n",
+        number(l.fit.limit, 4), number(l.fit.slope, 4), number(l.fit.next_pair_limit, 4),
+        number(l.fit.uncertainty, 3), number(l.fit.observed_order, 3), judged, number(l.judged, 4),
+        passed ? "pass" : "FAIL");
   }
   return h + "</table>\n";
 }

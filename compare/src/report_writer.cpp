@@ -61,13 +61,33 @@ std::string force_curves(const CampaignSummary& s, const fs::path& root, const f
   return opening;
 }
 
+// The headline first (the FEM/DEM ratio as E/Cn -> inf), then every check together.
 std::string banner(const CampaignSummary& s) {
   const int jobs = static_cast<int>(s.runs.size());
-  return fmt::format(
-      "<p class=\"banner {}\">Verdict: <b>{}</b> &mdash; {} jobs, {} finished, {} failed. "
-      "Every number here is in <a href=\"summary.json\">summary.json</a>.</p>\n",
-      s.all_passed ? "pass" : "fail", s.all_passed ? "all checks passed" : "some checks FAILED",
-      jobs, jobs - s.failed, s.failed);
+  std::string headline;
+  if (!s.strength_ratio_limit.empty()) {
+    int limits = 0;
+    for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits += l.basis == "limit";
+    const int n = static_cast<int>(s.strength_ratio_limit.size());
+    const std::string basis =
+        limits == n ? std::string("the limit E/Cn &rarr; &infin; at every (eta, theta)")
+                    : fmt::format(
+                          "the limit at {} of {} (eta, theta); elsewhere a finite E/Cn, "
+                          "no limit (see the table)",
+                          limits, n);
+    headline = fmt::format(
+        "<p class=\"banner {}\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: "
+        "<b>{}</b> (tolerance {}; judged on {}).</p>\n",
+        s.headline_passed ? "pass" : "fail", s.headline_passed ? "pass" : "FAILED",
+        html::number(s.spec.tolerances.strength_ratio), basis);
+  }
+  return headline + fmt::format(
+                        "<p class=\"banner {}\">Every check: <b>{}</b> &mdash; {} jobs, {} "
+                        "finished, {} failed. Every number here is in "
+                        "<a href=\"summary.json\">summary.json</a>.</p>\n",
+                        s.all_passed ? "pass" : "fail",
+                        s.all_passed ? "all checks passed" : "some checks FAILED", jobs,
+                        jobs - s.failed, s.failed);
 }
 
 std::string failed_runs(const CampaignSummary& s) {
@@ -104,7 +124,12 @@ bool write_report(const CampaignSummary& s, const fs::path& root) {
   }
   h += "<h2 id=\"verdicts\">Verdicts (cross-method tolerances of the campaign file)</h2>\n";
   h += html::verdict_table(s);
-  h += "<h2 id=\"ratio-map\">FEM/DEM strength ratio map (rows eta, columns theta)</h2>\n";
+  h += "<h2 id=\"rigid-limit\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin; "
+       "(rigid cells, the DEM's problem; first-order Richardson extrapolation in Cn/E from the "
+       "two stiffest E/Cn, uncertainty: the next pair's extrapolation)</h2>\n";
+  h += html::ratio_limit_table(s);
+  h += "<h2 id=\"ratio-map\">FEM/DEM strength ratio map at the first E/Cn (information: "
+       "finite E/Cn; rows eta, columns theta)</h2>\n";
   h += html::ratio_map(s);
   if (!s.spec.fem_young_over_cn.empty()) {
     h += "<h2 id=\"sweep\">FEM strength sigma_yy/Cn against E/Cn (mean over "

@@ -75,6 +75,39 @@ json to_json(const Observation& o) {
           {"ours_where", o.ours_where}};
 }
 
+json to_json(const RigidLimit& f) {
+  return {{"points", f.points},
+          {"limit", number_or_null(f.limit)},
+          {"slope", number_or_null(f.slope)},
+          {"next_pair_limit", number_or_null(f.next_pair_limit)},
+          {"uncertainty", number_or_null(f.uncertainty)},
+          {"observed_order", number_or_null(f.observed_order)},
+          {"stiffest_young_over_cn", number_or_null(f.stiffest_young_over_cn)},
+          {"stiffest_ratio", number_or_null(f.stiffest_ratio)}};
+}
+
+json to_json(const StrengthRatioLimit& l) {
+  return {{"eta", l.eta},
+          {"theta_deg", l.theta_deg},
+          {"fit", to_json(l.fit)},
+          {"basis", l.basis},
+          {"judged", number_or_null(l.judged)},
+          {"judged_young_over_cn", number_or_null(l.judged_young_over_cn)}};
+}
+
+// What the headline verdict is on: the limit everywhere, or somewhere a finite E/Cn.
+json headline_json(const CampaignSummary& s) {
+  int limits = 0;
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits += l.basis == "limit" ? 1 : 0;
+  const int n = static_cast<int>(s.strength_ratio_limit.size());
+  return {{"check", "FEM/DEM strength ratio as E/Cn -> inf"},
+          {"points", n},
+          {"points_with_limit", limits},
+          {"basis", n == 0 ? "none" : (limits == n ? "limit" : "finite E/Cn where no limit")},
+          {"tolerance", s.spec.tolerances.strength_ratio},
+          {"passed", s.headline_passed}};
+}
+
 json runs_json(const CampaignSummary& s, json& failed) {
   json runs = json::array();
   for (const LoadedRun& r : s.runs) {
@@ -128,7 +161,10 @@ json summary_to_json(const CampaignSummary& s) {
     sweep.push_back({{"young_over_cn", p.young_over_cn},
                      {"eta", p.eta},
                      {"theta_deg", p.theta_deg},
-                     {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)}});
+                     {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
+                     {"runs_without_failure", p.runs_without_failure},
+                     {"missing", p.missing},
+                     {"ratio", number_or_null(p.ratio)}});
   }
   j["fem_sweep"] = sweep;
   json ratios = json::array(), differences = json::array();
@@ -144,6 +180,10 @@ json summary_to_json(const CampaignSummary& s) {
   }
   j["strength_ratio"] = ratios;
   j["theta_c_difference"] = differences;
+  json limits = json::array();
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits.push_back(to_json(l));
+  j["strength_ratio_limit"] = limits;
+  j["headline"] = headline_json(s);
   j["verdicts"] = json::array();
   for (const Verdict& v : s.verdicts) j["verdicts"].push_back(to_json(v));
   j["all_passed"] = s.all_passed;

@@ -134,6 +134,9 @@ TEST(CampaignFile, BadFilesThrowNamingTheField) {
   json method = j;
   method["methods"] = {"dem", "xfem"};
   expect_error(method, "methods");
+  json repeated = j;
+  repeated["fem_young_over_cn"] = {5000, 50000, 5000};
+  expect_error(repeated, "fem_young_over_cn[2]");
 }
 
 TEST(CampaignFile, PresetsAndRoundTrip) {
@@ -142,7 +145,10 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   EXPECT_EQ(quick.theta_deg, (std::vector<double>{0, 30, 60, 90}));
   EXPECT_EQ(quick.configurations, 1);
   EXPECT_EQ(quick.n_reference, 100);
-  EXPECT_EQ(campaign_jobs(quick).size(), 16u);
+  // The FEM at three stiffnesses, for the E/Cn -> inf limit of the headline verdict:
+  // 8 runs x (1 DEM + 3 FEM).
+  EXPECT_EQ(quick.fem_young_over_cn, (std::vector<double>{5e3, 5e4, 5e5}));
+  EXPECT_EQ(campaign_jobs(quick).size(), 32u);
   const auto paper = campaign_preset("paper");
   EXPECT_EQ(paper.eta.size(), 6u);
   EXPECT_EQ(paper.theta_deg.size(), 19u);

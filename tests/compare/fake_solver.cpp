@@ -2,8 +2,10 @@
 // and are tested in their own modules): reads a sample.json and writes a result.json,
 // curve.csv, an interfaces .vtp and a .pvd, all deterministic functions of the sample.
 // Usage: compare_fake_solver METHOD SAMPLE -o DIR [--strength-factor F] [--sleep S]
-//        [--fail-if-theta T]
-// The outputs are those of synthetic_result.hpp.
+//        [--fail-if-theta T] [--compliance-slope A] [--no-failure-if-ecn V]
+// The outputs are those of synthetic_result.hpp, with the strength factor F + A Cn/E (the
+// sample's E and Cn: a FEM departing linearly from the rigid limit F); at E/Cn = V the run
+// has no failure (criterion none).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -26,7 +28,7 @@ int main(int argc, char** argv) {
   }
   const std::string method = argv[1];
   const fs::path sample_path = argv[2], dir = argv[4];
-  double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0;
+  double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0, slope = 0.0, no_failure_ecn = -1.0;
   for (int i = 5; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const double value = std::atof(argv[i + 1]);
@@ -36,6 +38,10 @@ int main(int argc, char** argv) {
       sleep_s = value;
     else if (key == "--fail-if-theta")
       fail_theta = value;
+    else if (key == "--compliance-slope")
+      slope = value;
+    else if (key == "--no-failure-if-ecn")
+      no_failure_ecn = value;
   }
   try {
     const Sample sample = read_sample(sample_path);
@@ -45,7 +51,10 @@ int main(int argc, char** argv) {
       return 3;
     }
     std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s));
-    cellbreak::compare::testing::write_synthetic_run(sample, sample_path, method, factor, dir);
+    const double young_over_cn = sample.material.young / sample.material.cn;
+    const bool failed = std::abs(young_over_cn - no_failure_ecn) > 1e-9 * young_over_cn;
+    cellbreak::compare::testing::write_synthetic_run(sample, sample_path, method,
+                                                     factor + slope / young_over_cn, dir, failed);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fake solver: %s\n", e.what());
     return 1;

@@ -46,9 +46,12 @@ inline std::string synthetic_curve_csv(const std::string& method, double peak_fo
 }
 
 // Writes DIR/result.json and its companions for `sample` (read from `sample_path`).
+// Without `failed`, the run reached its step budget undetected (criterion none): its peak is
+// only a lower bound.
 inline void write_synthetic_run(const meshes::Sample& sample,
                                 const std::filesystem::path& sample_path, const std::string& method,
-                                double factor, const std::filesystem::path& dir) {
+                                double factor, const std::filesystem::path& dir,
+                                bool failed = true) {
   using namespace cellbreak::meshes;
   const auto& g = sample.generation;
   const double s = synthetic_strength(g.eta_target, g.theta_deg, g.configuration, factor);
@@ -64,6 +67,11 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   r.peak.fragment_count = 2;
   r.peak.force = s * sample.material.cn * sample.diameter;
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);
+  if (!failed) {
+    r.stop_reason = meshes::StopReason::kMaxSteps;
+    r.peak.criterion = meshes::FailureCriterion::kNone;
+    r.peak.failure_step = -1;
+  }
   std::vector<InterfaceSegment> segments;
   double broken_length = 0;
   for (std::size_t b = 0; b < sample.bonds.size(); ++b) {

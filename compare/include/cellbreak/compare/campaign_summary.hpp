@@ -15,6 +15,7 @@
 #include "cellbreak/compare/campaign_file.hpp"
 #include "cellbreak/compare/campaign_layout.hpp"
 #include "cellbreak/compare/critical_angle.hpp"
+#include "cellbreak/compare/rigid_limit.hpp"
 #include "cellbreak/compare/run_analysis.hpp"
 #include "cellbreak/compare/weibull_fit.hpp"
 #include "cellbreak/meshes/result.hpp"
@@ -101,17 +102,31 @@ struct EtaCurves {
   const MethodCurve* find(const std::string& method) const;
 };
 
+// The FEM at one E/Cn of the sweep, at one (eta, theta): runs with a failure only.
 struct SweepPoint {
   double young_over_cn = 0;
   double eta = 1;
   double theta_deg = 0;
   Stats sigma_yy_over_cn;
+  int runs_without_failure = 0;  // criterion none: a lower bound, counted, not averaged
+  int missing = 0;               // jobs not finished or not analysed
+  double ratio = kMissing;       // mean sigma_yy over the DEM's (add_cross_method_metrics)
 };
 
 struct StrengthRatio {
   double eta = 1;
   double theta_deg = 0;
   double ratio = kMissing;  // mean FEM / mean DEM sigma_yy
+};
+
+// The headline: the FEM/DEM strength ratio of one (eta, theta) as E/Cn -> infinity.
+struct StrengthRatioLimit {
+  double eta = 1;
+  double theta_deg = 0;
+  RigidLimit fit;            // over the sweep points with a finite ratio
+  std::string basis;         // "limit", "one E/Cn" or "no E/Cn point" (see judged_*)
+  double judged = kMissing;  // the value the verdict is on: fit.limit, else the ratio left
+  double judged_young_over_cn = kMissing;  // with basis "one E/Cn" (0: the sample's E)
 };
 
 struct ThetaCDifference {
@@ -147,10 +162,13 @@ struct CampaignSummary {
   std::vector<EtaCurves> per_eta;
   std::map<std::string, WeibullSummary> pooled_weibull;  // per method
   std::vector<SweepPoint> fem_sweep;
-  std::vector<StrengthRatio> strength_ratio;         // both methods only
-  std::vector<ThetaCDifference> theta_c_difference;  // likewise
+  std::vector<StrengthRatio> strength_ratio;             // both methods only; information
+  std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
+  std::vector<ThetaCDifference> theta_c_difference;      // likewise
   std::vector<Verdict> verdicts;
   bool all_passed = false;
+  // The headline: every verdict on strength_ratio_limit passed (false when there is none).
+  bool headline_passed = false;
   std::vector<Observation> observations;
 };
 
