@@ -31,8 +31,9 @@ void print_verdicts(const std::vector<compare::Verdict>& verdicts) {
   for (const compare::Verdict& v : verdicts) {
     const std::string value =
         std::isfinite(v.value) ? fmt::format("{:.4g}", v.value) : std::string("missing");
-    std::printf("%-32s %-20s %10s  target %g +- %g  %s\n", v.check.c_str(), v.where.c_str(),
-                value.c_str(), v.target, v.tolerance, v.passed ? "pass" : "FAIL");
+    std::printf("%-32s %-20s %10s  target %g +- %g  %s%s\n", v.check.c_str(), v.where.c_str(),
+                value.c_str(), v.target, v.tolerance, v.passed ? "pass" : "FAIL",
+                v.in_verdict ? "" : " (beside the verdict)");
   }
 }
 
@@ -113,7 +114,8 @@ int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOption
   const bool passed = compare::write_report(analysis, r.output);
   print_verdicts(analysis.verdicts);
   std::printf("report: %s\n", (fs::path(o.output) / "report" / "index.html").string().c_str());
-  std::printf("verdict: %s\n", passed ? "all checks passed" : "some checks FAILED");
+  std::printf("verdict (FEM/DEM ratio as E/Cn -> inf and the run checks): %s; every check: %s\n",
+              passed ? "pass" : "FAILED", analysis.all_passed ? "all passed" : "some FAILED");
   return passed ? 0 : 1;
 }
 

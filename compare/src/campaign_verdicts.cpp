@@ -123,6 +123,7 @@ void add_verdicts(CampaignSummary& s) {
     if (d.eta > 1) {
       s.verdicts.push_back(verdict("theta_c FEM - DEM (deg)", fmt::format("eta {}", d.eta),
                                    d.difference, 0.0, tol.theta_c_deg));
+      s.verdicts.back().in_verdict = false;  // at the first E/Cn: elastic cells, not the limit
     }
   }
   for (const std::string& method : s.spec.methods) {
@@ -131,12 +132,18 @@ void add_verdicts(CampaignSummary& s) {
       s.verdicts.push_back(verdict("Hiramatsu sigma_c/Cn at eta 1", method,
                                    e.find(method)->hiramatsu_sigma_c_over_cn.mean, 1.0,
                                    tol.hiramatsu_eta1));
+      s.verdicts.back().in_verdict = false;  // the paper's observation, beside the verdict
     }
   }
   // A run without failure (step budget spent in equilibrium) has no strength to compare.
   for (const std::string& method : s.spec.methods) {
     int count = 0;
     for (const EtaCurves& e : s.per_eta) count += e.find(method)->runs_without_failure;
+    // The FEM's sweep holds every E/Cn, the one compared with DEM included.
+    if (method == "fem" && !s.fem_sweep.empty()) {
+      count = 0;
+      for (const SweepPoint& p : s.fem_sweep) count += p.runs_without_failure;
+    }
     if (count > 0) {
       s.verdicts.push_back(verdict("every run failed within its budget", method, count, 0, 0));
     }
@@ -144,6 +151,11 @@ void add_verdicts(CampaignSummary& s) {
   if (s.failed > 0) s.verdicts.push_back(verdict("every run finished", "campaign", s.failed, 0, 0));
   s.all_passed = !s.verdicts.empty();
   for (const Verdict& v : s.verdicts) s.all_passed = s.all_passed && v.passed;
+  // One method: no headline; the verdict is then the run checks alone.
+  s.verdict_passed = s.strength_ratio_limit.empty() ? !s.verdicts.empty() : s.headline_passed;
+  for (const Verdict& v : s.verdicts) {
+    if (v.in_verdict) s.verdict_passed = s.verdict_passed && v.passed;
+  }
 }
 
 }  // namespace cellbreak::compare

@@ -167,8 +167,7 @@ PlotFigure strength_ratio_figure(const CampaignSummary& s) {
 // on a log axis).
 PlotFigure ratio_limit_figure(const CampaignSummary& s) {
   PlotFigure f{"strength_ratio_vs_young_over_cn",
-               "FEM/DEM strength ratio against E/Cn; limits E/Cn -> inf (+- uncertainty) "
-               "drawn at 10 x the stiffest E/Cn",
+               "FEM/DEM ratio; limit E/Cn -> inf +- u at 10 x max E/Cn",
                "E/Cn (log)",
                "sigma_yy(FEM) / sigma_yy(DEM)",
                true,

@@ -55,13 +55,14 @@ std::string flat_name(const std::string& label) {
 std::string verdict_table(const CampaignSummary& s) {
   std::string h =
       "<table class=\"verdicts\"><tr><th>check</th><th>where</th><th>value</th>"
-      "<th>target</th><th>tolerance</th><th>verdict</th></tr>\n";
+      "<th>target</th><th>tolerance</th><th>in the verdict</th><th>result</th></tr>\n";
   for (const Verdict& v : s.verdicts) {
     h += fmt::format(
-        "<tr "
-        "class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        "<tr class=\"{}\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
         v.passed ? "pass" : "fail", escape(v.check), escape(v.where), number(v.value),
-        number(v.target), number(v.tolerance), v.passed ? "pass" : "FAIL");
+        number(v.target), number(v.tolerance), v.in_verdict ? "yes" : "no (beside it)",
+        v.passed ? "pass" : "FAIL");
   }
   return h + "</table>\n";
 }

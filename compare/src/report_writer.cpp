@@ -81,13 +81,14 @@ std::string banner(const CampaignSummary& s) {
         s.headline_passed ? "pass" : "fail", s.headline_passed ? "pass" : "FAILED",
         html::number(s.spec.tolerances.strength_ratio), basis);
   }
-  return headline + fmt::format(
-                        "<p class=\"banner {}\">Every check: <b>{}</b> &mdash; {} jobs, {} "
-                        "finished, {} failed. Every number here is in "
-                        "<a href=\"summary.json\">summary.json</a>.</p>\n",
-                        s.all_passed ? "pass" : "fail",
-                        s.all_passed ? "all checks passed" : "some checks FAILED", jobs,
-                        jobs - s.failed, s.failed);
+  return headline +
+         fmt::format(
+             "<p class=\"banner {}\">Verdict (the exit status: the headline and the run "
+             "checks): <b>{}</b> &mdash; {} jobs, {} finished, {} failed.</p>\n"
+             "<p>Every check, those beside the verdict too (theta_c and Hiramatsu, at the first "
+             "E/Cn): {}. Every number here is in <a href=\"summary.json\">summary.json</a>.</p>\n",
+             s.verdict_passed ? "pass" : "fail", s.verdict_passed ? "pass" : "FAILED", jobs,
+             jobs - s.failed, s.failed, s.all_passed ? "all passed" : "some FAILED");
 }
 
 std::string failed_runs(const CampaignSummary& s) {
@@ -150,7 +151,7 @@ bool write_report(const CampaignSummary& s, const fs::path& root) {
   h += failed_runs(s);
   h += "</body></html>\n";
   write_file_atomically(dir / "index.html", h);
-  return s.all_passed;
+  return s.verdict_passed;
 }
 
 }  // namespace cellbreak::compare

@@ -138,8 +138,10 @@ json to_json(const Stats& s) {
 }
 
 json to_json(const Verdict& v) {
-  return {{"check", v.check},   {"where", v.where},         {"value", number_or_null(v.value)},
-          {"target", v.target}, {"tolerance", v.tolerance}, {"passed", v.passed}};
+  return {
+      {"check", v.check},          {"where", v.where},         {"value", number_or_null(v.value)},
+      {"target", v.target},        {"tolerance", v.tolerance}, {"passed", v.passed},
+      {"in_verdict", v.in_verdict}};
 }
 
 json summary_to_json(const CampaignSummary& s) {
@@ -187,6 +189,7 @@ json summary_to_json(const CampaignSummary& s) {
   j["verdicts"] = json::array();
   for (const Verdict& v : s.verdicts) j["verdicts"].push_back(to_json(v));
   j["all_passed"] = s.all_passed;
+  j["verdict_passed"] = s.verdict_passed;
   j["observations"] = json::array();
   for (const Observation& o : s.observations) j["observations"].push_back(to_json(o));
   return j;

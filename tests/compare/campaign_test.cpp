@@ -363,3 +363,60 @@ TEST_F(Campaign, FemYoungModulusSweepRunsEachValueOnTheSameSample) {
 
 }  // namespace
 }  // namespace cellbreak::compare
+
+namespace cellbreak::compare {
+namespace {
+
+// The FEM/DEM ratio follows r_inf + a Cn/E (the fake solver's --compliance-slope a): the
+// exit status and summary.json follow the limit r_inf, not the ratio at the first E/Cn.
+TEST_F(Campaign, HeadlineVerdictAndExitStatusAreOnTheRigidLimit) {
+  const fs::path dir = fresh_dir("limit");
+  const auto run = [&](const std::string& name, const std::vector<std::string>& fem_args) {
+    json j = tiny_campaign();
+    j["eta"] = {2};
+    j["theta_deg"] = {0};
+    j["fem_young_over_cn"] = {5000, 50000, 500000};
+    j["commands"]["fem"]["args"] = fem_args;
+    const fs::path file = write_campaign(dir / ("in_" + name), j);
+    const fs::path out = dir / name;
+    const auto o =
+        run_cellbreak({"campaign", file.string(), "-o", out.string()}, dir / name / "log");
+    return std::pair{o.exit_code, json::parse(read_text(out / "report" / "summary.json"))};
+  };
+  // 0.6 at E/Cn 5000 (the FEM compared with DEM), limit 1: passes.
+  const auto [pass_code, pass] = run("pass", {"--compliance-slope", "-2000"});
+  EXPECT_EQ(pass_code, 0);
+  EXPECT_NEAR(pass["strength_ratio"][0]["ratio"].get<double>(), 0.6, 1e-9);
+  const json& limit = pass["strength_ratio_limit"][0];
+  EXPECT_EQ(limit["basis"], "limit");
+  EXPECT_NEAR(limit["fit"]["limit"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(limit["fit"]["slope"].get<double>(), -2000.0, 1e-5);
+  EXPECT_LT(limit["fit"]["uncertainty"].get<double>(), 1e-9);
+  EXPECT_TRUE(pass["headline"]["passed"].get<bool>());
+  EXPECT_TRUE(pass["verdict_passed"].get<bool>());
+  const std::string html = read_text(dir / "pass" / "report" / "index.html");
+  EXPECT_NE(html.find("id=\"fig-strength_ratio_vs_young_over_cn\""), std::string::npos);
+  EXPECT_NE(html.find("Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: <b>pass</b>"),
+            std::string::npos);
+  // 1.0 at 5000, limit 0.6: fails, exit 1.
+  const auto [fail_code, fail] =
+      run("fail", {"--strength-factor", "0.6", "--compliance-slope", "2000"});
+  EXPECT_EQ(fail_code, 1);
+  EXPECT_NEAR(fail["strength_ratio"][0]["ratio"].get<double>(), 1.0, 1e-9);
+  EXPECT_NEAR(fail["strength_ratio_limit"][0]["judged"].get<double>(), 0.6, 1e-9);
+  EXPECT_FALSE(fail["headline"]["passed"].get<bool>());
+  // The stiffest run never fails: left out of the sweep (a lower bound), counted; the
+  // limit comes from the other two, and the budget verdict fails the campaign.
+  const auto [budget_code, budget] =
+      run("budget", {"--compliance-slope", "-2000", "--no-failure-if-ecn", "500000"});
+  EXPECT_EQ(budget_code, 1);
+  EXPECT_EQ(budget["fem_sweep"][2]["runs_without_failure"], 1);
+  EXPECT_TRUE(budget["fem_sweep"][2]["ratio"].is_null());
+  EXPECT_EQ(budget["strength_ratio_limit"][0]["fit"]["points"], 2);
+  EXPECT_NEAR(budget["strength_ratio_limit"][0]["fit"]["limit"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(budget["headline"]["passed"].get<bool>());
+  EXPECT_FALSE(budget["verdict_passed"].get<bool>());
+}
+
+}  // namespace
+}  // namespace cellbreak::compare

@@ -38,7 +38,7 @@ LoadedRun failed_run(const Job& job, double sigma_yy_over_cn) {
   r.analysis.peak_found = true;
   r.analysis.sigma_yy_over_cn = sigma_yy_over_cn;
   r.analysis.sigma_c_over_cn = 1.0;  // Hiramatsu passes: only the ratio is under test
-  r.analysis.cn = 1e7;                // as every sample's (> 0)
+  r.analysis.cn = 1e7;               // as every sample's (> 0)
   r.criterion = "split";
   return r;
 }
@@ -90,6 +90,7 @@ TEST(StrengthRatioLimit, VerdictIsOnTheLimitNotOnTheFiniteRatio) {
   // No verdict on the finite-E ratio any more: every ratio verdict is on the limit.
   EXPECT_EQ(verdicts_starting(pass, "FEM/DEM strength ratio").size(), 2u);
   EXPECT_TRUE(pass.headline_passed);
+  EXPECT_TRUE(pass.verdict_passed);
   EXPECT_TRUE(pass.all_passed);
   // The converse: 1.0 at 5e3, limit 0.6.
   const CampaignSummary fail =
@@ -100,7 +101,30 @@ TEST(StrengthRatioLimit, VerdictIsOnTheLimitNotOnTheFiniteRatio) {
     EXPECT_FALSE(v->passed);
   }
   EXPECT_FALSE(fail.headline_passed);
-  EXPECT_FALSE(fail.all_passed);
+  EXPECT_FALSE(fail.verdict_passed);
+}
+
+TEST(StrengthRatioLimit, ChecksBesideTheVerdictAreReportedButDoNotDecideIt) {
+  // The FEM's Hiramatsu sigma_c/Cn at the first E/Cn is 0.6 (elastic cells): that check
+  // fails, the verdict (the limit and the run checks) passes.
+  const CampaignSummary s = summary_of(
+      sweep_spec({5e3, 5e4, 5e5}), [](double v) { return 1.0 - 2000 / v; },
+      [](LoadedRun& r) {
+        if (r.job.method == "fem") r.analysis.sigma_c_over_cn = 0.6;
+      });
+  const auto hiramatsu = verdicts_starting(s, "Hiramatsu");
+  ASSERT_EQ(hiramatsu.size(), 2u);
+  EXPECT_FALSE(hiramatsu[1]->passed);
+  EXPECT_FALSE(hiramatsu[1]->in_verdict);
+  EXPECT_FALSE(s.all_passed);
+  EXPECT_TRUE(s.headline_passed);
+  EXPECT_TRUE(s.verdict_passed);
+  // A run check does decide it.
+  const CampaignSummary missing = summary_of(
+      sweep_spec({5e3, 5e4, 5e5}), [](double v) { return 1.0 - 2000 / v; },
+      [](LoadedRun& r) { r.ok = r.ok && !(r.job.method == "dem" && r.job.run.theta_deg == 90); });
+  EXPECT_FALSE(missing.verdict_passed);
+  EXPECT_TRUE(verdicts_starting(missing, "every run finished")[0]->in_verdict);
 }
 
 TEST(StrengthRatioLimit, UncertaintyAboveTheToleranceFailsTheHeadline) {
@@ -237,6 +261,8 @@ TEST(StrengthRatioLimit, SummaryJsonHoldsTheLimitItsFitAndTheHeadline) {
   EXPECT_EQ(j["headline"]["basis"], "limit");
   EXPECT_EQ(j["headline"]["points_with_limit"], 2);
   EXPECT_TRUE(j["headline"]["passed"].get<bool>());
+  EXPECT_FALSE(j["verdict_passed"].get<bool>());  // two runs without failure: budget check
+  for (const auto& v : j["verdicts"]) EXPECT_TRUE(v.contains("in_verdict"));
   EXPECT_EQ(j["headline"]["tolerance"], s.spec.tolerances.strength_ratio);
   // The sweep points carry their ratio and what was left out of them.
   const json& p = j["fem_sweep"][5];

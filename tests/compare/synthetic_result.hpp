@@ -69,6 +69,7 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   fill_peak_stresses(r.peak, sample.diameter, sample.material.cn);
   if (!failed) {
     r.stop_reason = meshes::StopReason::kMaxSteps;
+    r.peak.found = false;
     r.peak.criterion = meshes::FailureCriterion::kNone;
     r.peak.failure_step = -1;
   }

@@ -141,6 +141,8 @@ struct Verdict {
   double target = 0;
   double tolerance = 0;
   bool passed = false;
+  // Decides the campaign's verdict (its exit status); false: a check beside it, reported.
+  bool in_verdict = true;
 };
 
 // The only way a verdict is made: passed when value is finite and within tolerance.
@@ -166,9 +168,12 @@ struct CampaignSummary {
   std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
   std::vector<ThetaCDifference> theta_c_difference;      // likewise
   std::vector<Verdict> verdicts;
-  bool all_passed = false;
+  bool all_passed = false;  // every check, those beside the verdict too
   // The headline: every verdict on strength_ratio_limit passed (false when there is none).
   bool headline_passed = false;
+  // The campaign's verdict (exit status): the headline and the run checks ("every run
+  // finished", "every run failed within its budget"), every verdict with in_verdict.
+  bool verdict_passed = false;
   std::vector<Observation> observations;
 };
 

@@ -3,7 +3,7 @@
 // FEM side by side per (eta, theta) at the failure state, links to every run's .pvd and
 // to each sample's force curves of both methods (report/curves/), the paper's observations
 // beside ours, the verdict table) and DIR/report/summary.json (summary_json.hpp). Returns
-// the summary's all_passed.
+// the summary's verdict_passed (the headline and the run checks).
 #pragma once
 
 #include <filesystem>
