@@ -260,6 +260,10 @@ TEST_F(Campaign, TighterToleranceFailsTheVerdictAndTheExitStatus) {
   EXPECT_EQ(o.exit_code, 1);
   const json s = json::parse(read_text(dir / "out" / "report" / "summary.json"));
   EXPECT_FALSE(s["all_passed"].get<bool>());
+  // No E/Cn sweep: the headline is on the one FEM run's ratio (1.05), labelled "no limit".
+  EXPECT_FALSE(s["verdict_passed"].get<bool>());
+  EXPECT_EQ(s["headline"]["basis"], "finite E/Cn where no limit");
+  EXPECT_EQ(s["strength_ratio_limit"][0]["basis"], "one E/Cn");
 }
 
 TEST_F(Campaign, FailedRunIsRecordedAndTheCampaignGoesOn) {

@@ -141,6 +141,14 @@ TEST_F(Report, SummaryNumbersFollowTheSyntheticRuns) {
   }
   EXPECT_EQ(hiramatsu_checks, 2);
   EXPECT_EQ(s["verdicts"].size(), 14u + 1u + 2u);  // ratios, theta_c (eta 2), Hiramatsu
+  // No E/Cn sweep: each ratio verdict is on the one FEM run at the sample's E, "no limit".
+  for (const auto& l : s["strength_ratio_limit"]) {
+    EXPECT_EQ(l["basis"], "one E/Cn");
+    EXPECT_NEAR(l["judged"].get<double>(), 0.9, 1e-12);
+  }
+  EXPECT_EQ(s["verdicts"][0]["check"],
+            "FEM/DEM strength ratio at the sample's E (no E/Cn sweep: no limit)");
+  EXPECT_TRUE(s["verdict_passed"].get<bool>());
   // theta_c at eta 2: the synthetic minimum is at 25 deg; a 15 deg grid and the parabola
   // refinement land within 3 deg, identically for both methods (FEM = 0.9 DEM).
   const double dem = s["per_eta"][1]["dem"]["theta_c"]["value"].get<double>();
@@ -278,7 +286,9 @@ TEST(CampaignStages, RunsWithoutFailureAreCountedNotAveragedAndFailTheBudgetVerd
   ASSERT_NE(budget, s.verdicts.end());
   EXPECT_EQ(budget->value, 1.0);
   EXPECT_FALSE(budget->passed);
+  EXPECT_TRUE(budget->in_verdict);
   EXPECT_FALSE(s.all_passed);
+  EXPECT_FALSE(s.verdict_passed);
 }
 
 TEST_F(Report, RendersInHeadlessChromium) {
