@@ -190,7 +190,11 @@ class EquilibriumWatch {
          .cohesive = &cohesive_,
          .equilibrium_lost = lost_run_ >= settings_.lost_equilibrium_steps || travelled,
          .counts_for_strength = equilibrium,
-         .strength_force = load,
+         // The force the sample carried: within the tolerance the applied force can run
+         // ahead of the reaction while a mechanism has started to flow (a plastic plateau),
+         // and Fc would then exceed the collapse load by up to the tolerance
+         // (docs/verification-ladder.md, the chord rung).
+         .strength_force = std::min(load, report.bottom_force),
          .carried_force = report.bottom_force});
   }
 
@@ -216,10 +220,11 @@ struct SolverTally {
   }
 };
 
-// Per bond (sample order) at the frame `peak`; broke_at_load from the applied force of the
-// step at which the bond lost its last point.
+// Per bond (sample order) at the frame `peak`; broke_at_load from the force carried (applied
+// force or bottom reaction, the smaller, as for Fc) at the step at which the bond lost its
+// last point.
 std::vector<meshes::BondResult> bond_results(const meshes::Sample& sample, const Frame& peak,
-                                             const std::vector<double>& step_load) {
+                                             const std::vector<double>& step_carried) {
   std::vector<meshes::BondResult> bonds;
   for (std::size_t k = 0; k < sample.bonds.size(); ++k) {
     const BondFrame& b = peak.bonds[k];
@@ -235,7 +240,7 @@ std::vector<meshes::BondResult> bond_results(const meshes::Sample& sample, const
     br.f_n = b.f_n;
     br.f_t = b.f_t;
     if (b.broke_step >= 0) {
-      br.broke_at_load = step_load.at(static_cast<std::size_t>(b.broke_step));
+      br.broke_at_load = step_carried.at(static_cast<std::size_t>(b.broke_step));
       br.break_mode = to_string(b.mode);
     }
     bonds.push_back(br);
@@ -297,7 +302,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   AdaptiveLoad control(df, settings.max_load_increment * sample.material.cn * d,
                        settings.max_plastic_load_increment * sample.material.cn * d,
                        settings.quiet_iterations);
-  std::vector<double> step_load;  // the applied force of every step taken
+  std::vector<double> step_load;     // the applied force of every step taken
+  std::vector<double> step_carried;  // min(applied force, bottom reaction) of every step
   const double top_y0 = sim.bodies().y[top];
 
   if (settings.write_files) fs::create_directories(out_dir / "vtk");
@@ -327,6 +333,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
       continue;
     }
     step_load.push_back(load);
+    step_carried.push_back(std::min(load, report.bottom_force));
     if (dumping) {
       write_file_atomically(out_dir / fmt::format("local_problem_{}.txt", step), dump.str());
     }
@@ -373,7 +380,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.solver_statistics = statistics_json(step, tally, control, peak, last);
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
-  // Fc is the largest applied force in equilibrium before the failure step; without a
+  // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step
+  // in equilibrium before the failure step; without a
   // failure (the budget ran out) it is a lower bound and found is false.
   failure.fill(r.peak);
   r.peak.time = peak.time;
@@ -382,7 +390,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   meshes::fill_peak_stresses(r.peak, d, sample.material.cn);
   r.energies = to_energies(last.energies);
   r.energies_at_peak = to_energies(peak.energies);
-  r.bonds = bond_results(sample, peak, step_load);
+  r.bonds = bond_results(sample, peak, step_carried);
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/dem.pvd";
   if (settings.write_files) {

@@ -4,8 +4,9 @@
 // first step where the cohesive bonds have split the disk into two large fragments, or at
 // the first sustained loss of equilibrium: the bottom reaction short of the applied force
 // by more than equilibrium_tolerance over lost_equilibrium_steps consecutive converged
-// steps, or the platen past travel_fraction * d. Fc is the largest applied force in
-// equilibrium before that step; the run stops steps_after_failure steps later, or when
+// steps, or the platen past travel_fraction * d. Fc is the largest force carried (the
+// applied force or the bottom reaction, the smaller) by a step in equilibrium before that
+// step; the run stops steps_after_failure steps later, or when
 // the step budget is spent (no failure: Fc is then a lower bound).
 // Writes DIR/result.json, DIR/curve.csv, DIR/vtk/{cells,bonds,interfaces}_NNNN.vtp and
 // DIR/vtk/dem.pvd (frames every k steps and at the peak) and returns the Result.

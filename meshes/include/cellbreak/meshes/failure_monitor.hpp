@@ -33,7 +33,7 @@ struct StepObservation {
   const std::vector<char>* cohesive = nullptr;  // per bond (sample order): still holds
   bool equilibrium_lost = false;     // the method's sustained-loss test fired at this step
   bool counts_for_strength = false;  // the step's strength_force may be Fc (DEM: in equilibrium)
-  double strength_force = 0.0;       // DEM: applied force; FEM: platen reaction, N
+  double strength_force = 0.0;       // DEM: min(applied, bottom reaction); FEM: reaction, N
   double carried_force = 0.0;        // the reaction the structure carries now, N
 };
 
