@@ -81,4 +81,26 @@ struct TwoGrainState {
 std::vector<TwoGrainState> run_two_grain_path(const TwoGrainSetup& setup,
                                               const std::vector<meshes::Vec2>& path);
 
+// A column of `grains` square grains of side L (verification ladder,
+// docs/verification-ladder.md): grain g = [0, L] x [(g - 1) L, g L], bonded on y = 0, L, ...,
+// (bond g joins grains g and g + 1, normal +y); the bottom edge y = -L fixed and the top edge
+// displaced along the path, both clamped (no rotation).
+struct GrainColumnSetup {
+  double side = 1e-3;
+  int grains = 3;
+  int divisions = 2;  // quads per side and grain
+  meshes::Material material;
+  FemParameters parameters;
+};
+struct GrainColumnState {
+  meshes::Vec2 imposed;  // top-edge displacement
+  bool converged = false;
+  // Per interface (bond order): the force on the upper grain by the lower one, N; in
+  // tension its y component is negative, in shear along +x its x component is negative.
+  std::vector<meshes::Vec2> interface_force;
+  int broken_points = 0;
+};
+std::vector<GrainColumnState> run_grain_column_path(const GrainColumnSetup& setup,
+                                                    const std::vector<meshes::Vec2>& path);
+
 }  // namespace cellbreak::fem
