@@ -41,39 +41,41 @@ int main(int argc, char** argv) {
     std::printf("%-22s %-10s %9s  %20s  %20s  %20s  %20s\n", "rung", "unit", "hand", "DEM",
                 "FEM E/Cn=5e3", "FEM E/Cn=5e4", "FEM E/Cn=5e5");
 
-  meshes::Material m;
-  {  // column in tension
-    const double dem = testing::dem_column_limit(testing::ColumnLoading::kTension, side_dem, m,
-                                                 0.5 * m.cn * side_dem, 5e7);
-    double fem[3];
+  const meshes::Material m;
+  meshes::Material ms = m;  // the shear rung: Ct = Cn / 2
+  ms.ct = 0.5 * m.cn;
+  const double dem_tension = testing::dem_column_limit(testing::ColumnLoading::kTension, side_dem,
+                                                       m, 0.5 * m.cn * side_dem, 5e7);
+  const double dem_shear = testing::dem_column_limit(testing::ColumnLoading::kShear, side_dem, ms,
+                                                     0.5 * ms.ct * side_dem, 2.5e7);
+  // implicit: the reference; IMPL-EX (the disk's integration) at 200 steps and at the
+  // Brazilian driver's nominal step, 1/320 of the elastic displacement at the cap
+  struct Variant {
+    const char* integration;
+    int steps;
+  };
+  for (const Variant v :
+       {Variant{"implicit", 200}, Variant{"implex", 200}, Variant{"implex", 12800}}) {
     fem::FemParameters p;
-    p.integration = "implicit";
-    for (int k = 0; k < 3; ++k) {
-      meshes::Material mk = m;
-      mk.young = ratios[k] * m.cn;
-      fem[k] =
-          testing::fem_column_limit(testing::FemColumnLoading::kTension, side_fem, mk, p).limit /
-          side_fem * side_dem;  // per the DEM's L
+    p.integration = v.integration;
+    for (const bool tension : {true, false}) {
+      const meshes::Material& mat = tension ? m : ms;
+      double fem[3];
+      for (int k = 0; k < 3; ++k) {
+        meshes::Material mk = mat;
+        mk.young = ratios[k] * mat.cn;
+        const auto loading =
+            tension ? testing::FemColumnLoading::kTension : testing::FemColumnLoading::kShear;
+        fem[k] = testing::fem_column_limit(loading, side_fem, mk, p, 40, v.steps).limit / side_fem *
+                 side_dem;  // per the DEM's L
+      }
+      const std::string note =
+          std::string("FEM ") + v.integration + ", " + std::to_string(v.steps) + " steps";
+      if (mpi.rank() == 0)
+        row(tension ? "column tension" : "column shear Ct=Cn/2", tension ? "Cn L" : "Ct L",
+            (tension ? mat.cn : mat.ct) * side_dem, tension ? dem_tension : dem_shear, fem,
+            note.c_str());
     }
-    if (mpi.rank() == 0)
-      row("column tension", "Cn L", m.cn * side_dem, dem, fem, "FEM implicit, 200 steps");
-  }
-  {  // column in shear, Ct = Cn / 2
-    meshes::Material ms = m;
-    ms.ct = 0.5 * m.cn;
-    const double dem = testing::dem_column_limit(testing::ColumnLoading::kShear, side_dem, ms,
-                                                 0.5 * ms.ct * side_dem, 2.5e7);
-    double fem[3];
-    fem::FemParameters p;
-    p.integration = "implicit";
-    for (int k = 0; k < 3; ++k) {
-      meshes::Material mk = ms;
-      mk.young = ratios[k] * ms.cn;
-      fem[k] = testing::fem_column_limit(testing::FemColumnLoading::kShear, side_fem, mk, p).limit /
-               side_fem * side_dem;
-    }
-    if (mpi.rank() == 0)
-      row("column shear Ct=Cn/2", "Ct L", ms.ct * side_dem, dem, fem, "FEM implicit, 200 steps");
   }
   {  // the 4-gon disk on a vertex cut by the chord tan(alpha) = 1/2
     const meshes::Sample s = testing::diamond_chord_sample();
