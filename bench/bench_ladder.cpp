@@ -1,6 +1,8 @@
 // The verification ladder's table (docs/verification-ladder.md): for each rung the hand value
 // of the rigid-plastic limit load, the DEM's and the FEM's at E/Cn = 5e3, 5e4, 5e5, and their
-// relative errors. A main() that prints figures (not run by ctest).
+// relative errors; the FEM columns also with IMPL-EX (the disk's integration), whose overshoot
+// at first full yield the implicit rows do not have. A main() that prints figures (not run by
+// ctest).
 // Usage: bench_ladder [STEPS_TO_PEAK [MAX_STEPS [OUT_DIR]]]   (FEM Brazilian rung; defaults
 // 320 2000, nothing written; with OUT_DIR the Brazilian runs write their files there)
 #include <cstdio>
