@@ -80,6 +80,9 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_option("--integration", p.integration,
                   "Interface law: implex (extrapolated in the step) or implicit")
       ->capture_default_str();
+  cmd->add_option("--reuse-factorization", p.reuse_factorization,
+                  "Keep the tangent's factorisation until the tangent changes: on or off")
+      ->capture_default_str();
   add_quantity(cmd, "--steps-to-peak", p.steps_to_peak, "Nominal load steps up to the peak",
                kStepsToPeak)
       ->capture_default_str();

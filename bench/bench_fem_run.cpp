@@ -1,6 +1,9 @@
-// Wall time of full FEM Brazilian runs (targets: N0 = 100 < 60 s, N0 = 400 < 5 min) for
-// eta = 1 and 4: DoFs, load steps, Newton iterations per step, assembly vs linear-solve
-// time, and where the run stopped. A main() that prints figures (not run by ctest).
+// Wall time of full FEM Brazilian runs (targets with the factorisation reused: N0 = 100
+// <= 3 s, N0 = 400 <= 25 s at eta = 1) for eta = 1 and 4, each run with
+// --reuse-factorization off and on in the same process: DoFs, load steps, Newton
+// iterations, tangent assemblies and factorisations per step, assembly vs linear-solve
+// time, where the run stopped and Fc (the same with and without reuse). A main() that
+// prints figures (not run by ctest).
 // Usage: bench_fem_run [N0 ...]   (default: 100 400)
 #include <chrono>
 #include <cstdio>
@@ -17,28 +20,35 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes = {100, 400};
   const cellbreak::fem::MpiSession mpi;
   for (const int n0 : sizes)
-    for (const double eta : {1.0, 4.0}) {
-      cellbreak::meshes::GeneratorParameters g;
-      g.n_reference = n0;
-      g.eta = eta;
-      const auto sample = cellbreak::meshes::generate_sample(g);
-      const cellbreak::fem::FemParameters p;
-      const auto start = std::chrono::steady_clock::now();
-      const auto r = cellbreak::fem::run_brazilian(sample, p, {}, "generated");
-      const double wall =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const auto& s = r.solver_statistics;
-      const int steps = s.at("load_steps").get<int>();
-      if (mpi.rank() == 0)
-        std::printf(
-            "N0 %d eta %.0f cells %zu: wall %.1f s, dofs %d, load steps %d, Newton/step %.2f, "
-            "assembly %.1f s, linear solve %.1f s (%ld solves), stop %s, Fc %.4g N, "
-            "sigma_c/Cn %.3f\n",
-            n0, eta, sample.cells.size(), wall, s.at("dofs").get<int>(), steps,
-            static_cast<double>(s.at("newton_iterations").get<long>()) / steps,
-            r.timings.at("assembly_seconds").get<double>(),
-            r.timings.at("solve_seconds").get<double>(), s.at("linear_solves").get<long>(),
-            cellbreak::meshes::to_string(r.stop_reason), r.peak.force, r.peak.sigma_c_over_cn);
-    }
+    for (const double eta : {1.0, 4.0})
+      for (const char* reuse : {"off", "on"}) {
+        cellbreak::meshes::GeneratorParameters g;
+        g.n_reference = n0;
+        g.eta = eta;
+        const auto sample = cellbreak::meshes::generate_sample(g);
+        cellbreak::fem::FemParameters p;
+        p.reuse_factorization = reuse;
+        const auto start = std::chrono::steady_clock::now();
+        const auto r = cellbreak::fem::run_brazilian(sample, p, {}, "generated");
+        const double wall =
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        const auto& s = r.solver_statistics;
+        const int steps = s.at("load_steps").get<int>();
+        const auto per_step = [&](const char* key) {
+          return static_cast<double>(s.at(key).get<long>()) / steps;
+        };
+        if (mpi.rank() == 0)
+          std::printf(
+              "N0 %d eta %.0f reuse %-3s cells %zu: wall %.1f s, dofs %d, load steps %d, "
+              "Newton/step %.2f, factorizations/step %.3f, tangent assemblies/step %.3f, "
+              "tangent updates/step %.3f, assembly %.1f s, linear solve %.1f s (%ld solves), "
+              "stop %s, Fc %.10g N, sigma_c/Cn %.3f\n",
+              n0, eta, reuse, sample.cells.size(), wall, s.at("dofs").get<int>(), steps,
+              per_step("newton_iterations"), per_step("factorizations"),
+              per_step("tangent_assemblies"), per_step("tangent_updates"),
+              r.timings.at("assembly_seconds").get<double>(),
+              r.timings.at("solve_seconds").get<double>(), s.at("linear_solves").get<long>(),
+              cellbreak::meshes::to_string(r.stop_reason), r.peak.force, r.peak.sigma_c_over_cn);
+      }
   return 0;
 }

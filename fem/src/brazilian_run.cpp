@@ -283,6 +283,10 @@ class BrazilianRun {
                        {"step_cuts", step_cuts_},
                        {"linear_solves", stats.linear_solves},
                        {"linear_iterations", stats.linear_iterations},
+                       {"residual_assemblies", stats.residual_assemblies},
+                       {"tangent_assemblies", stats.tangent_assemblies},
+                       {"tangent_updates", stats.tangent_updates},
+                       {"factorizations", stats.factorizations},
                        {"mpi_ranks", model_.n_ranks()},
                        {"interface_points", model_.interface_totals().points}};
     result.timings = nlohmann::json{

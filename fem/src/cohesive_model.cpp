@@ -60,6 +60,7 @@ struct CohesiveModel::Impl {
   double force_scale = 1.0;  // N: Newton converges when |residual| <= tolerance * force_scale
   double grounding = 0.0;    // tiny diagonal added to the tangent only (floating fragments)
   bool implex = true;
+  bool reuse = true;  // keep the tangent and its factorisation while the matrix is unchanged
 
   Discretisation discretisation;
   BulkElasticity bulk;
@@ -93,6 +94,7 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
       material(setup.material),
       bonds(setup.bonds),
       implex(setup.parameters.integration == "implex"),
+      reuse(setup.parameters.reuse_factorization == "on"),
       discretisation(setup.mesh, setup.parameters.degree, setup.single_grain),
       bulk(discretisation, plane_stress_tensor(material.young, material.poisson),
            grid_quantum(parameters.alpha * material.young)),  // K dcl
@@ -119,15 +121,22 @@ void CohesiveModel::Impl::setup_system(const ModelSetup& setup) {
   system.rebuild(interfaces->pairs());
 }
 
+// With reuse the tangent is assembled whole once (and after a rebuild), then only updated
+// where an interface or platen point's tangent changed; under IMPL-EX that is when a point
+// breaks or changes contact regime, so most iterations and steps keep the factorisation.
 void CohesiveModel::Impl::assemble_system(bool with_matrix) {
+  using Tangent = LinearSystem::Tangent;
   const auto start = Clock::now();
   grid.force = grid_quantum(force_scale);
-  system.begin_assembly(with_matrix);
+  system.begin_assembly(!with_matrix ? Tangent::kKeep : reuse ? Tangent::kUpdate : Tangent::kFull);
   const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
   bulk.assemble(discretisation, u, grid, system);
   interfaces->assemble(discretisation, u, ratio, grid, system);
   if (platen_loading) platens->assemble(discretisation, u, lambda, ratio, implex, grid, system);
   system.finish_assembly(on_grid(grounding, grid.stiffness));
+  ++statistics.residual_assemblies;
+  statistics.tangent_assemblies = system.full_assemblies();
+  statistics.tangent_updates = system.tangent_updates();
   statistics.assembly_seconds += seconds_since(start);
 }
 
@@ -135,6 +144,7 @@ void CohesiveModel::Impl::solve(const Vector<double>& rhs, Vector<double>& solut
   const auto start = Clock::now();
   statistics.linear_iterations += system.solve(rhs, solution, material.young);
   ++statistics.linear_solves;
+  statistics.factorizations = system.factorizations();
   statistics.solve_seconds += seconds_since(start);
 }
 
@@ -162,7 +172,10 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
     assemble_system(true);
     report.residual = system.residual_norm();
     report.iterations = solves;
-    if (!std::isfinite(report.residual)) return report;
+    if (!std::isfinite(report.residual)) {
+      system.invalidate_tangent();  // it may hold non-finite entries: assemble it whole next
+      return report;
+    }
     const double gap = lateral ? u[right] - u[left] + control_weight * lambda - expansion : 0.0;
     if (solves > 0 && residual_ok(report.residual) &&
         std::abs(gap) <= 1e-9 * std::abs(expansion) + 1e-300) {

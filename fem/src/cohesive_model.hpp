@@ -56,6 +56,10 @@ struct InterfaceTotals {
 struct SolverStatistics {
   long linear_solves = 0;
   long linear_iterations = 0;
+  long residual_assemblies = 0;  // every assembly (the residual always)
+  long tangent_assemblies = 0;   // full assemblies of the tangent
+  long tangent_updates = 0;      // updates of the kept tangent where some point changed
+  long factorizations = 0;       // MUMPS factorisations (cg-amg: AMG hierarchies)
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
 };

@@ -27,6 +27,8 @@ void validate(const FemParameters& p) {
           "--solver must be mumps or cg-amg, got '" + p.solver + "'");
   require(p.integration == "implex" || p.integration == "implicit",
           "--integration must be implex or implicit, got '" + p.integration + "'");
+  require(p.reuse_factorization == "on" || p.reuse_factorization == "off",
+          "--reuse-factorization must be on or off, got '" + p.reuse_factorization + "'");
   require(p.steps_to_peak >= 2, "--steps-to-peak must be >= 2");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
@@ -51,6 +53,7 @@ nlohmann::json to_json(const FemParameters& p) {
                         {"viscosity", p.viscosity},
                         {"solver", p.solver},
                         {"integration", p.integration},
+                        {"reuse_factorization", p.reuse_factorization},
                         {"steps_to_peak", p.steps_to_peak},
                         {"max_steps", p.max_steps},
                         {"max_cuts", p.max_cuts},

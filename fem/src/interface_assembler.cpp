@@ -17,46 +17,50 @@ using namespace dealii;
 
 namespace {
 
-// The contribution of one point q (side 1's point r) of a pair: traction and tangent of the
+// The contribution of one point q (side 1's point q1) of a pair: traction and tangent of the
 // law in the local frame (n, t) turned into the global frame, against the jump's shape
-// functions B_i = (-N_i on side 0, N_i on side 1).
+// functions B_i = (-N_i on side 0, N_i on side 1). The residual and the tangent are added
+// apart (a tangent update recomputes only the latter); each entry sums its points in the
+// same order either way.
 struct PointContribution {
   const FEFaceValues<2>& side0;
   const FEFaceValues<2>& side1;
   unsigned int n = 0;                         // dofs per cell
   std::vector<std::array<double, 2>>& shape;  // 2 n jump shape values (x, y), workspace
-  FullMatrix<double>& k;
-  Vector<double>& r;
 
-  void add(const InterfaceResponse& response, const Tensor<1, 2>& normal, unsigned int q,
-           unsigned int q1, double jxw, bool with_matrix, bool symmetric_tangent) {
-    const double nx = normal[0], ny = normal[1];
-    const double tx = -ny, ty = nx;
-    const double traction[2] = {response.sigma * nx + response.tau * tx,
-                                response.sigma * ny + response.tau * ty};
-    const double e[2][2] = {{nx, ny}, {tx, ty}};  // local frame rows: n, t
-    auto tangent = response.tangent;
-    if (symmetric_tangent) tangent[0][1] = tangent[1][0] = 0.0;
-    double d[2][2] = {};
-    for (int a = 0; a < 2; ++a)
-      for (int b = 0; b < 2; ++b)
-        for (int c = 0; c < 2; ++c)
-          for (int dd = 0; dd < 2; ++dd) d[c][dd] += tangent[a][b] * e[a][c] * e[b][dd];
+  void shapes(unsigned int q, unsigned int q1) {
     for (unsigned int i = 0; i < n; ++i)
       for (unsigned int c = 0; c < 2; ++c) {
         shape[i][c] = -side0.shape_value_component(i, q, c);
         shape[n + i][c] = side1.shape_value_component(i, q1, c);
       }
-    for (unsigned int i = 0; i < 2 * n; ++i) {
+  }
+  void add_residual(const InterfaceResponse& response, const Tensor<1, 2>& normal, double jxw,
+                    Vector<double>& r) const {
+    const double nx = normal[0], ny = normal[1];
+    const double tx = -ny, ty = nx;
+    const double traction[2] = {response.sigma * nx + response.tau * tx,
+                                response.sigma * ny + response.tau * ty};
+    for (unsigned int i = 0; i < 2 * n; ++i)
       r[i] += (shape[i][0] * traction[0] + shape[i][1] * traction[1]) * jxw;
-      if (!with_matrix) continue;
+  }
+  void add_tangent(const PointTangent& tangent, const Tensor<1, 2>& normal, double jxw,
+                   FullMatrix<double>& k) const {
+    const double nx = normal[0], ny = normal[1];
+    const double tx = -ny, ty = nx;
+    const double e[2][2] = {{nx, ny}, {tx, ty}};  // local frame rows: n, t
+    double d[2][2] = {};
+    for (int a = 0; a < 2; ++a)
+      for (int b = 0; b < 2; ++b)
+        for (int c = 0; c < 2; ++c)
+          for (int dd = 0; dd < 2; ++dd) d[c][dd] += tangent[2 * a + b] * e[a][c] * e[b][dd];
+    for (unsigned int i = 0; i < 2 * n; ++i)
       for (unsigned int j = 0; j < 2 * n; ++j) {
         double v = 0.0;
         for (int c = 0; c < 2; ++c)
           for (int dd = 0; dd < 2; ++dd) v += shape[i][c] * d[c][dd] * shape[j][dd];
         k(i, j) += v * jxw;
       }
-    }
   }
 };
 
@@ -77,7 +81,14 @@ InterfaceTerms::InterfaceTerms(std::vector<FacePair> pairs, InterfacePoints poin
       symmetric_tangent_(symmetric_tangent),
       committed_(points_.weight.size()),
       previous_(points_.weight.size()),
-      trial_(points_.weight.size()) {}
+      trial_(points_.weight.size()),
+      in_matrix_(points_.weight.size()) {}
+
+PointTangent InterfaceTerms::tangent_of(const InterfaceResponse& response) const {
+  const auto& t = response.tangent;
+  if (symmetric_tangent_) return {t[0][0], 0.0, 0.0, t[1][1]};
+  return {t[0][0], t[0][1], t[1][0], t[1][1]};
+}
 
 void InterfaceTerms::evaluate_points(std::size_t p, const std::vector<Vector<double>>& side0,
                                      const std::vector<Vector<double>>& side1, double ratio) {
@@ -99,11 +110,15 @@ void InterfaceTerms::evaluate_points(std::size_t p, const std::vector<Vector<dou
   }
 }
 
+// Full tangent: every pair's local matrix. Update: only the pairs with a point whose tangent
+// differs from the one in the matrix add (new - old); both are on the grid, so the matrix
+// is then exactly the one a full assembly would give.
 void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, double ratio,
                               const AssemblyGrid& grid, LinearSystem& system) {
   const unsigned int n = d.fe.n_dofs_per_cell();
   const unsigned int nq = points_.per_pair;
-  const bool with_matrix = system.with_matrix();
+  const bool full = system.with_matrix();
+  const bool update = system.updates_matrix();
   FEFaceValues<2> side0(d.mapping, d.fe, d.face_quadrature, update_values);
   FEFaceValues<2> side1(d.mapping, d.fe, d.face_quadrature, update_values);
   std::vector<Vector<double>> values0(nq, Vector<double>(2));
@@ -112,8 +127,21 @@ void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, 
   std::vector<types::global_dof_index> dofs(n);
   std::vector<types::global_dof_index> both(2 * n);
   FullMatrix<double> pair_k(2 * n, 2 * n);
+  FullMatrix<double> old_k(2 * n, 2 * n);
   Vector<double> pair_r(2 * n);
-  PointContribution point{side0, side1, n, shape, pair_k, pair_r};
+  std::vector<PointTangent> old(nq);
+  PointContribution point{side0, side1, n, shape};
+  const auto pair_tangent = [&](std::size_t p, const PointTangent* tangents,
+                                FullMatrix<double>& k) {
+    k = 0.0;
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t i = p * nq + q;
+      point.shapes(q, pairs_[p].match[q]);
+      point.add_tangent(tangents[q], points_.normal[i], points_.weight[i], k);
+    }
+    round_to_grid(k, grid.stiffness);
+  };
+  bool any_change = false;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto& pair = pairs_[p];
     side0.reinit(pair.cell0, pair.face0);
@@ -121,22 +149,39 @@ void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, 
     side0.get_function_values(u, values0);
     side1.get_function_values(u, values1);
     evaluate_points(p, values0, values1, ratio);
+    bool changed = false;
+    if (full || update)
+      for (unsigned int q = 0; q < nq; ++q) {
+        const std::size_t k = p * nq + q;
+        old[q] = in_matrix_[k];
+        in_matrix_[k] = tangent_of(trial_[k]);
+        changed = changed || in_matrix_[k] != old[q];
+      }
+    any_change = any_change || changed;
     if (!pair.cell0->is_locally_owned()) continue;
-    pair_k = 0.0;
+    if (full) pair_k = 0.0;
     pair_r = 0.0;
     for (unsigned int q = 0; q < nq; ++q) {
       const std::size_t k = p * nq + q;
-      point.add(trial_[k], points_.normal[k], q, pair.match[q], points_.weight[k], with_matrix,
-                symmetric_tangent_);
+      point.shapes(q, pair.match[q]);
+      point.add_residual(trial_[k], points_.normal[k], points_.weight[k], pair_r);
+      if (full) point.add_tangent(in_matrix_[k], points_.normal[k], points_.weight[k], pair_k);
     }
     round_to_grid(pair_r, grid.force);
-    if (with_matrix) round_to_grid(pair_k, grid.stiffness);
+    if (full) round_to_grid(pair_k, grid.stiffness);
     pair.cell0->get_dof_indices(dofs);
     std::copy(dofs.begin(), dofs.end(), both.begin());
     pair.cell1->get_dof_indices(dofs);
     std::copy(dofs.begin(), dofs.end(), both.begin() + n);
     system.add(pair_k, pair_r, both);
+    if (update && changed) {
+      pair_tangent(p, &in_matrix_[p * nq], pair_k);
+      pair_tangent(p, old.data(), old_k);
+      pair_k.add(-1.0, old_k);  // exact: both on the grid
+      system.add_tangent(pair_k, both);
+    }
   }
+  if (update && any_change) system.note_tangent_change();
 }
 
 void InterfaceTerms::commit(double& viscous) {

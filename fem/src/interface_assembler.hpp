@@ -7,6 +7,7 @@
 
 #include <deal.II/lac/vector.h>
 
+#include <array>
 #include <cstddef>
 #include <vector>
 
@@ -33,6 +34,10 @@ struct InterfaceTally {
   meshes::BondStateKind state() const;
 };
 
+// The tangent of one point as it enters the matrix, d(sigma, tau) / d(jump_n, jump_t) row by
+// row (with the symmetric-tangent simplification applied).
+using PointTangent = std::array<double, 4>;
+
 class InterfaceTerms {
  public:
   InterfaceTerms(std::vector<FacePair> pairs, InterfacePoints points, const InterfaceLaw& law,
@@ -42,7 +47,9 @@ class InterfaceTerms {
   const InterfaceLaw& law() const { return law_; }
 
   // Every rank evaluates every point at u (the state stays replicated and identical) and adds
-  // the pairs whose side-0 cell it owns. ratio: IMPL-EX extrapolation (0: none).
+  // the pairs whose side-0 cell it owns. ratio: IMPL-EX extrapolation (0: none). With a
+  // tangent update (LinearSystem::Tangent::kUpdate) only the pairs whose points' tangents
+  // changed since the last assembly with a matrix add to it.
   void assemble(const Discretisation& d, const dealii::Vector<double>& u, double ratio,
                 const AssemblyGrid& grid, LinearSystem& system);
   // Accepts the trial state; adds the step's viscous work (J) to `viscous`.
@@ -64,6 +71,7 @@ class InterfaceTerms {
  private:
   void evaluate_points(std::size_t p, const std::vector<dealii::Vector<double>>& side0,
                        const std::vector<dealii::Vector<double>>& side1, double ratio);
+  PointTangent tangent_of(const InterfaceResponse& response) const;
   template <typename GroupOf>
   std::vector<InterfaceTally> tally(std::size_t n_groups, GroupOf group_of) const;
 
@@ -78,6 +86,7 @@ class InterfaceTerms {
   std::vector<InterfacePointState> committed_;
   std::vector<InterfacePointState> previous_;  // IMPL-EX: the step before
   std::vector<InterfaceResponse> trial_;
+  std::vector<PointTangent> in_matrix_;  // the tangent of each point in the global matrix
 };
 
 }  // namespace cellbreak::fem

@@ -48,21 +48,28 @@ void LinearSystem::rebuild(const std::vector<FacePair>& pairs) {
   }
   matrix_.reinit(owned_, owned_, pattern, comm_);
   solver_.reinit(pattern);
+  tangent_valid_ = false;
 }
 
-void LinearSystem::begin_assembly(bool with_matrix) {
-  with_matrix_ = with_matrix;
-  if (with_matrix) {
+void LinearSystem::begin_assembly(Tangent mode) {
+  mode_ = mode == Tangent::kUpdate && !tangent_valid_ ? Tangent::kFull : mode;
+  changed_ = false;
+  if (mode_ == Tangent::kFull) {
     matrix_ = 0.0;
-    solver_.tangent_changed();
+    tangent_valid_ = false;  // until finish_assembly
   }
   residual_ = 0.0;
   residual_lambda_ = 0.0;
 }
 
+void LinearSystem::add_tangent(const FullMatrix<double>& k,
+                               const std::vector<types::global_dof_index>& dofs) {
+  constraints_.distribute_local_to_global(k, dofs, matrix_);
+}
+
 void LinearSystem::add(const FullMatrix<double>& k, const Vector<double>& r,
                        const std::vector<types::global_dof_index>& dofs) {
-  if (with_matrix_)
+  if (with_matrix())
     constraints_.distribute_local_to_global(k, r, dofs, matrix_, residual_);
   else
     constraints_.distribute_local_to_global(r, dofs, residual_);
@@ -77,10 +84,19 @@ void LinearSystem::add_lambda(const Vector<double>& r,
   constraints_.distribute_local_to_global(r, dofs, residual_lambda_);
 }
 
+// Constrained rows: deal.II adds a diagonal entry of its own with each local matrix, which
+// an update changes too; the gather on rank 0 overwrites those rows' diagonal anyway.
 void LinearSystem::finish_assembly(double grounding) {
-  if (with_matrix_) {
+  if (mode_ == Tangent::kFull) {
     for (const auto i : owned_) matrix_.add(i, i, grounding);
     matrix_.compress(VectorOperation::add);
+    solver_.tangent_changed();
+    tangent_valid_ = true;
+    ++full_assemblies_;
+  } else if (mode_ == Tangent::kUpdate && changed_) {
+    matrix_.compress(VectorOperation::add);
+    solver_.tangent_changed();
+    ++tangent_updates_;
   }
   residual_.compress(VectorOperation::add);
   residual_lambda_.compress(VectorOperation::add);

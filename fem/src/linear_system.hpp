@@ -1,7 +1,11 @@
 // The global system of a Newton iteration (private to fem/): the distributed tangent, the
 // residual and its derivative in the load parameter (dF/dlambda), both also gathered whole
 // on every rank, the constraints (fixed and driven edges), the sparsity of cells plus
-// interface pairs, and the partition-independent linear solve (root_solver.hpp).
+// interface pairs, and the partition-independent linear solve (root_solver.hpp). The
+// tangent is kept between assemblies: a full assembly, or an update that adds only the
+// (new - old) local matrices of the terms whose tangent changed (exact on the assembly
+// grid), and the solver refactors only after the matrix changed (docs/fem.md, "Reuse of the
+// factorisation").
 #pragma once
 
 #include <deal.II/base/index_set.h>
@@ -38,9 +42,26 @@ class LinearSystem {
   // pair, the coupling of its two cells, which deal.II does not know about) and the matrix.
   void rebuild(const std::vector<FacePair>& pairs);
 
-  // An assembly: zero, add the (rounded) local contributions, finish.
-  void begin_assembly(bool with_matrix);
-  bool with_matrix() const { return with_matrix_; }
+  // What an assembly does to the tangent: nothing (residuals only), a full assembly (zero,
+  // add every local matrix), or an update of the matrix kept from the last assemblies
+  // (add_tangent of the changes only).
+  enum class Tangent { kKeep, kFull, kUpdate };
+  // An assembly: zero the residuals (and the tangent if kFull), add the (rounded) local
+  // contributions, finish.
+  void begin_assembly(Tangent mode);
+  // Full local matrices go into the tangent (kFull); with kUpdate the terms add changes.
+  bool with_matrix() const { return mode_ == Tangent::kFull; }
+  bool updates_matrix() const { return mode_ == Tangent::kUpdate; }
+  // The matrix holds an assembled tangent that an update may start from (false after
+  // rebuild(), invalidate_tangent(), and before the first full assembly).
+  bool tangent_valid() const { return tangent_valid_; }
+  void invalidate_tangent() { tangent_valid_ = false; }
+  // kUpdate: a change of the tangent (a local matrix difference on the grid, matrix only).
+  void add_tangent(const dealii::FullMatrix<double>& k,
+                   const std::vector<dealii::types::global_dof_index>& dofs);
+  // kUpdate: some term's tangent changed. Called alike on every rank (the interface and
+  // platen states are replicated), so that every rank takes part in the compress.
+  void note_tangent_change() { changed_ = true; }
   void add(const dealii::FullMatrix<double>& k, const dealii::Vector<double>& r,
            const std::vector<dealii::types::global_dof_index>& dofs);
   void add(const dealii::Vector<double>& r,
@@ -54,6 +75,10 @@ class LinearSystem {
   const dealii::Vector<double>& residual_lambda() const { return residual_lambda_full_; }
   // In the partition-independent order, so that every rank count takes the same decisions.
   double residual_norm() const;
+
+  long full_assemblies() const { return full_assemblies_; }
+  long tangent_updates() const { return tangent_updates_; }  // kUpdate assemblies with a change
+  long factorizations() const { return solver_.factorizations(); }
 
   // Collective: solution = tangent^-1 rhs, full vectors; constrained entries set to zero.
   // Rows of constrained dofs get `constrained_diagonal`. Returns the CG iterations (0 direct).
@@ -76,7 +101,11 @@ class LinearSystem {
   std::vector<dealii::types::global_dof_index> all_dofs_;   // 0 .. n_dofs - 1
   std::vector<dealii::types::global_dof_index> dof_order_;  // partition-independent
   RootSolver solver_;
-  bool with_matrix_ = false;
+  Tangent mode_ = Tangent::kKeep;
+  bool changed_ = false;
+  bool tangent_valid_ = false;
+  long full_assemblies_ = 0;
+  long tangent_updates_ = 0;
 };
 
 }  // namespace cellbreak::fem

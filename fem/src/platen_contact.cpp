@@ -4,6 +4,7 @@
 #include <deal.II/fe/fe_values.h>
 #include <deal.II/lac/full_matrix.h>
 
+#include <array>
 #include <cmath>
 
 #include "assembly_grid.hpp"
@@ -94,14 +95,19 @@ PlatenContact::PlatenContact(std::vector<OuterFace> outer, std::vector<double> w
       symmetric_tangent_(symmetric_tangent),
       committed_(weight_.size()),
       previous_(weight_.size()),
-      trial_(weight_.size()) {}
+      trial_(weight_.size()),
+      in_matrix_(weight_.size()) {}
 
+// Full tangent: every face's local matrix. Update: only the faces with a point whose
+// derivatives differ from those in the matrix add (new - old), exact on the grid (see
+// InterfaceTerms::assemble).
 void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, double lambda,
                              double ratio, bool implex, const AssemblyGrid& grid,
                              LinearSystem& system) {
   const unsigned int n = d.fe.n_dofs_per_cell();
   const unsigned int nq = d.face_quadrature.size();
-  const bool with_matrix = system.with_matrix();
+  const bool full = system.with_matrix();
+  const bool update = system.updates_matrix();
   const bool friction_implex = implex && ratio > 0.0;
   const PlatenLaw law{penalty_, friction_, symmetric_tangent_};
   FEFaceValues<2> boundary(d.mapping, d.fe, d.face_quadrature,
@@ -111,26 +117,54 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
   Vector<double> face_r(n);
   Vector<double> face_rl(n);
   FullMatrix<double> face_k(n, n);
+  FullMatrix<double> old_k(n, n);
+  std::vector<PlatenTangent> old(nq);
+  // The face's tangent from its points' derivatives (boundary reinit'ed on face f).
+  const auto face_tangent = [&](std::size_t f, const PlatenTangent* tangents,
+                                FullMatrix<double>& k) {
+    k = 0.0;
+    for (unsigned int q = 0; q < nq; ++q) {
+      const auto& t = tangents[q];
+      if (t == PlatenTangent{}) continue;  // carries nothing
+      const double jxw = weight_[f * nq + q];
+      for (unsigned int i = 0; i < n; ++i) {
+        const double nix = boundary.shape_value_component(i, q, 0);
+        const double niy = boundary.shape_value_component(i, q, 1);
+        for (unsigned int j = 0; j < n; ++j) {
+          const double njx = boundary.shape_value_component(j, q, 0);
+          const double njy = boundary.shape_value_component(j, q, 1);
+          k(i, j) -= (nix * (t[0] * njx + t[1] * njy) + niy * t[2] * njy) * jxw;
+        }
+      }
+    }
+    round_to_grid(k, grid.stiffness);
+  };
   const double top = top_ - lambda;
   top_force_ = 0.0;
   bottom_force_ = 0.0;
+  bool any_change = false;
   for (std::size_t f = 0; f < outer_.size(); ++f) {
     const auto& face = outer_[f];
     boundary.reinit(face.cell, face.face);
     boundary.get_function_values(u, values);
     const bool mine = face.cell->is_locally_owned();
     bool any = false;
+    bool changed = false;
     face_r = 0.0;
     face_rl = 0.0;
-    face_k = 0.0;
     for (unsigned int q = 0; q < nq; ++q) {
       const std::size_t k = f * nq + q;
       const double y = boundary.quadrature_point(q)[1] + values[q][1];
       const double gap = face.platen > 0 ? top - y : y - bottom_;
       PlatenForce force;
-      if (!platen_point(law, face.platen, gap, values[q][0], committed_[k], previous_[k], ratio,
-                        friction_implex, trial_[k], force))
-        continue;
+      const bool carries = platen_point(law, face.platen, gap, values[q][0], committed_[k],
+                                        previous_[k], ratio, friction_implex, trial_[k], force);
+      if (full || update) {
+        old[q] = in_matrix_[k];
+        in_matrix_[k] = {force.dfx_dux, force.dfx_duy, force.dfy_duy};
+        changed = changed || in_matrix_[k] != old[q];
+      }
+      if (!carries) continue;
       any = true;
       const PlatenPoint& point = trial_[k];
       const double jxw = weight_[k];
@@ -141,23 +175,26 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
         const double niy = boundary.shape_value_component(i, q, 1);
         face_r[i] -= (nix * point.shear + niy * force.fy) * jxw;
         face_rl[i] -= (nix * force.dfx_dl + niy * force.dfy_dl) * jxw;
-        if (!with_matrix) continue;
-        for (unsigned int j = 0; j < n; ++j) {
-          const double njx = boundary.shape_value_component(j, q, 0);
-          const double njy = boundary.shape_value_component(j, q, 1);
-          face_k(i, j) -=
-              (nix * (force.dfx_dux * njx + force.dfx_duy * njy) + niy * force.dfy_duy * njy) * jxw;
-        }
       }
     }
-    if (!mine || !any) continue;
-    round_to_grid(face_r, grid.force);
-    round_to_grid(face_rl, grid.stiffness);  // N per m of platen displacement
-    if (with_matrix) round_to_grid(face_k, grid.stiffness);
+    any_change = any_change || changed;
+    if (!mine) continue;
     face.cell->get_dof_indices(dofs);
-    system.add(face_k, face_r, dofs);
-    system.add_lambda(face_rl, dofs);
+    if (any) {
+      round_to_grid(face_r, grid.force);
+      round_to_grid(face_rl, grid.stiffness);  // N per m of platen displacement
+      if (full) face_tangent(f, &in_matrix_[f * nq], face_k);
+      system.add(face_k, face_r, dofs);
+      system.add_lambda(face_rl, dofs);
+    }
+    if (update && changed) {
+      face_tangent(f, &in_matrix_[f * nq], face_k);
+      face_tangent(f, old.data(), old_k);
+      face_k.add(-1.0, old_k);  // exact: both on the grid
+      system.add_tangent(face_k, dofs);
+    }
   }
+  if (update && any_change) system.note_tangent_change();
 }
 
 // Platen friction of the step, backward Euler: the sliding shear mu p times the move of the

@@ -24,6 +24,10 @@ struct PlatenPoint {
   ContactRegime regime = ContactRegime::kOpen;  // kOpen: not touching the platen
 };
 
+// The derivatives of one point's force that enter the tangent (dfx/dux, dfx/duy, dfy/duy per
+// unit length); zero when the point carries nothing.
+using PlatenTangent = std::array<double, 3>;
+
 class PlatenContact {
  public:
   // top, bottom: the platens' initial heights (the highest and lowest mesh points).
@@ -35,7 +39,8 @@ class PlatenContact {
   const std::vector<OuterFace>& faces() const { return outer_; }
 
   // Every rank evaluates every point; faces of cells this rank owns are added. ratio:
-  // IMPL-EX extrapolation ratio (0: implicit friction).
+  // IMPL-EX extrapolation ratio (0: implicit friction). A tangent update adds only the
+  // faces whose points' derivatives changed since the last assembly with a matrix.
   void assemble(const Discretisation& d, const dealii::Vector<double>& u, double lambda,
                 double ratio, bool implex, const AssemblyGrid& grid, LinearSystem& system);
   std::array<double, 2> forces() const { return {top_force_, bottom_force_}; }  // N
@@ -55,6 +60,7 @@ class PlatenContact {
   std::vector<PlatenPoint> committed_;
   std::vector<PlatenPoint> previous_;  // IMPL-EX: the step before
   std::vector<PlatenPoint> trial_;
+  std::vector<PlatenTangent> in_matrix_;  // each point's derivatives in the global matrix
   double top_force_ = 0.0;
   double bottom_force_ = 0.0;
 };

@@ -86,8 +86,8 @@ void RootSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
   stale_ = false;
 }
 
-// MUMPS: PETSc refactors only when the matrix changed, so the second (bordering) solve of a
-// Newton iteration reuses the factorisation. CG: relative to the first residual in PETSc's
+// MUMPS: PETSc refactors only when the matrix changed (a gather), so every solve between two
+// gathers reuses the factorisation. CG: relative to the first residual in PETSc's
 // (preconditioned) norm; an absolute tolerance in force units would be compared with the
 // preconditioned residual, which is a displacement. Newton absorbs the inexact solve.
 long RootSolver::solve_on_root(const PETScWrappers::MPI::Vector& b, PETScWrappers::MPI::Vector& x) {
@@ -119,7 +119,10 @@ long RootSolver::solve_on_root(const PETScWrappers::MPI::Vector& b, PETScWrapper
 long RootSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
                        const AffineConstraints<double>& constraints, double constrained_diagonal,
                        const Vector<double>& rhs, Vector<double>& solution) {
-  if (stale_) gather(tangent, constraints, constrained_diagonal);
+  if (stale_) {
+    gather(tangent, constraints, constrained_diagonal);
+    ++factorizations_;
+  }
   const auto n = static_cast<types::global_dof_index>(dof_at_.size());
   std::vector<double> x_canonical(n, 0.0);
   long status[2] = {0, 0};  // failed, iterations

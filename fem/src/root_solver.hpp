@@ -33,9 +33,12 @@ class RootSolver {
 
   // A new matrix layout (the pattern of the distributed tangent, deal.II numbering).
   void reinit(const dealii::DynamicSparsityPattern& pattern);
-  // The tangent was reassembled: the next solve gathers it again (and factors it, or builds
-  // a new AMG hierarchy; the bordering solve of the same iteration reuses either).
+  // The tangent changed: the next solve gathers it again (and factors it, or builds a new
+  // AMG hierarchy). Until then every solve reuses the factorisation or hierarchy: the
+  // bordering solve of the same iteration, and the next iterations and load steps.
   void tangent_changed() { stale_ = true; }
+  // Gathers made for a solve: MUMPS factorisations, or BoomerAMG hierarchies.
+  long factorizations() const { return factorizations_; }
   // Collective. Rows of constrained dofs get `constrained_diagonal`: deal.II puts a local
   // average there, which is not on the assembly grid and so would depend on the partition.
   // Returns the CG iterations (0 for MUMPS); throws std::runtime_error on every rank when
@@ -56,6 +59,7 @@ class RootSolver {
   MPI_Comm comm_;
   bool root_ = false;
   bool stale_ = true;
+  long factorizations_ = 0;
   dealii::PETScWrappers::SparseMatrix matrix_;  // rank 0: the tangent, canonical numbering
   dealii::SolverControl control_{1, 0.0};
   std::unique_ptr<dealii::PETScWrappers::SparseDirectMUMPS> mumps_;    // rank 0

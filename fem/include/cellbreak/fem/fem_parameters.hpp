@@ -20,6 +20,10 @@ struct FemParameters {
   // "implex" (interface law extrapolated within a step, implicit update on commit) or
   // "implicit" (backward-Euler return mapping inside Newton).
   std::string integration = "implex";
+  // "on": keep the tangent and its factorisation (or AMG hierarchy) while no interface or
+  // platen point changed its tangent, update only the changed terms; "off": assemble and
+  // factor at every Newton iteration (for comparison). Same results either way.
+  std::string reuse_factorization = "on";
   int steps_to_peak = 320;         // nominal load steps up to the estimated peak (IMPL-EX error)
   int max_steps = 2000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
