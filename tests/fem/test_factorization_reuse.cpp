@@ -75,8 +75,8 @@ TEST(FactorizationReuse, RepeatsTheRunWithoutReuseBitForBitThroughThePeak) {
   EXPECT_LE(s_on.at("factorizations").get<long>(), updates + 1);
   // Under IMPL-EX the matrix changes only when an interface point breaks open or closes
   // again, or a boundary point touches or leaves a platen (its friction spring follows a
-  // step later); on this run that happens at 0.57 factorisations per step (251 in 437, most
-  // of them from the peak on), against 1.75 without reuse.
+  // step later); on this run that gives 0.574 factorisations per step (251 in 437), against
+  // 1.75 without reuse (766: every Newton iteration, cut attempts included).
   EXPECT_LT(per_step, 0.65);
 }
 
