@@ -29,6 +29,9 @@ constexpr QuantityRange kAlpha{1.0, 1e6};
 constexpr QuantityRange kDrop{0.0, 1.0};
 constexpr QuantityRange kViscosity{0.0, 100.0};
 constexpr QuantityRange kStepsToPeak{2.0, 1e6, false, false, true};
+constexpr QuantityRange kStepGrowth{1.0, 10.0};
+constexpr QuantityRange kStepReject{1.0, 100.0};
+constexpr QuantityRange kImplexTolerance{0.0, 1e6};
 constexpr QuantityRange kMaxSteps{1.0, 1e7, false, false, true};
 constexpr QuantityRange kMaxCuts{0.0, 40.0, false, false, true};
 constexpr QuantityRange kMaxNewton{1.0, 1000.0, false, false, true};
@@ -80,8 +83,21 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_option("--integration", p.integration,
                   "Interface law: implex (extrapolated in the step) or implicit")
       ->capture_default_str();
-  add_quantity(cmd, "--steps-to-peak", p.steps_to_peak, "Nominal load steps up to the peak",
+  add_quantity(cmd, "--steps-to-peak", p.steps_to_peak,
+               "Step resolution n: per step a force change <= F_estimate/n, a plastic increment "
+               "<= dc/n, a dissipation <= Gc d/n, an IMPL-EX error <= F_estimate/n",
                kStepsToPeak)
+      ->capture_default_str();
+  add_quantity(cmd, "--step-growth", p.step_growth,
+               "Largest growth of the load increment from one step to the next", kStepGrowth)
+      ->capture_default_str();
+  add_quantity(cmd, "--step-reject", p.step_reject,
+               "A step whose worst indicator exceeds this times its target is redone smaller",
+               kStepReject)
+      ->capture_default_str();
+  add_quantity(cmd, "--implex-tolerance", p.implex_tolerance,
+               "IMPL-EX error per step (length-weighted) <= this times F_estimate/n (0: no bound)",
+               kImplexTolerance)
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", p.max_steps, "Load-step budget", kMaxSteps)
       ->capture_default_str();

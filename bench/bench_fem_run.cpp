@@ -1,7 +1,9 @@
 // Wall time of full FEM Brazilian runs (targets: N0 = 100 < 60 s, N0 = 400 < 5 min) for
 // eta = 1 and 4: DoFs, load steps, Newton iterations per step, assembly vs linear-solve
-// time, and where the run stopped. A main() that prints figures (not run by ctest).
-// Usage: bench_fem_run [N0 ...]   (default: 100 400)
+// time, and where the run stopped; then the step control's E/Cn sweep on N0 = 100, eta = 1
+// (E/Cn 5e3 ... 5e6: steps to the peak, total, rejected, cut). A main() that prints figures
+// (not run by ctest).
+// Usage: bench_fem_run [N0 ...]   (default: 100 400; N0 0: the E/Cn sweep only)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -18,6 +20,7 @@ int main(int argc, char** argv) {
   const cellbreak::fem::MpiSession mpi;
   for (const int n0 : sizes)
     for (const double eta : {1.0, 4.0}) {
+      if (n0 <= 0) continue;
       cellbreak::meshes::GeneratorParameters g;
       g.n_reference = n0;
       g.eta = eta;
@@ -40,5 +43,30 @@ int main(int argc, char** argv) {
             r.timings.at("solve_seconds").get<double>(), s.at("linear_solves").get<long>(),
             cellbreak::meshes::to_string(r.stop_reason), r.peak.force, r.peak.sigma_c_over_cn);
     }
+  // The step control against the grains' stiffness: the step count to the peak should not
+  // grow with E/Cn (docs/fem.md "Platens and control").
+  cellbreak::meshes::GeneratorParameters g;
+  g.n_reference = 100;
+  g.eta = 1.0;
+  auto sample = cellbreak::meshes::generate_sample(g);
+  for (const double e_over_cn : {5e3, 5e4, 5e5, 5e6}) {
+    sample.material.young = e_over_cn * sample.material.cn;
+    const cellbreak::fem::FemParameters p;
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = cellbreak::fem::run_brazilian(sample, p, {}, "generated");
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto& s = r.solver_statistics;
+    if (mpi.rank() == 0)
+      std::printf(
+          "E/Cn %.0e (N0 100 eta 1): peak step %d, load steps %d, rejected %d, cuts %d, "
+          "criterion %s, sigma_c/Cn %.3f, Fc %.5g N, IMPL-EX error to the peak max %.3f mean "
+          "%.3f (of F_estimate/n), wall %.1f s\n",
+          e_over_cn, r.peak.step, s.at("load_steps").get<int>(), s.at("rejected_steps").get<int>(),
+          s.at("step_cuts").get<int>(), cellbreak::meshes::to_string(r.peak.criterion),
+          r.peak.sigma_c_over_cn, r.peak.force,
+          s.at("implex_error").at("to_peak_max_over_force_target").get<double>(),
+          s.at("implex_error").at("to_peak_mean_over_force_target").get<double>(), wall);
+  }
   return 0;
 }

@@ -16,6 +16,7 @@ add_library(cellbreak_fem
   src/solution_output.cpp
   src/cohesive_model.cpp
   src/fem_runs.cpp
+  src/step_control.cpp
   src/brazilian_run.cpp
 )
 target_include_directories(cellbreak_fem PUBLIC include PRIVATE src)

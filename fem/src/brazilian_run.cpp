@@ -22,6 +22,7 @@
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
 #include "cohesive_model.hpp"
+#include "step_control.hpp"
 
 namespace cellbreak::fem {
 namespace {
@@ -76,6 +77,9 @@ class BrazilianRun {
         output_dir_(output_dir),
         sample_path_(sample_path),
         setup_(model_setup_for(sample, parameters)),
+        targets_(step_targets(parameters.steps_to_peak, sample.diameter, sample.material.cn,
+                              2.0 * sample.material.gamma, parameters.step_growth,
+                              parameters.step_reject, parameters.implex_tolerance)),
         model_(setup_),
         failure_(sample, {.split_fraction = parameters.split_fraction,
                           .steps_after_failure = parameters.steps_after_failure}),
@@ -191,8 +195,10 @@ class BrazilianRun {
     // Control: lateral expansion + weight * platen displacement, the weight a quarter of
     // the elastic ratio (the lateral expansion dominates, as it must past the peak).
     weight_ = 0.25 * model_.lateral_expansion() / model_.lambda();
+    // The first increment: the elastic estimate of c at sigma_c = Cn over steps_to_peak.
     nominal_ =
         model_.control_value(weight_) / probe_force * force_estimate / parameters_.steps_to_peak;
+    step_log_.push_back({});  // the probe: not controlled
     peak_step_ = step_;
     peak_ = model_.snapshot();
     peak_energies_ = energies_now();
@@ -200,11 +206,25 @@ class BrazilianRun {
     if (parameters_.output_every > 0) output(step_, failure_.fragments().fragment_of_cell());
   }
 
-  // Load steps under indirect control, halving the increment when Newton fails, until the
-  // run has failed and run its steps after failure, or a stop reason ends it.
+  // The indicators of the step just solved (before commit).
+  StepIndicators step_indicators() {
+    const InterfaceStepMeasure m = model_.interface_step_measure();
+    StepIndicators i;
+    i.force = model_.platen_forces()[0] - rows_.back().force_top;
+    i.dissipation = m.dissipation;
+    i.implex_error = m.implex_error;
+    step_log_.push_back({i, m.implex_error_max, m.max_plastic_increment});
+    return i;
+  }
+
+  // Load steps under indirect control until the run has failed and run its steps after
+  // failure, or a stop reason ends it. The increment follows the step control (its
+  // indicators against their targets: redo smaller above step_reject times a target, the
+  // next increment increment / ratio); a step whose Newton fails is halved.
   void load_to_failure() {
     double increment = nominal_;
     int consecutive_cuts = 0;
+    int rejects = 0;
     while (step_ < parameters_.max_steps) {
       model_.set_step_size(increment);
       const NewtonReport report =
@@ -219,11 +239,22 @@ class BrazilianRun {
         increment *= 0.5;
         continue;
       }
+      const StepDecision decision = decide_step(targets_, step_indicators(), increment, rejects);
+      if (!decision.accept) {
+        step_log_.pop_back();
+        model_.revert();
+        ++rejected_steps_;
+        ++rejects;
+        increment = decision.next_increment;
+        continue;
+      }
+      rejects = 0;
+      if (decision.limiting >= 0) ++limited_by_[static_cast<std::size_t>(decision.limiting)];
       model_.commit();
       ++step_;
       record(report.iterations);
       consecutive_cuts = 0;
-      increment = std::min(nominal_, 1.5 * increment);
+      increment = decision.next_increment;
       const double force = model_.platen_forces()[0];
       if (!std::isfinite(force) || !std::isfinite(model_.lambda()) ||
           !std::isfinite(model_.lateral_expansion())) {
@@ -275,12 +306,21 @@ class BrazilianRun {
     result.solver_settings["cell_size"] = setup_.cell_size;
     result.solver_settings["platen_friction"] = sample_.loading.platen_friction;
     result.solver_settings["tangent_grounding"] = 1e-9 * sample_.material.young;
+    result.solver_settings["step_targets"] =
+        nlohmann::json{{"force", targets_.target.force},
+                       {"dissipation", targets_.target.dissipation},
+                       {"implex_error", targets_.target.implex_error},
+                       {"max_consecutive_rejects", targets_.max_rejects},
+                       {"first_increment", nominal_}};
     result.solver_statistics =
         nlohmann::json{{"dofs", model_.n_dofs()},
                        {"load_steps", last_step},
                        {"newton_iterations", newton_total},
                        {"newton_iterations_per_step", newton_per_step_},
                        {"step_cuts", step_cuts_},
+                       {"rejected_steps", rejected_steps_},
+                       {"steps_limited_by", limited_by_json()},
+                       {"implex_error", implex_error_json()},
                        {"linear_solves", stats.linear_solves},
                        {"linear_iterations", stats.linear_iterations},
                        {"mpi_ranks", model_.n_ranks()},
@@ -293,6 +333,40 @@ class BrazilianRun {
     result.curve_csv = "curve.csv";
     result.pvd = "vtk/fem.pvd";
     return result;
+  }
+
+  nlohmann::json limited_by_json() const {
+    nlohmann::json j = nlohmann::json::object();
+    for (int i = 0; i < kStepIndicatorCount; ++i)
+      j[step_indicator_names()[static_cast<std::size_t>(i)]] =
+          limited_by_[static_cast<std::size_t>(i)];
+    return j;
+  }
+
+  // IMPL-EX's length-weighted error over the steps up to the peak, in units of the step's
+  // force target F_estimate / n, and the worst point in units of Cn.
+  nlohmann::json implex_error_json() const {
+    double largest = 0.0, sum = 0.0, point = 0.0, plastic = 0.0;
+    int steps = 0;
+    const auto last = std::min(step_log_.size(), static_cast<std::size_t>(peak_step_) + 1);
+    for (std::size_t s = 2; s < last; ++s) {  // load steps after the probe
+      const double e = step_log_[s].indicators.implex_error / targets_.target.force;
+      largest = std::max(largest, e);
+      sum += e;
+      point = std::max(point, step_log_[s].implex_error_max / sample_.material.cn);
+      plastic = std::max(plastic, step_log_[s].plastic);
+      ++steps;
+    }
+    const double at_peak =
+        peak_step_ >= 2 && static_cast<std::size_t>(peak_step_) < step_log_.size()
+            ? step_log_[static_cast<std::size_t>(peak_step_)].indicators.implex_error /
+                  targets_.target.force
+            : 0.0;
+    return nlohmann::json{{"to_peak_max_over_force_target", largest},
+                          {"to_peak_mean_over_force_target", steps > 0 ? sum / steps : 0.0},
+                          {"at_peak_over_force_target", at_peak},
+                          {"to_peak_max_point_over_cn", point},
+                          {"to_peak_max_plastic_increment", plastic}};
   }
 
   void write_files(const meshes::Result& result) {
@@ -312,6 +386,7 @@ class BrazilianRun {
   const std::filesystem::path output_dir_;
   const std::string sample_path_;
   const ModelSetup setup_;
+  const StepTargets targets_;
   CohesiveModel model_;
   meshes::FailureMonitor failure_;
   std::vector<char> cohesive_;
@@ -323,6 +398,14 @@ class BrazilianRun {
   std::vector<std::pair<int, meshes::PvdEntry>> pvd_;  // (step, entry)
   double platen_work_ = 0.0;
   int step_cuts_ = 0;
+  int rejected_steps_ = 0;
+  std::array<int, kStepIndicatorCount> limited_by_{};
+  struct StepLogEntry {
+    StepIndicators indicators;
+    double implex_error_max = 0.0;  // Pa, worst point
+    double plastic = 0.0;           // m, largest plastic increment at a point
+  };
+  std::vector<StepLogEntry> step_log_ = std::vector<StepLogEntry>(1);  // per committed step
   int step_ = 0;
   double weight_ = 0.0;
   double nominal_ = 0.0;

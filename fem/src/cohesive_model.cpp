@@ -395,4 +395,8 @@ void CohesiveModel::restore(const ModelSnapshot& s) {
   revert();
 }
 
+InterfaceStepMeasure CohesiveModel::interface_step_measure() const {
+  return impl_->interfaces->step_measure();
+}
+
 }  // namespace cellbreak::fem

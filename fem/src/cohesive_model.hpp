@@ -53,6 +53,18 @@ struct InterfaceTotals {
   int yielding_bonds = 0;
 };
 
+// What the interfaces did over the step being solved (trial state against the committed
+// one), for the load-step control (docs/fem.md "Platens and control").
+struct InterfaceStepMeasure {
+  double max_plastic_increment = 0.0;  // m: largest |dpn| + |dpt| at a point not broken
+  double dissipation = 0.0;            // J/m: increment of the integral of w
+  // IMPL-EX: integral of |T_extrapolated - T_implicit| (N/m) over the points intact at the
+  // start of the step, and its largest pointwise value (Pa). Zero with --integration implicit.
+  double implex_error = 0.0;
+  double implex_error_max = 0.0;
+  int broken_points = 0;  // points broken in this step
+};
+
 struct SolverStatistics {
   long linear_solves = 0;
   long linear_iterations = 0;
@@ -106,6 +118,8 @@ class CohesiveModel {
   double lateral_expansion() const;             // u_x(right) - u_x(left) on the horizontal diameter
   std::array<double, 2> platen_forces() const;  // {top, bottom}, N, compression > 0
   InterfaceTotals interface_totals() const;
+  // The step being solved (call after a converged solve, before commit or revert).
+  InterfaceStepMeasure interface_step_measure() const;
   double bulk_elastic_energy() const;
   double viscous_dissipation() const;  // committed, J
   double platen_friction() const;      // frictional work at the platens, committed, J

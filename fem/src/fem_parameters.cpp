@@ -28,6 +28,13 @@ void validate(const FemParameters& p) {
   require(p.integration == "implex" || p.integration == "implicit",
           "--integration must be implex or implicit, got '" + p.integration + "'");
   require(p.steps_to_peak >= 2, "--steps-to-peak must be >= 2");
+  require(std::isfinite(p.step_growth) && p.step_growth >= 1.0 && p.step_growth <= 10.0,
+          "--step-growth must be in [1, 10]");
+  require(std::isfinite(p.step_reject) && p.step_reject >= 1.0 && p.step_reject <= 100.0,
+          "--step-reject must be in [1, 100]");
+  require(
+      std::isfinite(p.implex_tolerance) && p.implex_tolerance >= 0.0 && p.implex_tolerance <= 1e6,
+      "--implex-tolerance must be in [0, 1e6]");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
   require(p.max_newton >= 1, "--max-newton must be >= 1");
@@ -52,6 +59,9 @@ nlohmann::json to_json(const FemParameters& p) {
                         {"solver", p.solver},
                         {"integration", p.integration},
                         {"steps_to_peak", p.steps_to_peak},
+                        {"step_growth", p.step_growth},
+                        {"step_reject", p.step_reject},
+                        {"implex_tolerance", p.implex_tolerance},
                         {"max_steps", p.max_steps},
                         {"max_cuts", p.max_cuts},
                         {"max_newton", p.max_newton},

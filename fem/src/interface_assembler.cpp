@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 #include "assembly_grid.hpp"
 #include "cellbreak/meshes/bond_force.hpp"
@@ -250,6 +251,35 @@ std::vector<meshes::InterfaceSegment> InterfaceTerms::segments(
     segments.push_back(s);
   }
   return segments;
+}
+
+// IMPL-EX's error is measured against the implicit return mapping at the same jump (what
+// the traction would be if the law were not extrapolated): at a point that starts to yield in
+// the step it is K times the step's plastic increment, at a point that breaks the traction
+// it still carries.
+InterfaceStepMeasure InterfaceTerms::step_measure() const {
+  InterfaceStepMeasure m;
+  for (std::size_t k = 0; k < trial_.size(); ++k) {
+    const auto& r = trial_[k];
+    const auto& c = committed_[k];
+    const double weight = points_.weight[k];
+    m.dissipation += (r.state.w - c.w) * weight;
+    if (c.broken) continue;
+    if (r.state.broken) {
+      ++m.broken_points;
+    } else {
+      m.max_plastic_increment =
+          std::max(m.max_plastic_increment, std::abs(r.state.plastic_n - c.plastic_n) +
+                                                std::abs(r.state.plastic_t - c.plastic_t));
+    }
+    if (!implex_) continue;
+    const InterfaceResponse implicit =
+        evaluate_interface_point(law_, c, r.state.jump_n, r.state.jump_t);
+    const double error = std::hypot(r.sigma - implicit.sigma, r.tau - implicit.tau);
+    m.implex_error += error * weight;
+    m.implex_error_max = std::max(m.implex_error_max, error);
+  }
+  return m;
 }
 
 }  // namespace cellbreak::fem

@@ -56,6 +56,8 @@ class InterfaceTerms {
   std::vector<InterfaceTally> tally_by_bond(std::size_t n_bonds) const;
   std::vector<InterfaceTally> tally_by_pair() const;
   InterfaceTotals totals() const;
+  // The trial state against the committed one (the step being solved).
+  InterfaceStepMeasure step_measure() const;
   // One segment per face pair in current coordinates; f_n, f_t per unit length in the frame
   // of its bond.
   std::vector<meshes::InterfaceSegment> segments(const dealii::Vector<double>& u,

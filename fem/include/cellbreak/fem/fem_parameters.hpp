@@ -20,7 +20,14 @@ struct FemParameters {
   // "implex" (interface law extrapolated within a step, implicit update on commit) or
   // "implicit" (backward-Euler return mapping inside Newton).
   std::string integration = "implex";
-  int steps_to_peak = 320;         // nominal load steps up to the estimated peak (IMPL-EX error)
+  // Load-step control (docs/fem.md "Platens and control"): the resolution n sets the targets
+  // per step (force F_estimate/n, plastic increment δc/n, dissipation Gc d/n, IMPL-EX error
+  // F_estimate/n); the increment grows by at most step_growth per step, and a step whose
+  // worst indicator exceeds step_reject times its target is redone smaller.
+  int steps_to_peak = 320;
+  double step_growth = 2.0;
+  double step_reject = 2.0;
+  double implex_tolerance = 0.0;   // IMPL-EX error target, in units of F_estimate/n (0: none)
   int max_steps = 2000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt
