@@ -41,7 +41,12 @@ StepDecision decide_step(const StepTargets& targets, const StepIndicators& indic
   }
   d.accept = d.ratio <= targets.reject || rejects >= targets.max_rejects;
   const double factor = d.ratio > 0.0 ? 1.0 / d.ratio : targets.growth;
-  d.next_increment = increment * std::clamp(factor, 1.0 / 16.0, targets.growth);
+  // On the grid 2^(k/8): the ratio is a difference of forces (relative noise ~n times the
+  // solver's), so two runs that agree to the solver tolerance (cg-amg and MUMPS) would
+  // otherwise step differently, and IMPL-EX's first-order error would part their paths.
+  const int most = static_cast<int>(std::floor(8.0 * std::log2(targets.growth) + 1e-9));
+  const int k = std::clamp(static_cast<int>(std::lround(8.0 * std::log2(factor))), -32, most);
+  d.next_increment = increment * std::exp2(k / 8.0);
   return d;
 }
 

@@ -45,7 +45,8 @@ struct StepDecision {
 
 // The decision on a converged step of control increment `increment`; `rejects` the
 // consecutive rejections before it. The indicators are first order in the increment, so
-// the next increment is increment / ratio, within [increment / 16, growth * increment].
+// the next increment is increment / ratio, within [increment / 16, growth * increment],
+// rounded to a factor 2^(k/8).
 StepDecision decide_step(const StepTargets& targets, const StepIndicators& indicators,
                          double increment, int rejects);
 

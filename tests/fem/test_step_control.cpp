@@ -3,6 +3,7 @@
 // sample: the failure criterion fires within a step count that does not grow with E/Cn (the
 // targets are set by the interfaces: δc/n, Gc d/n), and at the default E/Cn the strength
 // stays where the elastic-sized control put it at 640 steps.
+#include <cmath>
 #include <cstdio>
 
 #include <gtest/gtest.h>
@@ -39,7 +40,7 @@ TEST(StepControl, TheWorstIndicatorSetsTheNextIncrement) {
   d = decide_step(t, flowing, 1.0, 0);
   EXPECT_TRUE(d.accept);
   EXPECT_EQ(d.limiting, 1);
-  EXPECT_DOUBLE_EQ(d.next_increment, 1.0 / 1.5);
+  EXPECT_DOUBLE_EQ(d.next_increment, std::exp2(-5.0 / 8.0));  // 1/1.5 = 2^(-0.585)
 
   StepIndicators cascade = quiet;  // 4 dissipation targets: above step_reject, redone at 1/4
   cascade.dissipation = 4.0 * t.target.dissipation;
