@@ -28,7 +28,7 @@ struct FemParameters {
   double step_growth = 2.0;
   double step_reject = 2.0;
   double implex_tolerance = 0.0;   // IMPL-EX error target, in units of F_estimate/n (0: none)
-  int max_steps = 2000;            // load-step budget
+  int max_steps = 3000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt
   double newton_tolerance = 1e-9;  // residual norm / (Cn d)
