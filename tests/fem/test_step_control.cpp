@@ -91,7 +91,7 @@ TEST(StepControl, ReachesThePeakInStepsIndependentOfStiffness) {
     EXPECT_LE(r.result.solver_statistics.at("load_steps").get<int>(), 1500) << e_over_cn;
     if (e_over_cn == 5e3) {
       // Against the elastic-sized control at --steps-to-peak 640: 5.9564e5 N. Measured
-      // 5.8965e5 N (-1.01 %); the peak sits on a sequence of ruptures, and this control's own
+      // 5.8956e5 N (-1.02 %); the peak sits on a sequence of ruptures, and this control's own
       // figures scatter by 1.4 % between 640 and 1280 steps (docs/measurements.md,
       // 2026-12-16 "FEM step control"), hence 1.5 % and not 1 %.
       EXPECT_NEAR(r.result.peak.force, 5.9564e5, 0.015 * 5.9564e5);
