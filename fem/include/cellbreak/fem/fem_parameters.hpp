@@ -26,8 +26,9 @@ struct FemParameters {
   std::string reuse_factorization = "on";
   // Load-step control (docs/fem.md "Platens and control"): the resolution n sets the targets
   // per step (force F_estimate/n, dissipation Gc d/n, and with implex_tolerance t an
-  // IMPL-EX error t F_estimate/n); the increment grows by at most step_growth per step, and a step
-  // whose worst indicator exceeds step_reject times its target is redone smaller.
+  // IMPL-EX error t F_estimate/n); the increment grows by at most step_growth per step,
+  // and a step whose worst indicator exceeds step_reject times its target is redone
+  // smaller.
   int steps_to_peak = 320;
   double step_growth = 2.0;
   double step_reject = 2.0;
