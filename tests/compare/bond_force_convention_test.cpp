@@ -48,6 +48,7 @@
 #include <string>
 #include <vector>
 
+#include "../support/csv_rows.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 
@@ -83,21 +84,6 @@ meshes::Sample split_disk_sample(double diameter) {
   s.generation.total_bond_length = length;
   s.generation.reference_bond_length = length;
   return s;
-}
-
-std::vector<std::vector<double>> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 // Length-weighted mean of f_n and f_t over the .vtp segments of bond 0, and their length.
@@ -170,7 +156,7 @@ MethodBond read_run(const fs::path& out, int status, int bottom_column,
   m.log = text.str();
   if (status != 0 || !fs::exists(out / "result.json")) return m;
   const meshes::Result r = meshes::read_result(out / "result.json");
-  const auto curve = read_csv(out / "curve.csv");
+  const auto curve = cellbreak::testing::read_csv_rows(out / "curve.csv");
   if (r.bonds.size() != 1 || r.peak.step < 0 || r.peak.step >= static_cast<int>(curve.size()))
     return m;
   m.bond = r.bonds[0];

@@ -25,6 +25,7 @@
 #include <vtkXMLUnstructuredGridReader.h>
 
 #include "../meshes/generated_samples.hpp"
+#include "../support/csv_rows.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
@@ -39,21 +40,6 @@ fs::path fresh_directory(const std::string& name) {
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
-}
-
-std::vector<std::vector<double>> read_csv(const fs::path& path) {
-  std::ifstream in(path);
-  std::string line;
-  std::getline(in, line);  // header
-  std::vector<std::vector<double>> rows;
-  while (std::getline(in, line)) {
-    std::vector<double> row;
-    std::stringstream fields(line);
-    std::string field;
-    while (std::getline(fields, field, ',')) row.push_back(std::stod(field));
-    rows.push_back(row);
-  }
-  return rows;
 }
 
 struct Command {
@@ -102,7 +88,7 @@ TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
   }
   EXPECT_GT(sum_fn, 0.0);
 
-  const auto curve = read_csv(dir / "curve.csv");
+  const auto curve = cellbreak::testing::read_csv_rows(dir / "curve.csv");
   ASSERT_EQ(curve.size(), 5u);  // step 0 and 4 load steps
   for (std::size_t i = 1; i < curve.size(); ++i) {
     EXPECT_GT(curve[i][2], curve[i - 1][2]);                    // force rises (elastic)
@@ -177,7 +163,7 @@ TEST(BrazilianRun, NewtonFailureIsReportedWithNonZeroExit) {
   EXPECT_EQ(r.stop_reason, meshes::StopReason::kNewtonFailed);
   EXPECT_FALSE(r.peak.found);
   EXPECT_GT(r.peak.force, 0.0);  // the last converged state
-  const auto curve = read_csv(dir / "out" / "curve.csv");
+  const auto curve = cellbreak::testing::read_csv_rows(dir / "out" / "curve.csv");
   EXPECT_EQ(static_cast<int>(curve.size()) - 1, r.solver_statistics.at("load_steps").get<int>());
 }
 
@@ -210,8 +196,8 @@ TEST(BrazilianRun, MpiTwoRanksReproduceSerialThroughThePeak) {
   EXPECT_GT(std::count_if(rs.bonds.begin(), rs.bonds.end(),
                           [](const auto& b) { return b.state != meshes::BondStateKind::kIntact; }),
             0);
-  const auto a = read_csv(dir / "serial" / "curve.csv");
-  const auto b = read_csv(dir / "mpi" / "curve.csv");
+  const auto a = cellbreak::testing::read_csv_rows(dir / "serial" / "curve.csv");
+  const auto b = cellbreak::testing::read_csv_rows(dir / "mpi" / "curve.csv");
   ASSERT_EQ(a.size(), b.size());
   double worst = 0.0;
   for (std::size_t i = 1; i < a.size(); ++i)
@@ -254,7 +240,8 @@ TEST(BrazilianRun, CgAmgTwoRanksReproduceSerialBitForBit) {
     return s.str();
   };
   const std::string a = text(dir / "serial" / "curve.csv");
-  ASSERT_EQ(read_csv(dir / "serial" / "curve.csv").size(), 7u);  // step 0 and 6 load steps
+  ASSERT_EQ(cellbreak::testing::read_csv_rows(dir / "serial" / "curve.csv").size(),
+            7u);  // step 0 and 6 load steps
   EXPECT_EQ(text(dir / "mpi" / "curve.csv"), a);
   const meshes::Result rs = meshes::read_result(dir / "serial" / "result.json");
   const meshes::Result rp = meshes::read_result(dir / "mpi" / "result.json");
@@ -280,8 +267,8 @@ TEST(BrazilianRun, CgAmgFollowsTheDirectSolverPath) {
   ASSERT_EQ(direct.status, 0) << direct.output;
   const Command cg = run(std::string(exe) + args + (dir / "cg").string() + " --solver cg-amg");
   ASSERT_EQ(cg.status, 0) << cg.output;
-  const auto a = read_csv(dir / "mumps" / "curve.csv");
-  const auto b = read_csv(dir / "cg" / "curve.csv");
+  const auto a = cellbreak::testing::read_csv_rows(dir / "mumps" / "curve.csv");
+  const auto b = cellbreak::testing::read_csv_rows(dir / "cg" / "curve.csv");
   ASSERT_EQ(a.size(), 81u);
   ASSERT_EQ(b.size(), a.size());
   double worst = 0.0;
@@ -339,7 +326,7 @@ TEST(BrazilianRun, PassesThePeakWithStrengthNearCnAndCracksOnTheLoadedDiameter) 
   EXPECT_GE(result.peak.sigma_c_over_cn, 0.7);
   EXPECT_LE(result.peak.sigma_c_over_cn, 1.4);
 
-  const auto curve = read_csv(dir / "curve.csv");
+  const auto curve = cellbreak::testing::read_csv_rows(dir / "curve.csv");
   const int peak_row = result.peak.step;  // row i is load step i
   ASSERT_LT(peak_row + 1, static_cast<int>(curve.size()));
   EXPECT_NEAR(curve[static_cast<std::size_t>(peak_row)][2], result.peak.force,
