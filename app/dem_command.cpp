@@ -54,6 +54,7 @@ constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
 constexpr QuantityRange kStep{0.0, 1e9, false, false, true};
 constexpr QuantityRange kThreads{1.0, 64.0, false, false, true};
 constexpr QuantityRange kMaxLoadIncrement{1e-9, 1.0, false, false, false, true};  // 0: fixed
+constexpr QuantityRange kPlasticLoadIncrement{1e-9, 1.0};
 
 struct DemOptions {
   std::string sample;
@@ -213,9 +214,14 @@ void add_dem_command(CLI::App& app, int& status) {
                "Platen force increment per step, in units of Cn*d (default: the sample's)",
                r::load_increment);
   add_quantity(cmd, "--max-load-increment", s.max_load_increment,
-               "Largest increment per step, Cn*d, while the response is rigid and proportional, "
-               "e.g. 1e-2 (0: fixed --load-increment)",
+               "Largest increment per step, Cn*d, while the response is rigid and proportional "
+               "(0: fixed --load-increment)",
                kMaxLoadIncrement)
+      ->capture_default_str();
+  add_quantity(cmd, "--max-plastic-load-increment", s.max_plastic_load_increment,
+               "Largest increment per step, Cn*d, while bond points flow at a cap and the steps "
+               "stay calm (no rupture, in equilibrium); at most --max-load-increment",
+               kPlasticLoadIncrement)
       ->capture_default_str();
   add_quantity(cmd, "--platen-friction", o->platen_friction,
                "Cell-platen friction (default: the sample's)", r::friction);

@@ -12,27 +12,36 @@ AdaptiveLoad::AdaptiveLoad(double fine_increment, double max_increment, double p
       quiet_iterations_(quiet_iterations),
       increment_(fine_increment) {}
 
-bool AdaptiveLoad::quiet(const StepReport& report, int bond_points_off_stick) const {
-  (void)bond_points_off_stick;
-  return report.regime_changes == 0 && report.broken_points_now == 0 && report.nlgs.converged &&
-         report.nlgs.iterations <= quiet_iterations_;
+bool AdaptiveLoad::quiet(const LoadStepOutcome& step) const {
+  const StepReport& r = step.report;
+  return step.bond_points_off_stick == 0 && r.regime_changes == 0 && r.broken_points_now == 0 &&
+         r.nlgs.converged && r.nlgs.iterations <= quiet_iterations_ && step.in_equilibrium;
 }
 
-bool AdaptiveLoad::accept(const StepReport& report, int bond_points_off_stick) {
-  const bool is_quiet = quiet(report, bond_points_off_stick);
-  if (coarse() && !is_quiet) {
+bool AdaptiveLoad::calm(const LoadStepOutcome& step) {
+  const StepReport& r = step.report;
+  return r.broken_points_now == 0 && r.nlgs.converged && step.in_equilibrium;
+}
+
+bool AdaptiveLoad::accept(const LoadStepOutcome& step) {
+  const bool is_quiet = quiet(step);
+  const bool is_calm = calm(step);
+  // A rigid increment (above the plastic cap) is only valid for rigid loading; a plastic
+  // one for calm flow.
+  const bool valid = increment_ > plastic_ ? is_quiet : is_calm;
+  if (coarse() && !valid) {
     ++redone_;
     increment_ = fine_;
-    quiet_streak_ = 0;
+    streak_ = 0;
     return false;
   }
   coarse_steps_ += coarse();
   level_ += increment_;
-  quiet_streak_ = is_quiet ? quiet_streak_ + 1 : 0;
-  const double cap = bond_points_off_stick == 0 ? max_ : plastic_;
-  if (!is_quiet) {
+  streak_ = is_calm ? streak_ + 1 : 0;
+  const double cap = is_quiet ? max_ : plastic_;
+  if (streak_ == 0) {
     increment_ = fine_;
-  } else if (quiet_streak_ >= kGrowAfter) {
+  } else if (streak_ >= kGrowAfter) {
     increment_ = std::min(2.0 * increment_, cap);
   } else {
     increment_ = std::min(increment_, cap);

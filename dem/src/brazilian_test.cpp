@@ -292,6 +292,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   BrazilianSettings settings = settings_in;
   settings.simulation = sim.settings();  // with the defaults resolved
   if (settings.max_load_increment == 0.0) settings.max_load_increment = settings.load_increment;
+  settings.max_plastic_load_increment = std::clamp(
+      settings.max_plastic_load_increment, settings.load_increment, settings.max_load_increment);
   const double theta = settings.simulation.theta;
   const double d = sample.diameter;
   const double df = settings.load_increment * sample.material.cn * d;
@@ -328,8 +330,12 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     const double load = control.force_entering(theta);
     sim.set_load(0, {.body = top, .fy0 = -load});
     report = sim.step(dumping ? &dump : nullptr);
-    if (!control.accept(report, sim.bond_points_off_stick())) {
-      sim.restore(*before);  // a regime changed inside a coarse increment: redo it finely
+    const LoadStepOutcome outcome{.report = report,
+                                  .bond_points_off_stick = sim.bond_points_off_stick(),
+                                  .in_equilibrium = std::abs(report.bottom_force - load) <=
+                                                    settings.equilibrium_tolerance * load};
+    if (!control.accept(outcome)) {
+      sim.restore(*before);  // the coarse increment broke its regime's rule: redo it finely
       continue;
     }
     step_load.push_back(load);

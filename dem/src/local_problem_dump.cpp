@@ -232,9 +232,13 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
     q.ka_t = r.number();
     q.kb_n = r.number();
     q.kb_t = r.number();
-    q.w.w00 = r.number();
-    q.w.w01 = r.number();
-    q.w.w11 = r.number();
+    const double w00 = r.number();
+    const double w01 = r.number();
+    const double w11 = r.number();
+    if (!(w00 > 0.0 && w11 > 0.0 && w00 * w11 - w01 * w01 > 0.0)) {
+      r.fail("W_nn, W_nt, W_tt must form a positive definite block");
+    }
+    q.w = make_local_block(w00, w01, w11);
     r.number();  // ufree_n, ufree_t: derived from the bodies, for other solvers
     r.number();
     q.mu = r.number();

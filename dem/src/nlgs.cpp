@@ -18,16 +18,17 @@ void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const d
   k.kb_n = bx * k.ny - by * k.nx;
   k.kb_t = bx * ty - by * tx;
   // W = sum over the two bodies of H M^-1 H^T, per velocity component.
+  double w00 = 0.0, w01 = 0.0, w11 = 0.0;
   auto add = [&](int i, double kn, double kt) {
     const double mx = bodies.inv_mass_x[i], my = bodies.inv_mass_y[i];
     const double mi = bodies.inv_inertia[i];
-    k.w.w00 += mx * k.nx * k.nx + my * k.ny * k.ny + mi * kn * kn;
-    k.w.w01 += mx * k.nx * tx + my * k.ny * ty + mi * kn * kt;
-    k.w.w11 += mx * tx * tx + my * ty * ty + mi * kt * kt;
+    w00 += mx * k.nx * k.nx + my * k.ny * k.ny + mi * kn * kn;
+    w01 += mx * k.nx * tx + my * k.ny * ty + mi * kn * kt;
+    w11 += mx * tx * tx + my * ty * ty + mi * kt * kt;
   };
-  k.w = {};
   add(k.a, k.ka_n, k.ka_t);
   add(k.b, k.kb_n, k.kb_t);
+  k.w = make_local_block(w00, w01, w11);
 }
 
 namespace {

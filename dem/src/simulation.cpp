@@ -125,8 +125,8 @@ void Simulation::build_bond_records() {
     if (bond_broken(static_cast<int>(b))) continue;
     const meshes::Bond& bond = sample_.bonds[b];
     const int i = bond.cell_i, j = bond.cell_j;
-    const double ci = std::cos(am_[i]), si = std::sin(am_[i]);
-    const double cj = std::cos(am_[j]), sj = std::sin(am_[j]);
+    const double ci = cos_m_[i], si = sin_m_[i];
+    const double cj = cos_m_[j], sj = sin_m_[j];
     for (int end = 0; end < 2; ++end) {
       const BondPointState& p = points_[2 * b + end];
       const Vec2 pi = to_world(xm_[i], ym_[i], ci, si, p.local_i);
@@ -259,8 +259,14 @@ void Simulation::predict_configuration() {
     am_[i] = bodies_.angle[i] + (1.0 - theta) * h * vbw_[i];
   }
   world_.resize(bodies_.local.size());
+  cos_m_.resize(nb);
+  sin_m_.resize(nb);
+  for (int i = 0; i < nb; ++i) {
+    cos_m_[i] = std::cos(am_[i]);
+    sin_m_[i] = std::sin(am_[i]);
+  }
   for (int c = 0; c < bodies_.n_cells; ++c) {
-    const double co = std::cos(am_[c]), si = std::sin(am_[c]);
+    const double co = cos_m_[c], si = sin_m_[c];
     for (int v = bodies_.vertex_begin[c]; v < bodies_.vertex_begin[c + 1]; ++v) {
       world_[v] = to_world(xm_[c], ym_[c], co, si, bodies_.local[v]);
     }

@@ -4,3 +4,4 @@ cellbreak_add_test(test_dem
           test_brazilian.cpp test_dem_cli.cpp test_failure.cpp test_parallel_sweep.cpp
           test_adaptive_load.cpp test_ladder.cpp
   LIBS cellbreak_dem cellbreak_meshes ${VTK_LIBRARIES})
+target_include_directories(test_dem PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)

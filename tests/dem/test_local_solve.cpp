@@ -16,7 +16,7 @@
 namespace cellbreak::dem {
 namespace {
 
-const LocalBlock kW{2.0, 0.5, 1.0};
+const LocalBlock kW = make_local_block(2.0, 0.5, 1.0);
 
 void expect_impulse(const LocalImpulse& r, double r_n, double r_t, LocalRegime regime) {
   EXPECT_NEAR(r.r_n, r_n, 1e-12);

@@ -1,15 +1,20 @@
 // Force control of the platen with an adaptive load increment. The fine increment (the
-// paper's 1e-4 Cn d per step by default) is used whenever a point changes regime. A step
-// is quiet when no point changed regime, nothing broke and NLGS converged in a few
-// iterations; after a quiet step the increment doubles, up to max_increment while every
-// bond point sticks (rigid loading, exactly proportional: impulses scale with the load,
-// bodies do not move) and up to plastic_increment while some bond points sit at a cap
-// (plastic flow: the increment then sets the flow rate, and the strength is measured to be
-// insensitive to it within 4x the fine increment, docs/dem.md); it grows only after a few
-// quiet steps in a row. A coarse step that turns
-// out not to be quiet is redone from the state before it with the fine increment (the
-// caller snapshots and restores the Simulation), so every regime change, rupture and the
-// approach to failure happen inside fine increments.
+// paper's 1e-4 Cn d per step by default) is where every run starts and where it returns
+// whenever a step is not calm. Two coarse regimes:
+// - rigid loading (every bond point sticks, no point changed regime, NLGS converged in a
+//   few iterations: impulses scale with the load and the bodies do not move): the increment
+//   doubles up to max_increment;
+// - plastic flow (some bond points at a cap): the increment doubles up to plastic_increment
+//   while the steps are calm: nothing broke, NLGS converged and the bottom reaction equals
+//   the applied force within the equilibrium tolerance. Regime changes are allowed there:
+//   each step solves its regimes implicitly, and the strength is measured to be insensitive
+//   to the increment within 4x the fine one (docs/dem.md); what the increment must not
+//   blur is a rupture or the loss of equilibrium, so those are redone finely.
+// A coarse step that breaks the rule of its regime (a point leaves stick inside a rigid
+// increment; a rupture, an unconverged step or a step out of equilibrium inside a plastic
+// one) is redone from the state before it with the fine increment (the caller snapshots
+// and restores the Simulation), and the increment grows again only after a few calm steps
+// in a row. So every rupture and the approach to failure happen inside fine increments.
 #pragma once
 
 #include <cstdint>
@@ -17,6 +22,13 @@
 #include "cellbreak/dem/simulation.hpp"
 
 namespace cellbreak::dem {
+
+// What the controller needs to know about the step just taken.
+struct LoadStepOutcome {
+  StepReport report;
+  int bond_points_off_stick = 0;  // yielding or at a cap in the step's solution
+  bool in_equilibrium = true;     // bottom reaction = applied force within the tolerance
+};
 
 class AdaptiveLoad {
  public:
@@ -32,12 +44,15 @@ class AdaptiveLoad {
   // The next step must use the fine increment (e.g. the step of a local-problem dump).
   void use_fine() { increment_ = fine_; }
 
-  // Whether the step just taken shows rigid, proportional loading.
-  bool quiet(const StepReport& report, int bond_points_off_stick) const;
-  // After a step: false when a coarse step was not quiet (the caller restores the state
-  // and redoes it; the increment is now the fine one). Otherwise advances the level and
-  // picks the next increment.
-  bool accept(const StepReport& report, int bond_points_off_stick);
+  // Rigid, proportional loading: no regime change, nothing broke, NLGS converged in a few
+  // iterations, and every bond point sticks.
+  bool quiet(const LoadStepOutcome& step) const;
+  // Calm plastic flow: nothing broke, NLGS converged, the step is in equilibrium.
+  static bool calm(const LoadStepOutcome& step);
+  // After a step: false when a coarse step broke the rule of its regime (the caller
+  // restores the state and redoes it; the increment is now the fine one). Otherwise
+  // advances the level and picks the next increment.
+  bool accept(const LoadStepOutcome& step);
 
   std::int64_t redone_steps() const { return redone_; }
   std::int64_t coarse_steps() const { return coarse_steps_; }
@@ -49,9 +64,9 @@ class AdaptiveLoad {
   double level_ = 0.0;
   std::int64_t redone_ = 0;
   std::int64_t coarse_steps_ = 0;
-  int quiet_streak_ = 0;  // quiet steps in a row
-  // Grow only after this many quiet steps in a row: in plastic flow points change regime
-  // every few steps, and each coarse step that fails is a step done twice.
+  int streak_ = 0;  // quiet (rigid) or calm (plastic) steps in a row
+  // Grow only after this many such steps in a row, so that a redone step is followed by a
+  // few fine ones before the increment grows again.
   static constexpr int kGrowAfter = 4;
 };
 

@@ -30,11 +30,12 @@ struct BrazilianSettings {
   SimulationSettings simulation;  // time_step and law taken from here
   double load_increment = 1e-4;   // per step, in units of Cn * d: the fine increment
   // The increment may double per step up to this (Cn * d) while the response is rigid and
-  // proportional (adaptive_load.hpp); 0 (default) or load_increment: a fixed increment.
-  // Off by default: it saves steps but not time on the plateau law, and it moves the
-  // brittle law's strength by ~10 % (docs/dem.md, "Speed").
-  double max_load_increment = 0.0;
-  // ... and up to this while some bond points are at a cap (plastic flow), Cn * d.
+  // proportional (adaptive_load.hpp); 0 or load_increment: a fixed increment. On by
+  // default: the steps fall 4x on the plateau law at an unchanged strength (docs/dem.md,
+  // "Speed").
+  double max_load_increment = 1e-2;
+  // ... and up to this (Cn * d) while some bond points are at a cap and the steps are calm
+  // (plastic flow); resolved to lie between load_increment and max_load_increment.
   double max_plastic_load_increment = 4e-4;
   int quiet_iterations = 10;  // "converged in a few iterations" for the adaptive increment
   double equilibrium_tolerance = 0.02;

@@ -14,12 +14,25 @@
 
 namespace cellbreak::dem {
 
-// Symmetric positive definite 2x2 block [[w00, w01], [w01, w11]] in the (n, t) frame.
+// Symmetric positive definite 2x2 block [[w00, w01], [w01, w11]] in the (n, t) frame, with
+// its inverse [[i00, i01], [i01, i11]] and 1/w00, 1/w11 cached by make_local_block: the
+// local solves run millions of times per second, and a division costs as much as the rest
+// of a stick solve.
 struct LocalBlock {
   double w00 = 0.0;
   double w01 = 0.0;
   double w11 = 0.0;
+  double i00 = 0.0;
+  double i01 = 0.0;
+  double i11 = 0.0;
+  double inv_w00 = 0.0;
+  double inv_w11 = 0.0;
 };
+
+inline LocalBlock make_local_block(double w00, double w01, double w11) {
+  const double det = w00 * w11 - w01 * w01;
+  return {w00, w01, w11, w11 / det, -w01 / det, w00 / det, 1.0 / w00, 1.0 / w11};
+}
 
 enum class LocalRegime : std::uint8_t {
   kStick,           // u = 0 (bond intact, or contact sticking)
@@ -75,23 +88,21 @@ inline bool at_least(double value, double bound, double scale) {
 }  // namespace local_solve_detail
 
 inline LocalImpulse bond_stick(const LocalBlock& w, double uf_n, double uf_t) {
-  const double det = w.w00 * w.w11 - w.w01 * w.w01;
-  return {(-w.w11 * uf_n + w.w01 * uf_t) / det, (w.w01 * uf_n - w.w00 * uf_t) / det,
-          LocalRegime::kStick};
+  return {-(w.i00 * uf_n + w.i01 * uf_t), -(w.i01 * uf_n + w.i11 * uf_t), LocalRegime::kStick};
 }
 
 inline LocalImpulse bond_yield_tension(const LocalBlock& w, double uf_n, double uf_t,
                                        double cap_n) {
   (void)uf_n;
   const double r_n = -cap_n;
-  return {r_n, -(uf_t + w.w01 * r_n) / w.w11, LocalRegime::kOpening};
+  return {r_n, -(uf_t + w.w01 * r_n) * w.inv_w11, LocalRegime::kOpening};
 }
 
 inline LocalImpulse bond_yield_shear(const LocalBlock& w, double uf_n, double uf_t, double cap_t,
                                      double sign) {
   (void)uf_t;
   const double r_t = -sign * cap_t;
-  return {-(uf_n + w.w01 * r_t) / w.w00, r_t, LocalRegime::kSliding};
+  return {-(uf_n + w.w01 * r_t) * w.inv_w00, r_t, LocalRegime::kSliding};
 }
 
 inline LocalImpulse bond_yield_both(double cap_n, double cap_t, double sign) {

@@ -190,6 +190,7 @@ class Simulation {
   std::vector<PairBond> pair_bonds_;  // sorted by (i, j)
   // scratch, reused every step
   std::vector<double> xm_, ym_, am_, vbx_, vby_, vbw_;
+  std::vector<double> cos_m_, sin_m_;  // of am_, once per body and step
   std::vector<meshes::Vec2> world_;
   EnergyTotals energies_;
   double time_ = 0.0;
