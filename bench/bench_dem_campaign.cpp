@@ -1,9 +1,11 @@
 // Projected DEM time of the paper's campaign (6 eta x 5 configurations x 19 theta = 570
 // runs at N0 = 400) from a stratified subset: every eta, theta in {0, 30, 60, 90},
-// configuration 0, each run to failure with today's settings (fixed increment, one thread)
-// and with the fast ones (adaptive increment, sweep in 2 parts on `threads` threads). The
-// projection weights each eta's mean wall time by its 5 x 19 runs. Prints every run and
-// the two projections. Arguments: [N0 (400)] [threads (2)] [law (plateau)] [etas (6)].
+// configuration 0, each run to failure with the settings before 2026-12-16 (`fixed`: the
+// paper's fixed increment) and with today's defaults (`default`: the adaptive increment),
+// both on one thread, as a campaign runs them (`-j 2` runs two at once). The projection
+// weights each eta's mean wall time by its 5 x 19 runs. Prints every run and the two
+// projections (one core; a `-j 2` campaign takes about half).
+// Arguments: [N0 (400)] [law (plateau)] [etas (6)].
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -15,11 +17,10 @@
 int main(int argc, char** argv) {
   using namespace cellbreak;
   const int n0 = argc > 1 ? std::atoi(argv[1]) : 400;
-  const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
   const dem::BondLaw law =
-      dem::bond_law_from_string(argc > 3 ? argv[3] : "plateau", "bench_dem_campaign: law");
-  const int etas = argc > 4 ? std::atoi(argv[4]) : 6;
-  std::printf("machine shared with other jobs: compare the ratios, not the seconds\n");
+      dem::bond_law_from_string(argc > 2 ? argv[2] : "plateau", "bench_dem_campaign: law");
+  const int etas = argc > 3 ? std::atoi(argv[3]) : 6;
+  std::printf("on a shared machine compare the ratios, not the seconds\n");
   double projected[2] = {0.0, 0.0};
   for (int eta = 1; eta <= etas; ++eta) {
     double sum[2] = {0.0, 0.0};
@@ -34,13 +35,7 @@ int main(int argc, char** argv) {
         dem::BrazilianSettings s = dem::settings_from_sample(sample);
         s.simulation.law = law;
         s.write_files = false;
-        if (mode == 0) {
-          s.max_load_increment = s.load_increment;
-        } else {
-          s.max_load_increment = 1e-2;
-          s.simulation.sweep_parts = 2;
-          s.simulation.threads = threads;
-        }
+        if (mode == 0) s.max_load_increment = 0.0;  // fixed
         dem::BrazilianRunInfo info;
         const auto t0 = std::chrono::steady_clock::now();
         const meshes::Result r = dem::run_brazilian_test(sample, "generated", s, "", &info);
@@ -50,9 +45,9 @@ int main(int argc, char** argv) {
         std::printf(
             "eta = %d, theta = %2.0f, %-5s: %7.2f s, %6lld steps, %6.1f it/step, %3lld capped, "
             "sigma_c/Cn = %.4f\n",
-            eta, theta, mode == 0 ? "today" : "fast", seconds, static_cast<long long>(info.steps),
-            info.mean_iterations, static_cast<long long>(info.unconverged_steps),
-            r.peak.sigma_c_over_cn);
+            eta, theta, mode == 0 ? "fixed" : "default", seconds,
+            static_cast<long long>(info.steps), info.mean_iterations,
+            static_cast<long long>(info.unconverged_steps), r.peak.sigma_c_over_cn);
         std::fflush(stdout);
       }
       ++runs;
@@ -61,8 +56,8 @@ int main(int argc, char** argv) {
   }
   const double scale = 6.0 / etas;  // when fewer than 6 eta were run
   std::printf(
-      "projected DEM time of the 570-run campaign (N0 = %d%s): today %.2f h, fast %.2f h "
-      "(%.2fx)\n",
+      "projected DEM time of the 570-run campaign on one core (N0 = %d%s): fixed %.2f h, "
+      "default %.2f h (%.2fx)\n",
       n0, etas < 6 ? ", fewer eta run: scaled" : "", scale * projected[0] / 3600,
       scale * projected[1] / 3600, projected[0] / projected[1]);
   return 0;

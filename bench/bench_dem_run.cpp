@@ -1,13 +1,17 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
-// run twice in the same process: with today's solver settings (the defaults: fixed load
-// increment, unpartitioned sweep, one thread) and with the fast ones (adaptive increment up
-// to 1e-2 Cn d, the sweep in 2 parts on `threads` threads). Prints steps, NLGS iterations
-// per step, steps at the iteration cap (never silent), the strength and the A/B ratio.
-// Arguments: [largest N0 (400)] [threads (2)] [laws: plateau | mohr-brittle | both (plateau)].
-// Targets (N0 = 400, 2 threads): eta = 1 <= 8 s, eta = 4 <= 4 s.
+// run three times in the same process: `fixed` (the paper's fixed increment, the default
+// before 2026-12-16), `default` (today's defaults: the adaptive increment, one thread) and
+// `threads` (the defaults with the sweep in 2 parts on `threads` threads). Prints steps, NLGS
+// iterations per step, steps at the iteration cap (never silent), the strength, the CPU
+// time of the process and the ratios to `fixed`. Medians of `repeats` runs per mode.
+// Arguments: [largest N0 (400)] [threads (2)] [laws: plateau | mohr-brittle | both (plateau)]
+//            [repeats (1)].
+// Targets (N0 = 400, --threads 2): eta = 1 <= 8 s, eta = 4 <= 4 s.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 #include <vector>
 
@@ -19,25 +23,46 @@ namespace {
 struct Timed {
   cellbreak::meshes::Result result;
   cellbreak::dem::BrazilianRunInfo info;
-  double seconds = 0.0;
+  double seconds = 0.0;      // wall, median over the repeats
+  double cpu_seconds = 0.0;  // process CPU (all threads), median over the repeats
 };
 
-Timed run(const cellbreak::meshes::Sample& sample, const cellbreak::dem::BrazilianSettings& s) {
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+Timed run(const cellbreak::meshes::Sample& sample, const cellbreak::dem::BrazilianSettings& s,
+          int repeats) {
   Timed t;
-  const auto t0 = std::chrono::steady_clock::now();
-  t.result = cellbreak::dem::run_brazilian_test(sample, "generated", s, "", &t.info);
-  t.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::vector<double> wall, cpu;
+  for (int k = 0; k < repeats; ++k) {
+    const std::clock_t c0 = std::clock();
+    const auto t0 = std::chrono::steady_clock::now();
+    t.result = cellbreak::dem::run_brazilian_test(sample, "generated", s, "", &t.info);
+    wall.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    cpu.push_back(static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC);
+  }
+  t.seconds = median(wall);
+  t.cpu_seconds = median(cpu);
   return t;
 }
 
-void print(const char* what, const Timed& t) {
+void print(const char* what, const Timed& t, const Timed* fixed) {
   std::printf(
-      "  %-6s %7.2f s wall, %6lld steps (%lld coarse, %lld redone), %6.1f iterations/step, "
-      "%3lld capped steps, sigma_c/Cn = %.4f, stop: %s\n",
-      what, t.seconds, static_cast<long long>(t.info.steps),
+      "  %-8s %7.2f s wall %7.2f s CPU, %6lld steps (%lld coarse, %lld redone), %6.1f "
+      "iterations/step, %3lld capped steps, sigma_c/Cn = %.4f, stop: %s",
+      what, t.seconds, t.cpu_seconds, static_cast<long long>(t.info.steps),
       static_cast<long long>(t.info.coarse_steps), static_cast<long long>(t.info.redone_steps),
       t.info.mean_iterations, static_cast<long long>(t.info.unconverged_steps),
       t.result.peak.sigma_c_over_cn, cellbreak::meshes::to_string(t.result.stop_reason));
+  if (fixed != nullptr) {
+    std::printf("; %.2fx faster than fixed, sigma_c/Cn %+.2f %%", fixed->seconds / t.seconds,
+                100.0 * (t.result.peak.sigma_c_over_cn / fixed->result.peak.sigma_c_over_cn - 1));
+  }
+  std::printf("\n");
+  std::fflush(stdout);
 }
 
 }  // namespace
@@ -47,10 +72,12 @@ int main(int argc, char** argv) {
   const int largest = argc > 1 ? std::atoi(argv[1]) : 400;
   const int threads = argc > 2 ? std::atoi(argv[2]) : 2;
   const std::string laws = argc > 3 ? argv[3] : "plateau";
+  const int repeats = std::max(1, argc > 4 ? std::atoi(argv[4]) : 1);
   std::vector<dem::BondLaw> law_list;
   if (laws != "mohr-brittle") law_list.push_back(dem::BondLaw::kPlateau);
   if (laws != "plateau") law_list.push_back(dem::BondLaw::kMohrBrittle);
-  std::printf("machine shared with other jobs: compare the A/B ratios, not the seconds\n");
+  std::printf("wall times are medians of %d run(s); on a shared machine compare the ratios\n",
+              repeats);
   for (const int n0 : {100, 400}) {
     if (n0 > largest) continue;
     for (const double eta : {1.0, 4.0}) {
@@ -59,25 +86,22 @@ int main(int argc, char** argv) {
       p.n_reference = n0;
       const meshes::Sample sample = meshes::generate_sample(p);
       for (const dem::BondLaw law : law_list) {
-        dem::BrazilianSettings today = dem::settings_from_sample(sample);
-        today.simulation.law = law;
-        today.write_files = false;
-        today.max_load_increment = today.load_increment;  // fixed increment
-        dem::BrazilianSettings fast = dem::settings_from_sample(sample);
-        fast.simulation.law = law;
-        fast.write_files = false;
-        fast.max_load_increment = 1e-2;
-        fast.simulation.sweep_parts = 2;
-        fast.simulation.threads = threads;
+        dem::BrazilianSettings defaults = dem::settings_from_sample(sample);
+        defaults.simulation.law = law;
+        defaults.write_files = false;
+        dem::BrazilianSettings fixed = defaults;
+        fixed.max_load_increment = 0.0;
+        dem::BrazilianSettings threaded = defaults;
+        threaded.simulation.sweep_parts = 2;
+        threaded.simulation.threads = threads;
         std::printf("N0 = %d, eta = %.0f (%zu cells), %s:\n", n0, eta, sample.cells.size(),
                     dem::to_string(law));
-        const Timed a = run(sample, today);
-        print("today", a);
-        const Timed b = run(sample, fast);
-        print("fast", b);
-        std::printf("  ratio %.2fx faster; sigma_c/Cn moved %+.2f %%\n", a.seconds / b.seconds,
-                    100.0 * (b.result.peak.sigma_c_over_cn / a.result.peak.sigma_c_over_cn - 1.0));
-        std::fflush(stdout);
+        const Timed a = run(sample, fixed, repeats);
+        print("fixed", a, nullptr);
+        const Timed b = run(sample, defaults, repeats);
+        print("default", b, &a);
+        const Timed c = run(sample, threaded, repeats);
+        print("threads", c, &a);
       }
     }
   }
