@@ -19,6 +19,17 @@ foreach(module dem fem compare)
   endif()
 endforeach()
 
+# The version and the commit built (git describe, refreshed at every build) for the
+# reports' headers (reproduction.md).
+add_custom_target(cellbreak_git_describe
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUTPUT=${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.hpp
+          -P ${PROJECT_SOURCE_DIR}/cmake/git_describe.cmake
+  BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/generated/git_describe.hpp)
+add_dependencies(cellbreak_cli cellbreak_git_describe)
+target_include_directories(cellbreak_cli PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_compile_definitions(cellbreak_cli PRIVATE CELLBREAK_VERSION="${CELLBREAK_VERSION_STRING}")
+
 add_executable(cellbreak main.cpp)
 target_link_libraries(cellbreak PRIVATE cellbreak_cli)
 target_compile_definitions(cellbreak PRIVATE CELLBREAK_VERSION="${CELLBREAK_VERSION_STRING}")

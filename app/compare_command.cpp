@@ -1,6 +1,6 @@
-// `cellbreak compare DEMDIR FEMDIR`, `cellbreak campaign FILE|--preset NAME -o DIR -j N`
-// and `cellbreak validate`: argument parsing and range checks only; the work is in
-// compare/.
+// `cellbreak compare DEMDIR FEMDIR`, `cellbreak campaign FILE|--preset NAME -o DIR -j N`,
+// `cellbreak validate` and `cellbreak report DIR`: argument parsing and range checks only;
+// the work is in compare/.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -18,6 +18,7 @@
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "commands.hpp"
+#include "git_describe.hpp"
 #include "numeric_option.hpp"
 
 namespace cellbreak::app {
@@ -87,6 +88,47 @@ struct CampaignOptions {
   bool dry_run = false;
 };
 
+// "cellbreak 0.1.0 (git v0.1-12-gabcdef0)", the commit left out outside a git checkout.
+std::string version_text() {
+  const std::string describe = CELLBREAK_GIT_DESCRIBE;
+  return "cellbreak " CELLBREAK_VERSION + (describe.empty() ? "" : " (git " + describe + ")");
+}
+
+// The report of a campaign directory from its files alone: the one path of `campaign`
+// (after its runs) and `report`. Returns the exit status (0 the verdict passes, 1 not).
+int report_campaign(const compare::CampaignSpec& spec, const fs::path& dir) {
+  const compare::CampaignSummary analysis = compare::analyse_campaign(spec, dir);
+  const bool passed = compare::write_report(analysis, dir, version_text());
+  print_verdicts(analysis.verdicts);
+  int missing = 0;
+  for (const compare::LoadedRun& r : analysis.runs) missing += r.error == "not run" ? 1 : 0;
+  std::printf("runs: %zu jobs, %d done, %d failed, %d missing\n", analysis.runs.size(),
+              static_cast<int>(analysis.runs.size()) - analysis.failed, analysis.failed - missing,
+              missing);
+  std::printf("report: %s\n", (dir / "report" / "index.html").string().c_str());
+  std::printf("verdict (FEM/DEM ratio as E/Cn -> inf and the run checks): %s; every check: %s\n",
+              passed ? "pass" : "FAILED", analysis.all_passed ? "all passed" : "some FAILED");
+  return passed ? 0 : 1;
+}
+
+struct ReportOptions {
+  std::string directory;
+  bool dry_run = false;
+};
+
+// The campaign a directory holds: its campaign.json, read as strictly as a campaign file.
+compare::CampaignSpec campaign_of_directory(const std::string& directory) {
+  const fs::path dir = directory;
+  if (!fs::is_directory(dir)) {
+    throw InputError(fmt::format("CAMPAIGN_DIR: {}: not a directory", directory));
+  }
+  if (!fs::is_regular_file(dir / "campaign.json")) {
+    throw InputError(
+        fmt::format("CAMPAIGN_DIR: {}: no campaign.json (not a campaign directory)", directory));
+  }
+  return compare::read_campaign_file(dir / "campaign.json");
+}
+
 int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOptions& o) {
   if (o.dry_run) {
     std::printf("campaign: %zu jobs, not run (--dry-run)\n", compare::campaign_jobs(spec).size());
@@ -101,13 +143,7 @@ int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOption
   if (r.rank != 0) return 0;
   std::fprintf(stderr, "campaign: %d jobs: %d found finished, %d run now ok, %d failed now\n",
                summary.jobs, summary.skipped, summary.succeeded, summary.failed);
-  const compare::CampaignSummary analysis = compare::analyse_campaign(spec, r.output);
-  const bool passed = compare::write_report(analysis, r.output);
-  print_verdicts(analysis.verdicts);
-  std::printf("report: %s\n", (fs::path(o.output) / "report" / "index.html").string().c_str());
-  std::printf("verdict (FEM/DEM ratio as E/Cn -> inf and the run checks): %s; every check: %s\n",
-              passed ? "pass" : "FAILED", analysis.all_passed ? "all passed" : "some FAILED");
-  return passed ? 0 : 1;
+  return report_campaign(spec, r.output);
 }
 
 }  // namespace
@@ -167,6 +203,21 @@ void add_compare_commands(CLI::App& app, int& status) {
                   "Count the quick campaign's jobs, run and write nothing");
     cmd->callback(
         [o, &status] { status = run_campaign_command(compare::campaign_preset("quick"), *o); });
+  }
+  {
+    auto* cmd = app.add_subcommand(
+        "report",
+        "Re-render CAMPAIGN_DIR/report/ from the campaign's files, running nothing (runs not "
+        "done are reported missing)");
+    auto o = std::make_shared<ReportOptions>();
+    cmd->add_option("CAMPAIGN_DIR", o->directory, "Campaign directory (holds campaign.json)")
+        ->required();
+    cmd->add_flag("--dry-run", o->dry_run,
+                  "Read and check the directory's campaign.json, write nothing");
+    cmd->callback([o, &status] {
+      const compare::CampaignSpec spec = campaign_of_directory(o->directory);
+      status = o->dry_run ? 0 : report_campaign(spec, o->directory);
+    });
   }
 }
 

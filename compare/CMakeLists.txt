@@ -6,6 +6,7 @@ add_library(cellbreak_compare
   src/anisotropy_tensors.cpp
   src/micro_stress_model.cpp
   src/weibull_fit.cpp
+  src/weibull_bootstrap.cpp
   src/critical_angle.cpp
   src/run_analysis.cpp
   src/campaign_file.cpp
@@ -18,7 +19,9 @@ add_library(cellbreak_compare
   src/campaign_verdicts.cpp
   src/rigid_limit.cpp
   src/paper_observations.cpp
+  src/reproduction_table.cpp
   src/summary_json.cpp
+  src/summary_check.cpp
   src/pair_comparison.cpp
   src/gnuplot_figure.cpp
   src/crack_pattern_svg.cpp

@@ -67,18 +67,12 @@ CampaignSummary analyse_campaign(const CampaignSpec& spec, const fs::path& root)
   s.runs = load_runs(spec, root);
   for (const LoadedRun& r : s.runs) s.failed += r.ok ? 0 : 1;
   s.per_eta = eta_curves(spec, s.runs);
-  for (const std::string& method : spec.methods) {
-    std::vector<double> pooled;
-    for (const EtaCurves& e : s.per_eta) {
-      const auto& strengths = e.find(method)->strengths;
-      pooled.insert(pooled.end(), strengths.begin(), strengths.end());
-    }
-    s.pooled_weibull[method] = weibull_summary(pooled);
-  }
+  s.pooled_weibull = pooled_weibull(spec, s.per_eta);
   s.fem_sweep = fem_sweep(spec, s.runs);
   add_cross_method_metrics(s);
   add_verdicts(s);
   s.observations = paper_observations(s);
+  s.reproduction = reproduction_rows(s);
   return s;
 }
 

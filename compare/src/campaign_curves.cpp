@@ -58,12 +58,16 @@ MethodCurve method_curve(const CampaignSpec& spec, const std::vector<LoadedRun>&
                          const std::string& method, double eta) {
   MethodCurve m;
   m.method = method;
-  // strengths[configuration][theta index], for the bootstrap of theta_c.
-  std::vector<std::vector<double>> table(spec.configurations,
-                                         std::vector<double>(spec.theta_deg.size(), kMissing));
+  // The FEM's curve holds its own angles and configurations (fem_subset), the DEM's all.
+  const bool fem = method == "fem";
+  const std::vector<double> thetas = fem ? fem_theta_deg(spec) : spec.theta_deg;
+  const int configurations = fem ? fem_configurations(spec) : spec.configurations;
+  // strengths[configuration][theta index], for the bootstraps of theta_c and Weibull m.
+  std::vector<std::vector<double>> table(configurations,
+                                         std::vector<double>(thetas.size(), kMissing));
   std::vector<double> sigma_c;
-  for (std::size_t k = 0; k < spec.theta_deg.size(); ++k) {
-    const double theta = spec.theta_deg[k];
+  for (std::size_t k = 0; k < thetas.size(); ++k) {
+    const double theta = thetas[k];
     std::vector<const RunAnalysis*> failed;
     int without_failure = 0;
     for (const LoadedRun& r : runs) {
@@ -75,14 +79,14 @@ MethodCurve method_curve(const CampaignSpec& spec, const std::vector<LoadedRun>&
       }
       failed.push_back(&r.analysis);
       table[r.job.run.configuration][k] = r.analysis.sigma_yy_over_cn;
-      m.strengths.push_back(r.analysis.sigma_yy_over_cn);
       sigma_c.push_back(r.analysis.sigma_c_over_cn);
     }
     m.curve.push_back(theta_point(failed, theta, without_failure));
     m.runs_without_failure += without_failure;
   }
-  m.theta_c = critical_angle_with_bootstrap(spec.theta_deg, table);
-  m.weibull = weibull_summary(m.strengths);
+  m.theta_c = critical_angle_with_bootstrap(thetas, table);
+  m.weibull = weibull_summary(table);
+  m.strengths_by_configuration = std::move(table);
   m.hiramatsu_sigma_c_over_cn = stats_of(sigma_c);
   return m;
 }
@@ -144,6 +148,13 @@ const std::vector<PointDirection>& point_directions() {
   return list;
 }
 
+const ThetaPoint* MethodCurve::at(double theta) const {
+  for (const ThetaPoint& p : curve) {
+    if (p.theta_deg == theta) return &p;
+  }
+  return nullptr;
+}
+
 const MethodCurve* EtaCurves::find(const std::string& method) const {
   for (const MethodCurve& m : methods) {
     if (m.method == method) return &m;
@@ -151,10 +162,12 @@ const MethodCurve* EtaCurves::find(const std::string& method) const {
   return nullptr;
 }
 
-WeibullSummary weibull_summary(const std::vector<double>& strengths) {
+WeibullSummary weibull_summary(const std::vector<std::vector<double>>& by_configuration) {
   WeibullSummary w;
-  for (double v : strengths) {
-    if (std::isfinite(v) && v > 0) w.sorted_strengths.push_back(v);
+  for (const auto& strengths : by_configuration) {
+    for (double v : strengths) {
+      if (std::isfinite(v) && v > 0) w.sorted_strengths.push_back(v);
+    }
   }
   w.n = static_cast<int>(w.sorted_strengths.size());
   if (w.n < 2) {
@@ -165,6 +178,7 @@ WeibullSummary weibull_summary(const std::vector<double>& strengths) {
   w.least_squares = weibull_least_squares(w.sorted_strengths);
   w.maximum_likelihood = weibull_maximum_likelihood(w.sorted_strengths);
   w.survival = weibull_survival_estimates(w.n);
+  w.intervals = weibull_modulus_bootstrap(by_configuration);
   return w;
 }
 
@@ -174,6 +188,9 @@ std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<Lo
     EtaCurves e;
     e.eta = eta;
     for (const std::string& method : spec.methods) {
+      // No FEM curve at an eta the FEM does not run (fem_subset): DEM only there.
+      const auto fem = fem_eta(spec);
+      if (method == "fem" && std::find(fem.begin(), fem.end(), eta) == fem.end()) continue;
       e.methods.push_back(method_curve(spec, runs, method, eta));
     }
     out.push_back(std::move(e));
@@ -181,18 +198,47 @@ std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<Lo
   return out;
 }
 
+std::map<std::string, WeibullSummary> pooled_weibull(const CampaignSpec& spec,
+                                                     const std::vector<EtaCurves>& per_eta) {
+  std::map<std::string, WeibullSummary> out;
+  for (const std::string& method : spec.methods) {
+    // Configuration c of every eta together: the bootstrap resamples configurations.
+    std::vector<std::vector<double>> pooled;
+    for (const EtaCurves& e : per_eta) {
+      const MethodCurve* m = e.find(method);
+      if (m == nullptr) continue;  // an eta this method does not run (fem_subset)
+      const auto& table = m->strengths_by_configuration;
+      if (pooled.size() < table.size()) pooled.resize(table.size());
+      for (std::size_t c = 0; c < table.size(); ++c) {
+        pooled[c].insert(pooled[c].end(), table[c].begin(), table[c].end());
+      }
+    }
+    out[method] = weibull_summary(pooled);
+  }
+  return out;
+}
+
 std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs) {
   std::vector<SweepPoint> out;
+  // Every E/Cn of the sweep, and the DEM it is divided by, over the same configurations
+  // (those of the sweep, fem_subset.sweep_configurations): the limit E/Cn -> inf is then
+  // extrapolated from points of one set of samples.
+  const int configurations = sweep_configurations(spec);
   for (double v : spec.fem_young_over_cn) {
-    for (double eta : spec.eta) {
-      for (double theta : spec.theta_deg) {
-        SweepPoint p{v, eta, theta, {}, 0, 0, kMissing};
-        std::vector<double> s;
+    for (double eta : fem_eta(spec)) {
+      for (double theta : fem_theta_deg(spec)) {
+        SweepPoint p{v, eta, theta, {}, {}, 0, 0, kMissing};
+        std::vector<double> s, dem;
         for (const LoadedRun& r : runs) {
-          if (r.job.method != "fem" || r.job.young_over_cn != v || r.job.run.eta != eta ||
-              r.job.run.theta_deg != theta) {
+          if (r.job.run.eta != eta || r.job.run.theta_deg != theta ||
+              r.job.run.configuration >= configurations) {
             continue;
           }
+          if (r.job.method == "dem") {
+            if (r.ok && r.analysis.peak_found) dem.push_back(r.analysis.sigma_yy_over_cn);
+            continue;
+          }
+          if (r.job.young_over_cn != v) continue;
           if (!r.ok) {
             ++p.missing;
           } else if (!r.analysis.peak_found) {
@@ -202,6 +248,7 @@ std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<Lo
           }
         }
         p.sigma_yy_over_cn = stats_of(s);
+        p.dem_sigma_yy_over_cn = stats_of(dem);
         out.push_back(p);
       }
     }

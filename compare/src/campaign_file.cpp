@@ -135,6 +135,46 @@ StepCommand read_step(const json& j, const std::string& where, const std::string
   return s;
 }
 
+// Each value one of `all` (the campaign's), strictly increasing, non-empty.
+std::vector<double> read_sub_list(StrictObject& o, const std::string& key,
+                                  const std::vector<double>& all, const std::string& source) {
+  if (!o.has(key)) return all;
+  std::vector<double> v = o.numbers(key, true);
+  if (v.empty()) o.fail(key, "must not be empty");
+  std::string allowed;
+  for (double a : all) allowed += (allowed.empty() ? "" : ", ") + fmt::format("{}", a);
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (std::find(all.begin(), all.end(), v[i]) == all.end()) {
+      throw InputError(fmt::format("{}: {}[{}]: {} is not one of the campaign's {} ({})", source,
+                                   o.child(key), i, v[i], key, allowed));
+    }
+    if (i > 0 && !(v[i] > v[i - 1])) o.fail(key, "must increase strictly");
+  }
+  return v;
+}
+
+FemSubset read_fem_subset(const json& j, const CampaignSpec& c, const std::string& source) {
+  StrictObject o(j, "fem_subset", source);
+  if (std::find(c.methods.begin(), c.methods.end(), "fem") == c.methods.end()) {
+    o.fail("", "the campaign runs no fem");
+  }
+  FemSubset f;
+  f.eta = read_sub_list(o, "eta", c.eta, source);
+  f.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
+  f.configurations = o.integer("configurations", c.configurations, kConfigurations);
+  if (f.configurations > c.configurations) {
+    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
+                                         f.configurations, c.configurations));
+  }
+  f.sweep_configurations = o.integer("sweep_configurations", f.configurations, kConfigurations);
+  if (f.sweep_configurations > f.configurations) {
+    o.fail("sweep_configurations", fmt::format("{} > fem_subset.configurations ({})",
+                                               f.sweep_configurations, f.configurations));
+  }
+  o.finish();
+  return f;
+}
+
 json step_to_json(const StepCommand& s) {
   return json{
       {"executable", s.executable}, {"args", s.args}, {"timeout_seconds", s.timeout_seconds}};
@@ -239,6 +279,7 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
       }
     }
   }
+  if (o.has("fem_subset")) c.fem_subset = read_fem_subset(o.at("fem_subset"), c, source);
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
     // The range of `compare --bin-width`, and 180 / width a whole number of bins.
@@ -292,11 +333,41 @@ json campaign_to_json(const CampaignSpec& c) {
                    {"dem", step_to_json(c.dem)},
                    {"fem", step_to_json(c.fem)}};
   j["fem_young_over_cn"] = c.fem_young_over_cn;
+  // Written only when given: the record of a campaign without it stays as it was.
+  if (c.fem_subset) {
+    j["fem_subset"] = {{"eta", c.fem_subset->eta},
+                       {"theta_deg", c.fem_subset->theta_deg},
+                       {"configurations", c.fem_subset->configurations},
+                       {"sweep_configurations", c.fem_subset->sweep_configurations}};
+  }
   j["analysis"] = {{"bin_width_deg", c.bin_width_deg}};
   j["tolerances"] = {{"strength_ratio", c.tolerances.strength_ratio},
                      {"theta_c_deg", c.tolerances.theta_c_deg},
                      {"hiramatsu_eta1", c.tolerances.hiramatsu_eta1}};
   return j;
+}
+
+std::vector<double> fem_eta(const CampaignSpec& c) {
+  return c.fem_subset ? c.fem_subset->eta : c.eta;
+}
+
+std::vector<double> fem_theta_deg(const CampaignSpec& c) {
+  return c.fem_subset ? c.fem_subset->theta_deg : c.theta_deg;
+}
+
+bool fem_runs_at(const CampaignSpec& c, double eta, double theta_deg) {
+  if (std::find(c.methods.begin(), c.methods.end(), "fem") == c.methods.end()) return false;
+  const auto e = fem_eta(c), t = fem_theta_deg(c);
+  return std::find(e.begin(), e.end(), eta) != e.end() &&
+         std::find(t.begin(), t.end(), theta_deg) != t.end();
+}
+
+int fem_configurations(const CampaignSpec& c) {
+  return c.fem_subset ? c.fem_subset->configurations : c.configurations;
+}
+
+int sweep_configurations(const CampaignSpec& c) {
+  return c.fem_subset ? c.fem_subset->sweep_configurations : c.configurations;
 }
 
 CampaignSpec campaign_preset(const std::string& name) {
@@ -325,6 +396,16 @@ CampaignSpec campaign_preset(const std::string& name) {
     c.configurations = 5;
     for (int t = 0; t <= 90; t += 5) c.theta_deg.push_back(t);
     c.n_reference = 400;
+    // The FEM on a subset (issue 13): eta 1, 3, 6 x theta 0, 15, ..., 90 x 5 configurations
+    // at 5e3 (the sample's E at the default material), and the E/Cn sweep of the headline
+    // on configuration 0 only: 105 + 42 FEM runs beside the 570 DEM runs.
+    c.fem_young_over_cn = {5e3, 5e4, 5e5};
+    FemSubset f;
+    f.eta = {1, 3, 6};
+    for (int t = 0; t <= 90; t += 15) f.theta_deg.push_back(t);
+    f.configurations = 5;
+    f.sweep_configurations = 1;
+    c.fem_subset = f;
   } else {
     throw InputError(fmt::format("--preset: unknown preset '{}' (quick, paper)", name));
   }

@@ -9,19 +9,22 @@ namespace cellbreak::compare {
 
 namespace {
 
-double mean_strength(const EtaCurves& e, const std::string& method, std::size_t k) {
-  const MethodCurve* m = e.find(method);
-  return m != nullptr ? m->curve[k].sigma_yy_over_cn.mean : kMissing;
+// The DEM's mean sigma_yy/Cn at (eta, theta) over configurations 0 .. K-1 (runs with a
+// failure): the divisor of a FEM mean over those configurations, so that a ratio compares
+// the same samples (with fem_subset the FEM may run on fewer configurations).
+double dem_mean_strength(const CampaignSummary& s, double eta, double theta, int configurations) {
+  std::vector<double> v;
+  for (const LoadedRun& r : s.runs) {
+    if (r.ok && r.job.method == "dem" && r.job.run.eta == eta && r.job.run.theta_deg == theta &&
+        r.job.run.configuration < configurations && r.analysis.peak_found) {
+      v.push_back(r.analysis.sigma_yy_over_cn);
+    }
+  }
+  return stats_of(v).mean;
 }
 
 double ratio_of(double fem, double dem) {
   return (std::isfinite(dem) && dem > 0 && std::isfinite(fem)) ? fem / dem : kMissing;
-}
-
-std::size_t theta_index(const CampaignSpec& spec, double theta) {
-  std::size_t k = 0;
-  while (k < spec.theta_deg.size() && spec.theta_deg[k] != theta) ++k;
-  return k;
 }
 
 // The limit of one (eta, theta) from its sweep points; without a sweep, the ratio of the
@@ -65,9 +68,15 @@ std::string limit_check(const StrengthRatioLimit& l) {
   return "FEM/DEM strength ratio (no E/Cn point with a strength: no limit)";
 }
 
-double critical_angle_of(const EtaCurves& e, const std::string& method) {
-  const MethodCurve* m = e.find(method);
-  return m != nullptr ? m->theta_c.theta_c : kMissing;
+// The DEM's theta_c on the FEM's angles and configurations (its own where the FEM runs
+// everywhere), so that the difference compares two minima of the same samples and grid.
+double dem_critical_angle_on(const CampaignSummary& s, double eta, const MethodCurve& fem) {
+  std::vector<double> thetas, means;
+  for (const ThetaPoint& p : fem.curve) {
+    thetas.push_back(p.theta_deg);
+    means.push_back(dem_mean_strength(s, eta, p.theta_deg, fem_configurations(s.spec)));
+  }
+  return thetas.empty() ? kMissing : critical_angle(thetas, means);
 }
 
 }  // namespace
@@ -80,25 +89,27 @@ Verdict verdict(const std::string& check, const std::string& where, double value
 
 void add_cross_method_metrics(CampaignSummary& s) {
   if (s.spec.methods.size() != 2) return;
+  // Only where both methods ran (fem_subset): the DEM alone elsewhere has no ratio.
   for (const EtaCurves& e : s.per_eta) {
-    for (std::size_t k = 0; k < s.spec.theta_deg.size(); ++k) {
-      const double d = mean_strength(e, "dem", k), f = mean_strength(e, "fem", k);
-      s.strength_ratio.push_back({e.eta, s.spec.theta_deg[k], ratio_of(f, d)});
+    const MethodCurve* fem = e.find("fem");
+    if (fem == nullptr) continue;
+    for (const ThetaPoint& p : fem->curve) {
+      const double d = dem_mean_strength(s, e.eta, p.theta_deg, fem_configurations(s.spec));
+      const double f = p.sigma_yy_over_cn.mean;
+      s.strength_ratio.push_back({e.eta, p.theta_deg, ratio_of(f, d)});
     }
   }
-  // Every sweep point against the same DEM mean (runs with a failure only on both sides).
+  // Every sweep point against the DEM over the same configurations (runs with a failure
+  // only on both sides; fem_sweep gathered both).
   for (SweepPoint& p : s.fem_sweep) {
-    for (const EtaCurves& e : s.per_eta) {
-      const std::size_t k = theta_index(s.spec, p.theta_deg);
-      if (e.eta == p.eta && k < s.spec.theta_deg.size()) {
-        p.ratio = ratio_of(p.sigma_yy_over_cn.mean, mean_strength(e, "dem", k));
-      }
-    }
+    p.ratio = ratio_of(p.sigma_yy_over_cn.mean, p.dem_sigma_yy_over_cn.mean);
   }
   for (const StrengthRatio& r : s.strength_ratio)
     s.strength_ratio_limit.push_back(ratio_limit(s, r));
   for (const EtaCurves& e : s.per_eta) {
-    const double d = critical_angle_of(e, "dem"), f = critical_angle_of(e, "fem");
+    const MethodCurve* fem = e.find("fem");
+    if (fem == nullptr) continue;
+    const double d = dem_critical_angle_on(s, e.eta, *fem), f = fem->theta_c.theta_c;
     s.theta_c_difference.push_back({e.eta, d, f, f - d});
   }
 }
@@ -128,7 +139,7 @@ void add_verdicts(CampaignSummary& s) {
   }
   for (const std::string& method : s.spec.methods) {
     for (const EtaCurves& e : s.per_eta) {
-      if (e.eta != 1.0) continue;
+      if (e.eta != 1.0 || e.find(method) == nullptr) continue;
       s.verdicts.push_back(verdict("Hiramatsu sigma_c/Cn at eta 1", method,
                                    e.find(method)->hiramatsu_sigma_c_over_cn.mean, 1.0,
                                    tol.hiramatsu_eta1));
@@ -138,7 +149,9 @@ void add_verdicts(CampaignSummary& s) {
   // A run without failure (step budget spent in equilibrium) has no strength to compare.
   for (const std::string& method : s.spec.methods) {
     int count = 0;
-    for (const EtaCurves& e : s.per_eta) count += e.find(method)->runs_without_failure;
+    for (const EtaCurves& e : s.per_eta) {
+      if (const MethodCurve* m = e.find(method); m != nullptr) count += m->runs_without_failure;
+    }
     // The FEM's sweep holds every E/Cn, the one compared with DEM included.
     if (method == "fem" && !s.fem_sweep.empty()) {
       count = 0;

@@ -88,7 +88,7 @@ void add_method_observations(const CampaignSummary& s, const std::string& method
   add("Hiramatsu sigma_c/Cn at eta = 1", "~1",
       at_1 != nullptr ? at_1->hiramatsu_sigma_c_over_cn.mean : kMissing, "eta 1, all theta");
   for (const EtaCurves& e : s.per_eta) {
-    if (e.eta <= 1) continue;
+    if (e.eta <= 1 || e.find(method) == nullptr) continue;
     add("theta_c (deg)", e.eta <= 2 ? "~30 at eta 2" : "~15 for eta > 2",
         e.find(method)->theta_c.theta_c, fmt::format("eta {}", e.eta));
   }
@@ -110,6 +110,7 @@ void add_method_observations(const CampaignSummary& s, const std::string& method
         "~0 (follows pi/2 - theta)", distance_from_cell_axis(s, method, direction), "eta > 1");
   }
   for (const EtaCurves& e : s.per_eta) {
+    if (e.find(method) == nullptr) continue;
     add("anisotropy term A of eq:micro_model", "near its eta = 1 value",
         mean_over_theta(e.find(method), &ThetaPoint::anisotropy_term),
         fmt::format("eta {}", e.eta));

@@ -57,6 +57,7 @@ PlotFigure theta_c_figure(const CampaignSummary& s) {
   for (const std::string& method : s.spec.methods) {
     PlotSeries series{method, "yrange", {}, {}, {}, {}, {}};
     for (const EtaCurves& e : s.per_eta) {
+      if (e.find(method) == nullptr) continue;  // not run at this eta (fem_subset)
       const CriticalAngleEstimate& tc = e.find(method)->theta_c;
       series.x.push_back(e.eta);
       series.y.push_back(tc.theta_c);
@@ -93,6 +94,7 @@ PlotFigure weibull_figure(const CampaignSummary& s, const std::string& method) {
                true,
                {}};
   for (const EtaCurves& e : s.per_eta) {
+    if (e.find(method) == nullptr) continue;
     add_weibull_series(f, e.find(method)->weibull, fmt::format("eta {}", e.eta));
   }
   add_weibull_series(f, s.pooled_weibull.at(method), "pooled");
@@ -105,6 +107,7 @@ PlotFigure weibull_modulus_figure(const CampaignSummary& s) {
     PlotSeries ls{method + " least squares", "linespoints", {}, {}, {}, {}, {}};
     PlotSeries ml{method + " MLE (unbiased)", "linespoints", {}, {}, {}, {}, {}};
     for (const EtaCurves& e : s.per_eta) {
+      if (e.find(method) == nullptr) continue;
       const WeibullSummary& w = e.find(method)->weibull;
       ls.x.push_back(e.eta);
       ls.y.push_back(w.least_squares ? w.least_squares->m : kMissing);
@@ -127,6 +130,7 @@ PlotFigure hiramatsu_figure(const CampaignSummary& s) {
   for (const std::string& method : s.spec.methods) {
     PlotSeries series{method, "yerrorlines", {}, {}, {}, {}, {}};
     for (const EtaCurves& e : s.per_eta) {
+      if (e.find(method) == nullptr) continue;
       const Stats& h = e.find(method)->hiramatsu_sigma_c_over_cn;
       series.x.push_back(e.eta);
       series.y.push_back(h.mean);
@@ -153,7 +157,7 @@ PlotFigure strength_ratio_figure(const CampaignSummary& s) {
       series.x.push_back(r.theta_deg);
       series.y.push_back(r.ratio);
     }
-    f.series.push_back(series);
+    if (!series.x.empty()) f.series.push_back(series);  // no FEM at this eta: no line
   }
   const double t = s.spec.tolerances.strength_ratio;
   const double x0 = s.spec.theta_deg.front(), x1 = s.spec.theta_deg.back();

@@ -86,12 +86,19 @@ std::string ratio_map(const CampaignSummary& s) {
   h += "</tr>\n";
   for (double eta : s.spec.eta) {
     h += fmt::format("<tr><th>{}</th>", eta);
-    for (const StrengthRatio& r : s.strength_ratio) {
-      if (r.eta != eta) continue;
+    for (double theta : s.spec.theta_deg) {
+      const StrengthRatio* r = nullptr;
+      for (const StrengthRatio& x : s.strength_ratio) {
+        if (x.eta == eta && x.theta_deg == theta) r = &x;
+      }
+      if (r == nullptr) {  // the FEM does not run here (fem_subset)
+        h += "<td>no FEM</td>";
+        continue;
+      }
       // The cell's colour is the verdict's, made by the one verdict function.
-      const bool ok = verdict("", "", r.ratio, 1.0, s.spec.tolerances.strength_ratio).passed;
+      const bool ok = verdict("", "", r->ratio, 1.0, s.spec.tolerances.strength_ratio).passed;
       h += fmt::format("<td class=\"{}\">{}</td>", ok ? "in" : "out",
-                       std::isfinite(r.ratio) ? fmt::format("{:.3f}", r.ratio) : "&ndash;");
+                       std::isfinite(r->ratio) ? fmt::format("{:.3f}", r->ratio) : "&ndash;");
     }
     h += "</tr>\n";
   }
@@ -122,8 +129,8 @@ std::string sweep_table(const CampaignSummary& s) {
   std::string h = "<table><tr><th>eta</th><th>theta</th>";
   for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>E/Cn = {}</th>", v);
   h += "</tr>\n";
-  for (double eta : s.spec.eta) {
-    for (double t : s.spec.theta_deg) {
+  for (double eta : fem_eta(s.spec)) {
+    for (double t : fem_theta_deg(s.spec)) {
       h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, t);
       for (double v : s.spec.fem_young_over_cn) {
         const SweepPoint* p = find_sweep_point(s, eta, t, v);
@@ -192,7 +199,7 @@ std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
           h += "<br>" + (run->pvd.empty() ? std::string("no .pvd")
                                           : link("../" + run->pvd, "ParaView .pvd"));
         } else {
-          h += "no result";
+          h += run == nullptr ? "not run" : "no result";
         }
         h += "</td>";
       }

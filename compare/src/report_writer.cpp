@@ -102,10 +102,11 @@ std::string failed_runs(const CampaignSummary& s) {
 
 }  // namespace
 
-bool write_report(const CampaignSummary& s, const fs::path& root) {
+bool write_report(const CampaignSummary& s, const fs::path& root, const std::string& version) {
   const fs::path dir = root / "report";
   fs::create_directories(dir);
   write_file_atomically(dir / "summary.json", summary_to_json(s).dump(1) + "\n");
+  write_file_atomically(dir / "reproduction.md", reproduction_markdown(s, version));
   write_angular_csvs(s, dir / "angular");
   std::string figures;
   for (const PlotFigure& f : report_figures(s))
@@ -137,7 +138,8 @@ bool write_report(const CampaignSummary& s, const fs::path& root) {
          "configurations; the first column is the one compared with DEM)</h2>\n";
     h += html::sweep_table(s);
   }
-  h += "<h2 id=\"observations\">The paper's observations and ours</h2>\n";
+  h += "<h2 id=\"observations\">The paper's observations and ours (the reproduction table with "
+       "its verdicts: <a href=\"reproduction.md\">reproduction.md</a>)</h2>\n";
   h += html::observations_table(s);
   h += "<h2 id=\"figures\">Figures</h2>\n" + figures;
   h += "<h2 id=\"cracks\">Crack patterns: bond states at the onset of failure, "

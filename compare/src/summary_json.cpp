@@ -10,6 +10,11 @@ using nlohmann::json;
 
 namespace {
 
+json to_json(const Interval& i) {
+  if (!std::isfinite(i.low) || !std::isfinite(i.high)) return nullptr;
+  return {{"low", i.low}, {"high", i.high}};
+}
+
 json to_json(const WeibullSummary& w) {
   json j{{"n", w.n}, {"least_squares", nullptr}, {"maximum_likelihood", nullptr}};
   if (!w.least_squares || !w.maximum_likelihood) return j;
@@ -17,10 +22,13 @@ json to_json(const WeibullSummary& w) {
   const WeibullFit& ml = *w.maximum_likelihood;
   j["least_squares"] = {{"m", number_or_null(ls.m)},
                         {"sigma0_over_cn", number_or_null(ls.sigma0)},
-                        {"r_squared", number_or_null(ls.r_squared)}};
+                        {"r_squared", number_or_null(ls.r_squared)},
+                        {"m_interval", to_json(w.intervals.least_squares)}};
   j["maximum_likelihood"] = {{"m", number_or_null(ml.m)},
                              {"m_unbiased", number_or_null(ml.m_unbiased)},
-                             {"sigma0_over_cn", number_or_null(ml.sigma0)}};
+                             {"sigma0_over_cn", number_or_null(ml.sigma0)},
+                             {"m_unbiased_interval", to_json(w.intervals.maximum_likelihood)}};
+  j["bootstrap_configurations"] = w.intervals.configurations;
   j["sorted_strengths"] = w.sorted_strengths;
   j["survival"] = w.survival;
   return j;
@@ -108,6 +116,21 @@ json headline_json(const CampaignSummary& s) {
           {"passed", s.headline_passed}};
 }
 
+json to_json(const ReproductionValue& v) {
+  json j{{"status", v.status}, {"verdict", v.verdict}};
+  if (v.status != "value") return j;
+  j["value"] = number_or_null(v.value);
+  j["interval"] = v.has_interval ? json{{"low", v.low}, {"high", v.high}} : json(nullptr);
+  j["std"] = v.has_spread ? json(v.spread) : json(nullptr);
+  return j;
+}
+
+json to_json(const ReproductionRow& r) {
+  return {
+      {"observation", r.observation}, {"where", r.where},     {"paper", r.paper}, {"rule", r.rule},
+      {"dem", to_json(r.dem)},        {"fem", to_json(r.fem)}};
+}
+
 json runs_json(const CampaignSummary& s, json& failed) {
   json runs = json::array();
   for (const LoadedRun& r : s.runs) {
@@ -164,6 +187,7 @@ json summary_to_json(const CampaignSummary& s) {
                      {"eta", p.eta},
                      {"theta_deg", p.theta_deg},
                      {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
+                     {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
                      {"runs_without_failure", p.runs_without_failure},
                      {"missing", p.missing},
                      {"ratio", number_or_null(p.ratio)}});
@@ -192,6 +216,8 @@ json summary_to_json(const CampaignSummary& s) {
   j["verdict_passed"] = s.verdict_passed;
   j["observations"] = json::array();
   for (const Observation& o : s.observations) j["observations"].push_back(to_json(o));
+  j["reproduction"] = json::array();
+  for (const ReproductionRow& r : s.reproduction) j["reproduction"].push_back(to_json(r));
   return j;
 }
 

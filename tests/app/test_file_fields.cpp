@@ -15,6 +15,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -175,8 +176,9 @@ TEST_F(FileFields, CampaignFile) {
   compare::CampaignSpec spec = compare::campaign_preset("quick");
   spec.eta = {2};
   spec.theta_deg = {30};
-  spec.methods = {"dem"};
+  spec.methods = {"dem", "fem"};
   spec.fem_young_over_cn = {5000};
+  spec.fem_subset = compare::FemSubset{{2}, {30}, 1, 1};
   const ordered_json doc = ordered_json::parse(compare::campaign_to_json(spec).dump());
 
   std::vector<std::string> fields;
@@ -189,6 +191,12 @@ TEST_F(FileFields, CampaignFile) {
     const auto it = ranges.find(key);
     return it == ranges.end() ? nullptr : &it->second;
   };
+  // fem_subset's lists must hold only the campaign's own values (eta 2, theta 30): a change
+  // on either side is rejected, named as the subset's element (which contains the other's).
+  const std::map<std::string, double> member_of_campaign = {{"fem_subset.eta[0]", 2.0},
+                                                            {"fem_subset.theta_deg[0]", 30.0},
+                                                            {"eta[0]", 2.0},
+                                                            {"theta_deg[0]", 30.0}};
   int cases = 0, rejected = 0;
   for (const std::string& field : fields) {
     const DocumentedRange* range = documented(field);
@@ -205,7 +213,8 @@ TEST_F(FileFields, CampaignFile) {
       const fs::path file = case_dir / "c.json";
       const std::string text = with_value(doc, field, value.json);
       { std::ofstream(file) << text; }
-      if (range->contains(x)) {
+      const auto member = member_of_campaign.find(field);
+      if (range->contains(x) && (member == member_of_campaign.end() || member->second == x)) {
         EXPECT_NO_THROW((void)compare::campaign_from_json(nlohmann::json::parse(text), "c.json"))
             << field << " = " << value.json << " is in range";
       } else {

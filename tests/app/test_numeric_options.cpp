@@ -1,11 +1,10 @@
 // The table-driven test of every numeric option of every subcommand (`sample`, `dem`,
-// `fem`, `compare`, `campaign`, `validate`), taken from the CLI definitions themselves (a
-// new option is covered without a change here; a subcommand without a case here fails):
-// each must state its range in its help text, and each of NaN, +-inf, 0, -1, 1e300,
-// 1e-300 and 2^32+1 is fed to it. A value outside the stated range must give exit 2, one
-// line on stderr naming the option and no output, within 10 s; a value inside it must pass
-// every check (the command's --dry-run: options, inputs, derived quantities, output
-// directory) with exit 0.
+// `fem`, `compare`, `campaign`, `validate`; `report` has none), taken from the CLI definitions
+// themselves (a new option is covered without a change here; a subcommand without a case here
+// fails): each must state its range in its help text, and each of NaN, +-inf, 0, -1, 1e300, 1e-300
+// and 2^32+1 is fed to it. A value outside the stated range must give exit 2, one line on stderr
+// naming the option and no output, within 10 s; a value inside it must pass every check (the
+// command's --dry-run: options, inputs, derived quantities, output directory) with exit 0.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -145,7 +144,8 @@ TEST(NumericOptionsCoverage, EverySubcommandIsTested) {
   app::add_all_commands(app, status);
   std::set<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.insert(sub->get_name());
-  const std::set<std::string> tested = {"sample", "dem", "fem", "compare", "campaign", "validate"};
+  const std::set<std::string> tested = {"sample",   "dem",      "fem",   "compare",
+                                        "campaign", "validate", "report"};
   for (const std::string& name : names) EXPECT_TRUE(tested.contains(name)) << name;
 }
 
@@ -176,6 +176,24 @@ TEST_F(NumericOptions, Campaign) {
 }
 TEST_F(NumericOptions, Validate) {
   check_command("validate");
+}
+// `report` has no numeric option (its one argument is a directory); its bad input, a
+// directory that is not a campaign's, is one line and exit 2, nothing written.
+TEST_F(NumericOptions, Report) {
+  EXPECT_TRUE(numeric_options("report").empty());
+  const fs::path bad = dir_ / "not_a_campaign";
+  fs::create_directories(bad);
+  for (const fs::path& dir : {bad, dir_ / "missing"}) {
+    for (const char* dry : {"", "--dry-run"}) {
+      std::vector<std::string> argv{"report", dir.string()};
+      if (*dry != 0) argv.push_back(dry);
+      const ProcessOutcome o = run_cellbreak(argv, dir_ / "io", 10.0);
+      EXPECT_EQ(o.exit_code, 2) << dir << " " << dry << ": " << o.err;
+      EXPECT_TRUE(one_line(o.err)) << o.err;
+      EXPECT_NE(o.err.find("CAMPAIGN_DIR: " + dir.string()), std::string::npos) << o.err;
+      EXPECT_FALSE(fs::exists(dir / "report"));
+    }
+  }
 }
 
 }  // namespace

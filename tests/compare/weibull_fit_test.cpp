@@ -5,6 +5,7 @@
 #include <cmath>
 #include <random>
 
+#include "cellbreak/compare/weibull_bootstrap.hpp"
 #include "cellbreak/compare/weibull_fit.hpp"
 #include "cellbreak/meshes/error.hpp"
 
@@ -76,6 +77,30 @@ TEST(WeibullFit, SurvivalEstimatorIsHazen) {
 TEST(WeibullFit, BadInputThrows) {
   EXPECT_THROW(weibull_least_squares({1.0}), InputError);
   EXPECT_THROW(weibull_maximum_likelihood({1.0, -2.0, 3.0}), InputError);
+}
+
+// The bootstrap over configurations: 20 configurations of 20 strengths from m = 2.5. The
+// 95 % interval holds the true m, is narrower than +-40 % (the standard error of m for
+// N = 400 is about 4 %, the interval a few times that), is the same on a second call, and
+// is not estimable from one configuration.
+TEST(WeibullBootstrap, IntervalOverConfigurationsHoldsTheTrueModulus) {
+  std::mt19937_64 rng(11);
+  std::vector<std::vector<double>> groups;
+  for (int c = 0; c < 20; ++c) groups.push_back(draw(20, 2.5, 1.0, rng));
+  const WeibullModulusIntervals a = weibull_modulus_bootstrap(groups, 400);
+  EXPECT_EQ(a.configurations, 20);
+  for (const Interval& i : {a.least_squares, a.maximum_likelihood}) {
+    EXPECT_LT(i.low, 2.5);
+    EXPECT_GT(i.high, 2.5);
+    EXPECT_GT(i.low, 2.5 * 0.6);
+    EXPECT_LT(i.high, 2.5 * 1.4);
+  }
+  const WeibullModulusIntervals b = weibull_modulus_bootstrap(groups, 400);
+  EXPECT_EQ(a.maximum_likelihood.low, b.maximum_likelihood.low);
+  EXPECT_EQ(a.maximum_likelihood.high, b.maximum_likelihood.high);
+  const WeibullModulusIntervals one = weibull_modulus_bootstrap({groups[0]}, 400);
+  EXPECT_TRUE(std::isnan(one.least_squares.low));
+  EXPECT_TRUE(std::isnan(one.maximum_likelihood.high));
 }
 
 }  // namespace

@@ -22,7 +22,12 @@ CampaignSummary analyse_campaign(const CampaignSpec& spec, const std::filesystem
 // The stages, each reading only what the previous ones produced.
 std::vector<LoadedRun> load_runs(const CampaignSpec& spec, const std::filesystem::path& root);
 std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
-WeibullSummary weibull_summary(const std::vector<double>& strengths);
+// by_configuration[c]: the strengths of configuration c (the fits use them all, the
+// intervals resample the configurations).
+WeibullSummary weibull_summary(const std::vector<std::vector<double>>& by_configuration);
+// Per method, every eta together (configuration c of each eta in group c).
+std::map<std::string, WeibullSummary> pooled_weibull(const CampaignSpec& spec,
+                                                     const std::vector<EtaCurves>& per_eta);
 std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
 // Fills strength_ratio and theta_c_difference (both methods only).
 void add_cross_method_metrics(CampaignSummary& summary);

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,16 @@ struct Tolerances {
   double hiramatsu_eta1 = 0.2;   // |sigma_c/Cn - 1| at eta = 1, per method
 };
 
+// Where the FEM runs when it does not run wherever the DEM does (`fem_subset` of the
+// campaign file): the (eta, theta) of the FEM, the configurations of its run at the first
+// E/Cn (the one compared with DEM) and those of the other E/Cn values of the sweep.
+struct FemSubset {
+  std::vector<double> eta;        // each one of the campaign's, strictly increasing
+  std::vector<double> theta_deg;  // likewise
+  int configurations = 1;         // 0 .. K-1, K <= the campaign's configurations
+  int sweep_configurations = 1;   // 0 .. K2-1, K2 <= configurations
+};
+
 struct CampaignSpec {
   std::string name;
   std::vector<double> eta;
@@ -50,6 +61,7 @@ struct CampaignSpec {
   StepCommand fem;
   // FEM runs at each E/Cn; the first is the one compared with DEM. Empty: material.young.
   std::vector<double> fem_young_over_cn;
+  std::optional<FemSubset> fem_subset;  // absent: the FEM runs wherever the DEM does
   double bin_width_deg = 5.0;
   Tolerances tolerances;
 };
@@ -59,6 +71,13 @@ inline constexpr int kCampaignVersion = 1;
 
 CampaignSpec campaign_from_json(const nlohmann::json& json, const std::string& source);
 CampaignSpec read_campaign_file(const std::filesystem::path& path);
+// The FEM's share of the campaign (the whole campaign without `fem_subset`).
+std::vector<double> fem_eta(const CampaignSpec& spec);
+std::vector<double> fem_theta_deg(const CampaignSpec& spec);
+bool fem_runs_at(const CampaignSpec& spec, double eta, double theta_deg);
+int fem_configurations(const CampaignSpec& spec);    // of the FEM at the first E/Cn
+int sweep_configurations(const CampaignSpec& spec);  // of the other E/Cn values and the sweep
+
 // "quick" or "paper"; InputError otherwise.
 CampaignSpec campaign_preset(const std::string& name);
 // The spec as a campaign file (round-trips through campaign_from_json).

@@ -15,8 +15,10 @@
 #include "cellbreak/compare/campaign_file.hpp"
 #include "cellbreak/compare/campaign_layout.hpp"
 #include "cellbreak/compare/critical_angle.hpp"
+#include "cellbreak/compare/reproduction_table.hpp"
 #include "cellbreak/compare/rigid_limit.hpp"
 #include "cellbreak/compare/run_analysis.hpp"
+#include "cellbreak/compare/weibull_bootstrap.hpp"
 #include "cellbreak/compare/weibull_fit.hpp"
 #include "cellbreak/meshes/result.hpp"
 
@@ -81,24 +83,31 @@ struct WeibullSummary {
   int n = 0;                                // strengths > 0 used
   std::optional<WeibullFit> least_squares;  // absent below 2 strengths
   std::optional<WeibullFit> maximum_likelihood;
+  // 95 % bootstrap intervals over configurations of both m (NaN: not estimable).
+  WeibullModulusIntervals intervals{{kMissing, kMissing}, {kMissing, kMissing}, 0};
   std::vector<double> sorted_strengths;  // sigma_yy/Cn
   std::vector<double> survival;          // Ps of each sorted strength
 };
 
 struct MethodCurve {
   std::string method;
-  std::vector<ThetaPoint> curve;  // in the campaign's theta order
+  // In the campaign's theta order; the FEM's over its own angles (fem_subset).
+  std::vector<ThetaPoint> curve;
+  // The point at theta, nullptr when the curve has none.
+  const ThetaPoint* at(double theta_deg) const;
   int runs_without_failure = 0;
   CriticalAngleEstimate theta_c;
   WeibullSummary weibull;
   Stats hiramatsu_sigma_c_over_cn;
-  std::vector<double> strengths;  // every sigma_yy/Cn of the curve, for the pooled fit
+  // strengths_by_configuration[c][k]: configuration c at curve[k] (NaN: none), for the
+  // bootstraps over configurations.
+  std::vector<std::vector<double>> strengths_by_configuration;
 };
 
 struct EtaCurves {
   double eta = 1;
   std::vector<MethodCurve> methods;  // the campaign's method order
-  // nullptr when the campaign does not run `method`.
+  // nullptr when the campaign does not run `method` at this eta (fem_subset).
   const MethodCurve* find(const std::string& method) const;
 };
 
@@ -108,6 +117,7 @@ struct SweepPoint {
   double eta = 1;
   double theta_deg = 0;
   Stats sigma_yy_over_cn;
+  Stats dem_sigma_yy_over_cn;    // the DEM over the same configurations (the ratio's divisor)
   int runs_without_failure = 0;  // criterion none: a lower bound, counted, not averaged
   int missing = 0;               // jobs not finished or not analysed
   double ratio = kMissing;       // mean sigma_yy over the DEM's (add_cross_method_metrics)
@@ -175,6 +185,7 @@ struct CampaignSummary {
   // finished", "every run failed within its budget"), every verdict with in_verdict.
   bool verdict_passed = false;
   std::vector<Observation> observations;
+  std::vector<ReproductionRow> reproduction;  // one row per paper observation, both methods
 };
 
 }  // namespace cellbreak::compare
