@@ -18,6 +18,9 @@ std::string flat_name(const std::string& label);
 
 std::string verdict_table(const CampaignSummary& summary);
 std::string observations_table(const CampaignSummary& summary);
+// The reproduction rows (reproduction_table.hpp): ours per method with its uncertainty and
+// the verdict by the row's rule.
+std::string reproduction_table(const CampaignSummary& summary);
 std::string ratio_map(const CampaignSummary& summary);
 // The FEM strength at each E/Cn per (eta, theta), with the runs left out of each mean.
 std::string sweep_table(const CampaignSummary& summary);

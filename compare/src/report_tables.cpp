@@ -79,6 +79,22 @@ std::string observations_table(const CampaignSummary& s) {
   return h + "</table>\n";
 }
 
+std::string reproduction_table(const CampaignSummary& s) {
+  std::string h =
+      "<table class=\"reproduction\"><tr><th>observation</th><th>where</th><th>paper</th>"
+      "<th>DEM</th><th>FEM</th><th>verdict DEM</th><th>verdict FEM</th><th>agrees when</th>"
+      "</tr>\n";
+  for (const ReproductionRow& r : s.reproduction) {
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
+        escape(r.observation), escape(r.where), escape(r.paper),
+        escape(reproduction_value_text(r.dem)), escape(reproduction_value_text(r.fem)),
+        escape(r.dem.verdict), escape(r.fem.verdict), escape(r.rule));
+  }
+  return h + "</table>\n";
+}
+
 std::string ratio_map(const CampaignSummary& s) {
   if (s.spec.methods.size() < 2) return "<p>one method only</p>\n";
   std::string h = "<table class=\"ratio\"><tr><th>eta \\ theta</th>";

@@ -138,8 +138,12 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
          "configurations; the first column is the one compared with DEM)</h2>\n";
     h += html::sweep_table(s);
   }
-  h += "<h2 id=\"observations\">The paper's observations and ours (the reproduction table with "
-       "its verdicts: <a href=\"reproduction.md\">reproduction.md</a>)</h2>\n";
+  h += "<h2 id=\"reproduction\">The paper reproduced: each observation, ours with its "
+       "uncertainty ([low, high]: 95 % bootstrap over configurations; &plusmn;: standard "
+       "deviation) and the verdict by the stated rule (also <a href=\"reproduction.md\">"
+       "reproduction.md</a>)</h2>\n";
+  h += html::reproduction_table(s);
+  h += "<h2 id=\"observations\">The paper's observations and ours</h2>\n";
   h += html::observations_table(s);
   h += "<h2 id=\"figures\">Figures</h2>\n" + figures;
   h += "<h2 id=\"cracks\">Crack patterns: bond states at the onset of failure, "

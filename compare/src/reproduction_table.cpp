@@ -349,14 +349,6 @@ std::string markdown(std::string text) {
   return text;
 }
 
-std::string cell(const ReproductionValue& v) {
-  if (v.status != "value") return v.status;
-  std::string t = fmt::format("{:.3g}", v.value);
-  if (v.has_interval) t += fmt::format(" [{:.3g}, {:.3g}]", v.low, v.high);
-  if (v.has_spread) t += fmt::format(" ± {:.2g}", v.spread);
-  return t;
-}
-
 }  // namespace
 
 std::vector<ReproductionRow> reproduction_rows(const CampaignSummary& s) {
@@ -366,6 +358,14 @@ std::vector<ReproductionRow> reproduction_rows(const CampaignSummary& s) {
   microstructure_rows(s, b);
   run_rows(s, b);
   return b.take();
+}
+
+std::string reproduction_value_text(const ReproductionValue& v) {
+  if (v.status != "value") return v.status;
+  std::string t = fmt::format("{:.3g}", v.value);
+  if (v.has_interval) t += fmt::format(" [{:.3g}, {:.3g}]", v.low, v.high);
+  if (v.has_spread) t += fmt::format(" ± {:.2g}", v.spread);
+  return t;
 }
 
 std::string reproduction_markdown(const CampaignSummary& s, const std::string& version) {
@@ -390,9 +390,10 @@ std::string reproduction_markdown(const CampaignSummary& s, const std::string& v
   m += "| observation | where | paper | DEM | FEM | verdict DEM | verdict FEM | agrees when |\n";
   m += "|---|---|---|---|---|---|---|---|\n";
   for (const ReproductionRow& r : s.reproduction) {
-    m += fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", markdown(r.observation),
-                     markdown(r.where), markdown(r.paper), cell(r.dem), cell(r.fem), r.dem.verdict,
-                     r.fem.verdict, markdown(r.rule));
+    m +=
+        fmt::format("| {} | {} | {} | {} | {} | {} | {} | {} |\n", markdown(r.observation),
+                    markdown(r.where), markdown(r.paper), reproduction_value_text(r.dem),
+                    reproduction_value_text(r.fem), r.dem.verdict, r.fem.verdict, markdown(r.rule));
   }
   return m;
 }

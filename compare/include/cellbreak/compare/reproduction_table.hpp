@@ -33,6 +33,9 @@ struct ReproductionRow {
 
 std::vector<ReproductionRow> reproduction_rows(const CampaignSummary& summary);
 
+// "0.987 [0.95, 1.02]" (95 % interval), "0.54 ± 0.15" (std), or the status ("not run").
+std::string reproduction_value_text(const ReproductionValue& value);
+
 // report/reproduction.md: a header (campaign, `version` when not empty, the counts of
 // runs done, failed and missing) and the table.
 std::string reproduction_markdown(const CampaignSummary& summary, const std::string& version);
