@@ -152,10 +152,11 @@ void add_verdicts(CampaignSummary& s) {
     for (const EtaCurves& e : s.per_eta) {
       if (const MethodCurve* m = e.find(method); m != nullptr) count += m->runs_without_failure;
     }
-    // The FEM's sweep holds every E/Cn, the one compared with DEM included.
-    if (method == "fem" && !s.fem_sweep.empty()) {
-      count = 0;
-      for (const SweepPoint& p : s.fem_sweep) count += p.runs_without_failure;
+    // The FEM's other E/Cn values (the first is the curves'), on their own configurations.
+    if (method == "fem") {
+      for (const SweepPoint& p : s.fem_sweep) {
+        if (p.young_over_cn != s.spec.fem_young_over_cn.front()) count += p.runs_without_failure;
+      }
     }
     if (count > 0) {
       s.verdicts.push_back(verdict("every run failed within its budget", method, count, 0, 0));

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include <nlohmann/json.hpp>
 
@@ -93,7 +94,7 @@ TEST(FemSubset, BadValuesAreErrorsNamingTheField) {
 // DEM strength 1 + 0.1 c of configuration c; FEM = DEM (same configuration) times
 // r(E/Cn) = 1 - 2000 Cn/E, so the limit is 1 exactly when each sweep point is divided by
 // the DEM of the same configurations, and not otherwise.
-CampaignSummary subset_summary() {
+CampaignSummary subset_summary(const std::function<void(LoadedRun&)>& edit = [](LoadedRun&) {}) {
   json j = small_campaign();
   j["fem_subset"] = {
       {"eta", {2}}, {"theta_deg", {0, 90}}, {"configurations", 2}, {"sweep_configurations", 1}};
@@ -110,6 +111,7 @@ CampaignSummary subset_summary() {
     r.analysis.sigma_yy_over_cn =
         job.method == "dem" ? dem : dem * (1.0 - 2000 / job.young_over_cn);
     r.analysis.sigma_c_over_cn = 1.0;
+    edit(r);
     s.runs.push_back(r);
   }
   s.per_eta = eta_curves(s.spec, s.runs);
@@ -154,6 +156,28 @@ TEST(FemSubset, CrossMethodNumbersOnlyWhereBothRan) {
   EXPECT_FALSE(j["per_eta"][0].contains("fem"));
   EXPECT_TRUE(j["per_eta"][1].contains("fem"));
   EXPECT_EQ(j["campaign"]["fem_subset"]["sweep_configurations"], 1);
+}
+
+// A FEM run without failure outside the sweep's configurations (configuration 1 at the
+// first E/Cn) and one of the sweep (configuration 0 at 5e5): both counted by the budget
+// verdict, which fails the campaign.
+TEST(FemSubset, RunsWithoutFailureAreCountedOnEveryConfigurationOfTheFem) {
+  const CampaignSummary s = subset_summary([](LoadedRun& r) {
+    const bool outside_sweep = r.job.method == "fem" && r.job.primary &&
+                               r.job.run.configuration == 1 && r.job.run.theta_deg == 0;
+    const bool in_sweep = r.job.method == "fem" && r.job.young_over_cn == 5e5;
+    if (outside_sweep || (in_sweep && r.job.run.theta_deg == 90)) {
+      r.analysis.peak_found = false;
+      r.criterion = "none";
+    }
+  });
+  const Verdict* budget = nullptr;
+  for (const Verdict& v : s.verdicts) {
+    if (v.check == "every run failed within its budget" && v.where == "fem") budget = &v;
+  }
+  ASSERT_NE(budget, nullptr);
+  EXPECT_EQ(budget->value, 2.0);
+  EXPECT_FALSE(s.verdict_passed);
 }
 
 }  // namespace
