@@ -251,7 +251,8 @@ void weibull_rows(const CampaignSummary& s, RowBuilder& b) {
         [&](const std::string& method) {
           const MethodCurve* one = curve_at(s, 1, method);
           const MethodCurve* last = curve_at(s, eta_max, method);
-          if (one == nullptr || last == nullptr || eta_max <= 1) return ReproductionValue{};
+          if (one == nullptr || last == nullptr) return ReproductionValue{};  // not run
+          if (eta_max <= 1) return value_of(kMissing);                        // one eta: no trend
           const ReproductionValue a = least_squares_m(one->weibull);
           const ReproductionValue z = least_squares_m(last->weibull);
           return a.status == "value" && z.status == "value" ? value_of(z.value / a.value)
