@@ -2,11 +2,12 @@
 // (campaign_summary.hpp), stage by stage: load every job's result.json and analyse the
 // run (run_analysis.hpp); per eta and method the mean and spread of every per-run
 // quantity against theta, theta_c with its bootstrap interval, Weibull fits (least squares
-// and MLE) per eta and pooled, Hiramatsu sigma_c/Cn; the FEM E/Cn sweep; per (eta, theta)
-// the FEM/DEM strength ratio and per eta the theta_c difference; the verdicts against the
-// campaign's tolerances; the paper's observations beside ours. Built from the files alone
-// (no paths outside the campaign, no timings), so a resumed or differently parallelised
-// campaign gives the same summary.
+// and MLE, with bootstrap intervals) per eta and pooled, Hiramatsu sigma_c/Cn; the FEM
+// E/Cn sweep; per (eta, theta) the FEM/DEM strength ratio and per eta the theta_c
+// difference (where both methods ran); the verdicts against the campaign's tolerances;
+// the paper's observations beside ours and the reproduction table. Built from the files
+// alone (no paths outside the campaign, no timings), so a resumed or differently
+// parallelised campaign gives the same summary.
 #pragma once
 
 #include <filesystem>
