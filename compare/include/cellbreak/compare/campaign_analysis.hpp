@@ -2,11 +2,12 @@
 // (campaign_summary.hpp), stage by stage: load every job's result.json and analyse the
 // run (run_analysis.hpp); per eta and method the mean and spread of every per-run
 // quantity against theta, theta_c with its bootstrap interval, Weibull fits (least squares
-// and MLE) per eta and pooled, Hiramatsu sigma_c/Cn; the FEM E/Cn sweep; per (eta, theta)
-// the FEM/DEM strength ratio and per eta the theta_c difference; the verdicts against the
-// campaign's tolerances; the paper's observations beside ours. Built from the files alone
-// (no paths outside the campaign, no timings), so a resumed or differently parallelised
-// campaign gives the same summary.
+// and MLE, with bootstrap intervals) per eta and pooled, Hiramatsu sigma_c/Cn; the FEM
+// E/Cn sweep; per (eta, theta) the FEM/DEM strength ratio and per eta the theta_c
+// difference (where both methods ran); the verdicts against the campaign's tolerances;
+// the paper's observations beside ours and the reproduction table. Built from the files
+// alone (no paths outside the campaign, no timings), so a resumed or differently
+// parallelised campaign gives the same summary.
 #pragma once
 
 #include <filesystem>
@@ -22,7 +23,12 @@ CampaignSummary analyse_campaign(const CampaignSpec& spec, const std::filesystem
 // The stages, each reading only what the previous ones produced.
 std::vector<LoadedRun> load_runs(const CampaignSpec& spec, const std::filesystem::path& root);
 std::vector<EtaCurves> eta_curves(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
-WeibullSummary weibull_summary(const std::vector<double>& strengths);
+// by_configuration[c]: the strengths of configuration c (the fits use them all, the
+// intervals resample the configurations).
+WeibullSummary weibull_summary(const std::vector<std::vector<double>>& by_configuration);
+// Per method, every eta together (configuration c of each eta in group c).
+std::map<std::string, WeibullSummary> pooled_weibull(const CampaignSpec& spec,
+                                                     const std::vector<EtaCurves>& per_eta);
 std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
 // Fills strength_ratio and theta_c_difference (both methods only).
 void add_cross_method_metrics(CampaignSummary& summary);
