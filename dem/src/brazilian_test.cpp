@@ -48,6 +48,13 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
                                  source, s.load_increment, s.max_load_increment));
   }
   if (s.quiet_iterations < 1) throw InputError(source + ": quiet iterations must be >= 1");
+  if (s.simulation.threads > s.simulation.sweep_parts) {
+    // The threads sweep the independent parts; more threads than parts would sit idle.
+    throw InputError(fmt::format(
+        "{}: threads ({}) exceed the sweep parts ({}): give --sweep-parts at least the thread "
+        "count (the parts set the sweep order, the threads do not)",
+        source, s.simulation.threads, s.simulation.sweep_parts));
+  }
   positive(s.equilibrium_tolerance, "equilibrium tolerance");
   positive(s.travel_fraction, "travel fraction");
   if (!(s.simulation.theta >= 0.5 && s.simulation.theta <= 1.0)) {

@@ -77,6 +77,16 @@ TEST_F(DemCli, NegativeTimeStep) {
   EXPECT_FALSE(fs::exists(out()));
 }
 
+TEST_F(DemCli, MoreThreadsThanSweepPartsIsRefused) {
+  // The threads sweep the parts: --threads 2 alone would leave one idle, silently.
+  const Outcome o = run(sample() + " -o " + out() + " --threads 2");
+  expect_one_line_error(o, "--sweep-parts");
+  EXPECT_EQ(o.status, 2);
+  EXPECT_EQ(lines(o.err), 1);
+  EXPECT_FALSE(fs::exists(out()));
+  EXPECT_EQ(run(sample() + " -o " + out() + " --threads 2 --sweep-parts 2 --dry-run").status, 0);
+}
+
 TEST_F(DemCli, NonPositiveTolerance) {
   const Outcome o = run(sample() + " -o " + out() + " --tolerance 0");
   expect_one_line_error(o, "tolerance");
