@@ -3,17 +3,15 @@
 // Options are bound to fem::FemParameters (its defaults) and carry their ranges; the
 // options, the sample and the output directory are checked before MPI starts. Exit 3 when
 // Newton failed at the smallest step or the state became non-finite.
-#include <cstdio>
 #include <cstdlib>
-#include <filesystem>
 #include <memory>
 #include <string>
 
-#include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/fem/fem_parameters.hpp"
 #include "cellbreak/meshes/quantity_range.hpp"
-#include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "commands.hpp"
+#include "fem_module.hpp"
 #include "numeric_option.hpp"
 #include "run_directory.hpp"
 
@@ -139,22 +137,8 @@ void add_fem_command(CLI::App& app, int& status) {
       status = 0;
       return;
     }
-    const fem::MpiSession mpi;
-    const meshes::Result result =
-        fem::run_brazilian(sample, options->parameters, options->output, options->sample);
-    if (mpi.rank() == 0)
-      std::printf("fem: %s, Fc = %.6g N, sigma_c/Cn = %.4f at step %d; %s\n",
-                  meshes::to_string(result.stop_reason), result.peak.force,
-                  result.peak.sigma_c_over_cn, result.peak.step,
-                  (std::filesystem::path(options->output) / "result.json").c_str());
-    if (meshes::is_solver_failure(result.stop_reason) && mpi.rank() == 0) {
-      const bool newton = result.stop_reason == meshes::StopReason::kNewtonFailed;
-      std::fprintf(stderr, "cellbreak: fem: %s: %s; the result holds the last converged state\n",
-                   options->sample.c_str(),
-                   newton ? "Newton failed at the smallest load step"
-                          : "a non-finite number in the solution");
-    }
-    status = meshes::is_solver_failure(result.stop_reason) ? 3 : 0;
+    // The FEM (deal.II, PETSc, MPI) is loaded only now, for a run.
+    status = load_fem_module().run(sample, options->parameters, options->output, options->sample);
   });
 }
 

@@ -2,9 +2,16 @@
 # includes stay in src/: the public headers are plain C++ so app/ and tests compile fast.
 find_package(deal.II 9.4 REQUIRED HINTS ${DEAL_II_DIR} /usr/share/deal.II/cmake /usr/share/cmake/deal.II)
 
+# The options and their checks: plain C++, so that `cellbreak` checks `fem` options (and its
+# --dry-run) without loading deal.II.
+add_library(cellbreak_fem_parameters STATIC src/fem_parameters.cpp)
+target_include_directories(cellbreak_fem_parameters PUBLIC include)
+target_link_libraries(cellbreak_fem_parameters PUBLIC cellbreak_meshes nlohmann_json::nlohmann_json)
+set_target_properties(cellbreak_fem_parameters PROPERTIES POSITION_INDEPENDENT_CODE ON)
+cellbreak_warnings(cellbreak_fem_parameters)
+
 add_library(cellbreak_fem
   src/interface_law.cpp
-  src/fem_parameters.cpp
   src/mpi_session.cpp
   src/discretisation.cpp
   src/face_pairs.cpp
@@ -27,6 +34,16 @@ list(REMOVE_ITEM cellbreak_deal_ii_includes /usr/include)
 target_include_directories(cellbreak_fem SYSTEM PRIVATE ${cellbreak_deal_ii_includes})
 target_compile_definitions(cellbreak_fem PRIVATE ${DEAL_II_USER_DEFINITIONS})
 target_link_libraries(cellbreak_fem
-  PUBLIC cellbreak_meshes nlohmann_json::nlohmann_json
+  PUBLIC cellbreak_fem_parameters cellbreak_meshes nlohmann_json::nlohmann_json
   PRIVATE ${DEAL_II_LIBRARIES_RELEASE} fmt::fmt)
+set_target_properties(cellbreak_fem PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cellbreak_warnings(cellbreak_fem)
+
+# `cellbreak fem` as a module the executable loads only for a run
+# (cellbreak/fem/fem_command_entry.hpp says why), beside the executable.
+add_library(cellbreak_fem_module MODULE src/fem_command_entry.cpp)
+target_link_libraries(cellbreak_fem_module PRIVATE cellbreak_fem fmt::fmt)
+set_target_properties(cellbreak_fem_module PROPERTIES
+  OUTPUT_NAME cellbreak_fem_module
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)
+cellbreak_warnings(cellbreak_fem_module)

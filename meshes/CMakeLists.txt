@@ -25,4 +25,6 @@ target_include_directories(cellbreak_meshes PUBLIC include PRIVATE src)
 target_link_libraries(cellbreak_meshes
   PUBLIC nlohmann_json::nlohmann_json
   PRIVATE CGAL::CGAL Eigen3::Eigen fmt::fmt ${VTK_LIBRARIES})
+# Position-independent: also linked into the FEM module (fem/CMakeLists.txt).
+set_target_properties(cellbreak_meshes PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cellbreak_warnings(cellbreak_meshes)
