@@ -35,6 +35,7 @@ constexpr QuantityRange kImplexTolerance{0.0, 1e6};
 constexpr QuantityRange kMaxSteps{1.0, 1e7, false, false, true};
 constexpr QuantityRange kMaxCuts{0.0, 40.0, false, false, true};
 constexpr QuantityRange kMaxNewton{1.0, 1000.0, false, false, true};
+constexpr QuantityRange kCorrectorIterations{1.0, 100.0, false, false, true};
 constexpr QuantityRange kNewtonTolerance{1e-11, 1.0};
 constexpr QuantityRange kStopFraction{0.01, 0.99};
 constexpr QuantityRange kSplitFraction{0.001, 0.5};
@@ -81,7 +82,12 @@ void add_fem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--solver", p.solver, "Linear solver: mumps or cg-amg")->capture_default_str();
   cmd->add_option("--integration", p.integration,
-                  "Interface law: implex (extrapolated in the step) or implicit")
+                  "Interface law: implex (extrapolated in the step), implex-corrected (IMPL-EX "
+                  "predictor, implicit corrector) or implicit")
+      ->capture_default_str();
+  add_quantity(cmd, "--corrector-iterations", p.corrector_iterations,
+               "implex-corrected: Newton iterations of the implicit corrector before a cut",
+               kCorrectorIterations)
       ->capture_default_str();
   cmd->add_option("--reuse-factorization", p.reuse_factorization,
                   "Keep the tangent's factorisation until the tangent changes: on or off")

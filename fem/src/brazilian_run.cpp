@@ -27,6 +27,10 @@
 namespace cellbreak::fem {
 namespace {
 
+// implex-corrected: halvings of a step whose implicit corrector does not converge before the
+// IMPL-EX predictor's state is kept for it.
+constexpr int kCorrectorCuts = 3;
+
 struct CurveRow {
   int step = 0;
   double lambda = 0.0;
@@ -225,6 +229,7 @@ class BrazilianRun {
     double increment = nominal_;
     int consecutive_cuts = 0;
     int rejects = 0;
+    int corrector_cuts_in_a_row = 0;
     while (step_ < parameters_.max_steps) {
       model_.set_step_size(increment);
       const NewtonReport report =
@@ -239,6 +244,15 @@ class BrazilianRun {
         increment *= 0.5;
         continue;
       }
+      // implex-corrected: a corrector that cycles is cut like a failed Newton, a few times
+      // in a row; then the step keeps the IMPL-EX predictor's state (counted).
+      if (report.corrector_failed && corrector_cuts_in_a_row < kCorrectorCuts) {
+        model_.revert();
+        ++corrector_cuts_;
+        ++corrector_cuts_in_a_row;
+        increment *= 0.5;
+        continue;
+      }
       const StepDecision decision = decide_step(targets_, step_indicators(), increment, rejects);
       if (!decision.accept) {
         step_log_.pop_back();
@@ -249,6 +263,8 @@ class BrazilianRun {
         continue;
       }
       rejects = 0;
+      corrector_cuts_in_a_row = 0;
+      if (report.corrector_failed) ++implex_fallback_steps_;
       if (decision.limiting >= 0) ++limited_by_[static_cast<std::size_t>(decision.limiting)];
       model_.commit();
       ++step_;
@@ -312,6 +328,7 @@ class BrazilianRun {
                        {"implex_error", targets_.target.implex_error},
                        {"max_consecutive_rejects", targets_.max_rejects},
                        {"first_increment", nominal_}};
+    result.solver_settings["corrector_cuts"] = kCorrectorCuts;
     result.solver_statistics =
         nlohmann::json{{"dofs", model_.n_dofs()},
                        {"load_steps", last_step},
@@ -321,6 +338,12 @@ class BrazilianRun {
                        {"rejected_steps", rejected_steps_},
                        {"steps_limited_by", limited_by_json()},
                        {"implex_error", implex_error_json()},
+                       {"corrector",
+                        {{"runs", stats.corrector_runs},
+                         {"solves", stats.corrector_solves},
+                         {"failures", stats.corrector_failures},
+                         {"step_cuts", corrector_cuts_},
+                         {"implex_steps_kept", implex_fallback_steps_}}},
                        {"linear_solves", stats.linear_solves},
                        {"linear_iterations", stats.linear_iterations},
                        {"residual_assemblies", stats.residual_assemblies},
@@ -402,6 +425,8 @@ class BrazilianRun {
   std::vector<std::pair<int, meshes::PvdEntry>> pvd_;  // (step, entry)
   double platen_work_ = 0.0;
   int step_cuts_ = 0;
+  int corrector_cuts_ = 0;         // steps cut because the implicit corrector cycled
+  int implex_fallback_steps_ = 0;  // steps kept with the IMPL-EX predictor's state
   int rejected_steps_ = 0;
   std::array<int, kStepIndicatorCount> limited_by_{};
   struct StepLogEntry {

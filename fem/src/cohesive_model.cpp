@@ -46,7 +46,8 @@ struct CohesiveModel::Impl {
   void setup_system(const ModelSetup& setup);
   void assemble_system(bool with_matrix);
   void solve(const Vector<double>& rhs, Vector<double>& solution);
-  NewtonReport newton(bool lateral, double expansion);
+  NewtonReport newton(bool lateral, double expansion, int max_solves, bool accept_start);
+  NewtonReport load_step(bool lateral, double expansion);
   void apply_edge_values();
   bool residual_ok(double norm) const {
     return std::isfinite(norm) && norm <= parameters.newton_tolerance * force_scale;
@@ -60,6 +61,9 @@ struct CohesiveModel::Impl {
   double force_scale = 1.0;  // N: Newton converges when |residual| <= tolerance * force_scale
   double grounding = 0.0;    // tiny diagonal added to the tangent only (floating fragments)
   bool implex = true;
+  bool corrected = false;  // implex-corrected: an implicit corrector after the IMPL-EX Newton
+  InterfaceStepMeasure predictor_measure;  // the IMPL-EX predictor's, when corrected
+  bool measure_from_predictor = false;
   bool reuse = true;  // keep the tangent and its factorisation while the matrix is unchanged
 
   Discretisation discretisation;
@@ -93,7 +97,8 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
     : parameters(setup.parameters),
       material(setup.material),
       bonds(setup.bonds),
-      implex(setup.parameters.integration == "implex"),
+      implex(setup.parameters.integration != "implicit"),
+      corrected(setup.parameters.integration == "implex-corrected"),
       reuse(setup.parameters.reuse_factorization == "on"),
       discretisation(setup.mesh, setup.parameters.degree, setup.single_grain),
       bulk(discretisation, plane_stress_tensor(material.young, material.poisson),
@@ -158,7 +163,10 @@ void CohesiveModel::Impl::apply_edge_values() {
 // contact open/closed, stick/slip) can make full steps cycle between two active sets; a
 // step that raises the residual norm is halved (up to four times) before the next solve.
 // Lateral control borders the system with the constraint on the lateral expansion.
-NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
+// accept_start: the starting iterate may already be the solution (the corrector starts from
+// a converged state); otherwise at least one solve is made.
+NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max_solves,
+                                         bool accept_start) {
   NewtonReport report;
   Vector<double> step;
   Vector<double> b;
@@ -177,7 +185,7 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
       return report;
     }
     const double gap = lateral ? u[right] - u[left] + control_weight * lambda - expansion : 0.0;
-    if (solves > 0 && residual_ok(report.residual) &&
+    if ((solves > 0 || accept_start) && residual_ok(report.residual) &&
         std::abs(gap) <= 1e-9 * std::abs(expansion) + 1e-300) {
       report.converged = true;
       return report;
@@ -189,7 +197,7 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
       ++halvings;
       continue;
     }
-    if (solves == parameters.max_newton) break;
+    if (solves == max_solves) break;
     previous = report.residual;
     halvings = 0;
     fraction = 1.0;
@@ -208,6 +216,40 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion) {
     lambda += step_lambda;
     ++solves;
   }
+  return report;
+}
+
+// One load step. implex-corrected: the IMPL-EX Newton (constant tangent, no switching) is
+// the predictor; from its converged state Newton continues on the implicit return mapping of
+// the points intact at the step's start, with its consistent tangent (the reuse sees the
+// changed point tangents and refactors). The predictor is close to the implicit solution,
+// so few points switch; a corrector that does not converge within corrector_iterations
+// leaves the predictor's state as the trial, reported, for the caller to cut or keep.
+NewtonReport CohesiveModel::Impl::load_step(bool lateral, double expansion) {
+  interfaces->set_implicit_intact(false);
+  measure_from_predictor = false;
+  NewtonReport report = newton(lateral, expansion, parameters.max_newton, false);
+  if (!corrected || !report.converged) return report;
+  predictor_measure = interfaces->step_measure();
+  measure_from_predictor = true;
+  const Vector<double> u_predictor = u;
+  const double lambda_predictor = lambda;
+  ++statistics.corrector_runs;
+  interfaces->set_implicit_intact(true);
+  const NewtonReport corrector = newton(lateral, expansion, parameters.corrector_iterations, true);
+  statistics.corrector_solves += corrector.iterations;
+  report.iterations += corrector.iterations;
+  report.corrector_iterations = corrector.iterations;
+  if (corrector.converged) {
+    report.residual = corrector.residual;
+    return report;
+  }
+  ++statistics.corrector_failures;
+  report.corrector_failed = true;
+  u = u_predictor;
+  lambda = lambda_predictor;
+  interfaces->set_implicit_intact(false);
+  assemble_system(false);  // the predictor's trial state again
   return report;
 }
 
@@ -273,12 +315,12 @@ NewtonReport CohesiveModel::solve_displacement(double lambda) {
   auto& m = *impl_;
   m.lambda = lambda;
   if (!m.platen_loading) m.apply_edge_values();
-  return m.newton(false, 0.0);
+  return m.load_step(false, 0.0);
 }
 
 NewtonReport CohesiveModel::solve_lateral(double target, double weight) {
   impl_->control_weight = weight;
-  return impl_->newton(true, target);
+  return impl_->load_step(true, target);
 }
 
 double CohesiveModel::control_value(double weight) const {
@@ -298,6 +340,8 @@ void CohesiveModel::revert() {
   auto& m = *impl_;
   m.u = m.u_committed;
   m.lambda = m.lambda_committed;
+  m.interfaces->set_implicit_intact(false);
+  m.measure_from_predictor = false;
   m.assemble_system(false);
 }
 
@@ -408,8 +452,15 @@ void CohesiveModel::restore(const ModelSnapshot& s) {
   revert();
 }
 
+// After a corrector the trial is implicit: IMPL-EX's error is the predictor's.
 InterfaceStepMeasure CohesiveModel::interface_step_measure() const {
-  return impl_->interfaces->step_measure();
+  const auto& m = *impl_;
+  InterfaceStepMeasure measure = m.interfaces->step_measure();
+  if (m.measure_from_predictor) {
+    measure.implex_error = m.predictor_measure.implex_error;
+    measure.implex_error_max = m.predictor_measure.implex_error_max;
+  }
+  return measure;
 }
 
 }  // namespace cellbreak::fem

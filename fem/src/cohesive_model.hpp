@@ -33,8 +33,12 @@ struct ModelSetup {
 
 struct NewtonReport {
   bool converged = false;
-  int iterations = 0;
+  int iterations = 0;     // linear solves of the step (predictor and corrector)
   double residual = 0.0;  // final residual norm, N
+  // --integration implex-corrected, after a converged IMPL-EX predictor: the corrector's
+  // solves, and whether it failed (then the trial state is the predictor's, IMPL-EX).
+  int corrector_iterations = 0;
+  bool corrector_failed = false;
 };
 
 struct InterfaceTotals {
@@ -72,6 +76,9 @@ struct SolverStatistics {
   long tangent_assemblies = 0;   // full assemblies of the tangent
   long tangent_updates = 0;      // updates of the kept tangent where some point changed
   long factorizations = 0;       // MUMPS factorisations (cg-amg: AMG hierarchies)
+  long corrector_runs = 0;       // implex-corrected: correctors started (predictor converged)
+  long corrector_solves = 0;     // their linear solves (0 when the predictor was implicit)
+  long corrector_failures = 0;   // correctors that did not converge
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
 };

@@ -25,8 +25,12 @@ void validate(const FemParameters& p) {
   require(std::isfinite(p.viscosity) && p.viscosity >= 0.0, "--viscosity must be >= 0");
   require(p.solver == "mumps" || p.solver == "cg-amg",
           "--solver must be mumps or cg-amg, got '" + p.solver + "'");
-  require(p.integration == "implex" || p.integration == "implicit",
-          "--integration must be implex or implicit, got '" + p.integration + "'");
+  require(
+      p.integration == "implex" || p.integration == "implex-corrected" ||
+          p.integration == "implicit",
+      "--integration must be implex, implex-corrected or implicit, got '" + p.integration + "'");
+  require(p.corrector_iterations >= 1 && p.corrector_iterations <= 100,
+          "--corrector-iterations must be in [1, 100]");
   require(p.reuse_factorization == "on" || p.reuse_factorization == "off",
           "--reuse-factorization must be on or off, got '" + p.reuse_factorization + "'");
   require(p.steps_to_peak >= 2, "--steps-to-peak must be >= 2");
@@ -60,6 +64,7 @@ nlohmann::json to_json(const FemParameters& p) {
                         {"viscosity", p.viscosity},
                         {"solver", p.solver},
                         {"integration", p.integration},
+                        {"corrector_iterations", p.corrector_iterations},
                         {"reuse_factorization", p.reuse_factorization},
                         {"steps_to_peak", p.steps_to_peak},
                         {"step_growth", p.step_growth},

@@ -103,12 +103,24 @@ void InterfaceTerms::evaluate_points(std::size_t p, const std::vector<Vector<dou
     const double jy = side1[r][1] - side0[q][1];
     const double jump_n = jx * nx + jy * ny;
     const double jump_t = jx * tx + jy * ty;
-    if (implex_)
+    if (implex_ && !(implicit_intact_ && implicit_point_[k]))
       trial_[k] =
           evaluate_interface_point_implex(law_, committed_[k], previous_[k], ratio, jump_n, jump_t);
     else
       trial_[k] = evaluate_interface_point(law_, committed_[k], jump_n, jump_t);
   }
+}
+
+// The corrector integrates implicitly the points intact at the step's start whose predictor
+// state is still before the drop; points in the drop or breaking in the step keep IMPL-EX.
+void InterfaceTerms::set_implicit_intact(bool on) {
+  implicit_intact_ = on;
+  if (!on) return;
+  const double w1 = drop_start_work(law_);
+  implicit_point_.assign(trial_.size(), 0);
+  for (std::size_t k = 0; k < trial_.size(); ++k)
+    implicit_point_[k] =
+        !committed_[k].broken && !trial_[k].state.broken && trial_[k].state.w <= w1;
 }
 
 // Full tangent: every pair's local matrix. Update: only the pairs with a point whose tangent
@@ -317,7 +329,7 @@ InterfaceStepMeasure InterfaceTerms::step_measure() const {
           std::max(m.max_plastic_increment, std::abs(r.state.plastic_n - c.plastic_n) +
                                                 std::abs(r.state.plastic_t - c.plastic_t));
     }
-    if (!implex_) continue;
+    if (!implex_ || implicit_intact_) continue;
     const InterfaceResponse implicit =
         evaluate_interface_point(law_, c, r.state.jump_n, r.state.jump_t);
     const double error = std::hypot(r.sigma - implicit.sigma, r.tau - implicit.tau);

@@ -44,6 +44,11 @@ class InterfaceTerms {
                  bool implex, bool symmetric_tangent);
 
   const std::vector<FacePair>& pairs() const { return pairs_; }
+  // IMPL-EX only, the corrector of --integration implex-corrected: while on, the points that
+  // the current trial (the converged predictor) leaves intact and before the drop take the
+  // implicit return mapping with its consistent tangent; points in the drop, breaking in the
+  // step or broken keep IMPL-EX (traction and friction). The set is fixed when switched on.
+  void set_implicit_intact(bool on);
   const InterfaceLaw& law() const { return law_; }
 
   // Every rank evaluates every point at u (the state stays replicated and identical) and adds
@@ -81,6 +86,8 @@ class InterfaceTerms {
   InterfacePoints points_;
   InterfaceLaw law_;
   bool implex_ = true;
+  bool implicit_intact_ = false;
+  std::vector<char> implicit_point_;  // corrector: the points it integrates implicitly
   // CG needs a symmetric positive tangent: with --solver cg-amg the sliding friction's
   // coupling of the tangential force to the normal jump (non-symmetric) is left out of the
   // Newton matrix; the residual is unchanged, so converged states are too.

@@ -17,9 +17,13 @@ struct FemParameters {
   double drop_fraction = 0.3;    // dissipation of the linear drop, in units of Gc / 2
   double viscosity = 0.0;        // Gao-Bower viscous traction viscosity * K * (jump increment)
   std::string solver = "mumps";  // "mumps" (direct) or "cg-amg" (CG + BoomerAMG)
-  // "implex" (interface law extrapolated within a step, implicit update on commit) or
-  // "implicit" (backward-Euler return mapping inside Newton).
+  // "implex" (interface law extrapolated within a step, implicit update on commit),
+  // "implex-corrected" (IMPL-EX Newton as predictor, then Newton on the implicit return
+  // mapping from its converged state: the committed equilibrium is the implicit one) or
+  // "implicit" (backward-Euler return mapping inside Newton from the step's start).
   std::string integration = "implex";
+  // implex-corrected: Newton iterations of the implicit corrector before the step is cut.
+  int corrector_iterations = 8;
   // "on": keep the tangent and its factorisation (or AMG hierarchy) while no interface or
   // platen point changed its tangent, update only the changed terms; "off": assemble and
   // factor at every Newton iteration (for comparison). Same results either way.
