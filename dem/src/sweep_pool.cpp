@@ -9,6 +9,14 @@ namespace {
 // give away a whole time slice (milliseconds) while the other thread waits for us.
 constexpr int kSpins = 20000;
 
+// One turn of a spin-wait: the CPU's pause hint, so that a spinning thread gives the core's
+// execution resources (and, on a hyperthreaded core, its sibling) to the thread doing work.
+inline void spin_pause() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
 }  // namespace
 
 SweepPool::SweepPool(int threads) {
@@ -28,7 +36,10 @@ void SweepPool::work(int t) {
     int waited = 0;
     std::uint32_t g;
     while ((g = generation_.load(std::memory_order_acquire)) == seen) {
-      if (++waited < kSpins) continue;
+      if (++waited < kSpins) {
+        spin_pause();
+        continue;
+      }
       generation_.wait(seen, std::memory_order_acquire);
     }
     seen = g;
@@ -50,7 +61,11 @@ void SweepPool::run(const std::function<void(int)>& job) {
   job(0);
   int waited = 0;
   for (int left; (left = pending_.load(std::memory_order_acquire)) != 0;) {
-    if (++waited > kSpins) pending_.wait(left, std::memory_order_acquire);
+    if (++waited > kSpins) {
+      pending_.wait(left, std::memory_order_acquire);
+    } else {
+      spin_pause();
+    }
   }
 }
 
