@@ -1,6 +1,7 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 
 #include <fstream>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -62,9 +63,13 @@ std::vector<LoadedRun> load_runs(const CampaignSpec& spec, const fs::path& root)
 }
 
 CampaignSummary analyse_campaign(const CampaignSpec& spec, const fs::path& root) {
+  return summarise_runs(spec, load_runs(spec, root));
+}
+
+CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> runs) {
   CampaignSummary s;
   s.spec = spec;
-  s.runs = load_runs(spec, root);
+  s.runs = std::move(runs);
   for (const LoadedRun& r : s.runs) s.failed += r.ok ? 0 : 1;
   s.per_eta = eta_curves(spec, s.runs);
   s.pooled_weibull = pooled_weibull(spec, s.per_eta);

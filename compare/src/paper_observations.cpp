@@ -41,24 +41,6 @@ double least_squares_m(const WeibullSummary* w) {
   return w != nullptr && w->least_squares ? w->least_squares->m : kMissing;
 }
 
-// Mean axial distance (deg) of a direction from the cells' long axis, which the sample
-// rotation puts at 90 - theta degrees (clockwise rotation, the paper's convention).
-double distance_from_cell_axis(const CampaignSummary& s, const std::string& method,
-                               double ThetaPoint::*direction) {
-  std::vector<double> distances;
-  for (const EtaCurves& e : s.per_eta) {
-    const MethodCurve* m = e.find(method);
-    if (e.eta <= 1 || m == nullptr) continue;
-    for (const ThetaPoint& p : m->curve) {
-      const double v = p.*direction;
-      if (!std::isfinite(v)) continue;
-      const double d = std::fmod(std::abs(v - (90.0 - p.theta_deg)), 180.0);
-      distances.push_back(std::min(d, 180.0 - d));
-    }
-  }
-  return stats_of(distances).mean;
-}
-
 void add_run_observations(const CampaignSummary& s, const std::string& method,
                           std::vector<Observation>& out) {
   std::vector<double> ratio, energy;
@@ -124,6 +106,23 @@ std::vector<Observation> paper_observations(const CampaignSummary& s) {
   std::vector<Observation> out;
   for (const std::string& method : s.spec.methods) add_method_observations(s, method, out);
   return out;
+}
+
+// 90 - theta: the sample rotation is clockwise (the paper's convention).
+double distance_from_cell_axis(const CampaignSummary& s, const std::string& method,
+                               double ThetaPoint::*direction) {
+  std::vector<double> distances;
+  for (const EtaCurves& e : s.per_eta) {
+    const MethodCurve* m = e.find(method);
+    if (e.eta <= 1 || m == nullptr) continue;
+    for (const ThetaPoint& p : m->curve) {
+      const double v = p.*direction;
+      if (!std::isfinite(v)) continue;
+      const double d = std::fmod(std::abs(v - (90.0 - p.theta_deg)), 180.0);
+      distances.push_back(std::min(d, 180.0 - d));
+    }
+  }
+  return stats_of(distances).mean;
 }
 
 }  // namespace cellbreak::compare

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_summary.hpp"
 
 namespace cellbreak::compare {
@@ -132,23 +133,6 @@ double prefactor(const MethodCurve& m) {
     v.push_back(p.z_star.mean * p.mean_f_n.mean * p.mean_branch_length.mean);
   }
   return stats_of(v).mean;
-}
-
-// Mean axial distance (deg) of a direction from the cells' long axis, 90 - theta.
-double distance_from_cell_axis(const CampaignSummary& s, const std::string& method,
-                               double ThetaPoint::*direction) {
-  std::vector<double> distances;
-  for (const EtaCurves& e : s.per_eta) {
-    const MethodCurve* m = e.find(method);
-    if (e.eta <= 1 || m == nullptr) continue;
-    for (const ThetaPoint& p : m->curve) {
-      const double v = p.*direction;
-      if (!std::isfinite(v)) continue;
-      const double d = std::fmod(std::abs(v - (90.0 - p.theta_deg)), 180.0);
-      distances.push_back(std::min(d, 180.0 - d));
-    }
-  }
-  return stats_of(distances).mean;
 }
 
 class RowBuilder {

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <functional>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -114,13 +115,7 @@ CampaignSummary subset_summary(const std::function<void(LoadedRun&)>& edit = [](
     edit(r);
     s.runs.push_back(r);
   }
-  s.per_eta = eta_curves(s.spec, s.runs);
-  s.pooled_weibull = pooled_weibull(s.spec, s.per_eta);
-  s.fem_sweep = fem_sweep(s.spec, s.runs);
-  add_cross_method_metrics(s);
-  add_verdicts(s);
-  s.observations = paper_observations(s);
-  return s;
+  return summarise_runs(s.spec, std::move(s.runs));
 }
 
 TEST(FemSubset, CrossMethodNumbersOnlyWhereBothRan) {

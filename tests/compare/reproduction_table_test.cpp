@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include <nlohmann/json.hpp>
 
@@ -38,13 +39,7 @@ CampaignSummary u_shaped_campaign() {
     r.analysis.model.anisotropy_term = job.run.eta == 1 ? 1.0 : 1.3;
     s.runs.push_back(r);
   }
-  s.per_eta = eta_curves(s.spec, s.runs);
-  s.pooled_weibull = pooled_weibull(s.spec, s.per_eta);
-  s.fem_sweep = fem_sweep(s.spec, s.runs);
-  add_cross_method_metrics(s);
-  add_verdicts(s);
-  s.reproduction = reproduction_rows(s);
-  return s;
+  return summarise_runs(s.spec, std::move(s.runs));
 }
 
 const ReproductionRow& row(const CampaignSummary& s, const std::string& start,

@@ -19,6 +19,9 @@ namespace cellbreak::compare {
 
 // Every stage in order.
 CampaignSummary analyse_campaign(const CampaignSpec& spec, const std::filesystem::path& root);
+// Every stage after loading: curves, Weibull, sweep, cross-method metrics, verdicts,
+// observations, the reproduction table (analyse_campaign is load_runs then this).
+CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> runs);
 
 // The stages, each reading only what the previous ones produced.
 std::vector<LoadedRun> load_runs(const CampaignSpec& spec, const std::filesystem::path& root);
@@ -35,6 +38,10 @@ void add_cross_method_metrics(CampaignSummary& summary);
 // Fills verdicts and all_passed from the curves, the cross-method metrics and the runs.
 void add_verdicts(CampaignSummary& summary);
 std::vector<Observation> paper_observations(const CampaignSummary& summary);
+// Mean axial distance (deg) of a per-theta direction (e.g. the contact anisotropy's) from the
+// cells' long axis, which the sample rotation puts at 90 - theta; over eta > 1.
+double distance_from_cell_axis(const CampaignSummary& summary, const std::string& method,
+                               double ThetaPoint::*direction);
 
 inline constexpr const char* kSummaryFormat = "cellbreak-campaign-summary";
 
