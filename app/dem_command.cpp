@@ -53,6 +53,7 @@ constexpr QuantityRange kSteps{1.0, 1e9, false, false, true};
 constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
 constexpr QuantityRange kStep{0.0, 1e9, false, false, true};
 constexpr QuantityRange kThreads{1.0, 64.0, false, false, true};
+constexpr QuantityRange kSweepStreams{0.0, 64.0, false, false, true};
 constexpr QuantityRange kMaxLoadIncrement{1e-9, 1.0, false, false, false, true};  // 0: fixed
 constexpr QuantityRange kPlasticLoadIncrement{1e-9, 1.0};
 
@@ -282,6 +283,11 @@ void add_dem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   add_quantity(cmd, "--sweep-parts", s.simulation.sweep_parts,
                "Independent parts (strips) of the NLGS sweep", kThreads)
+      ->capture_default_str();
+  add_quantity(cmd, "--sweep-streams", s.simulation.sweep_streams,
+               "Runs of records taken in turn within each part (sets the sweep order; 1: the "
+               "build order; 0: the law's default, plateau 4, mohr-brittle 1)",
+               kSweepStreams)
       ->capture_default_str();
   cmd->add_option("--solve-local-problem", o->solve_file,
                   "Solve a --dump-local-problem FILE again with the same NLGS from its warm "

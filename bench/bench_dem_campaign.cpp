@@ -1,7 +1,8 @@
 // Projected DEM time of the paper's campaign (6 eta x 5 configurations x 19 theta = 570
 // runs at N0 = 400) from a stratified subset: every eta, theta in {0, 30, 60, 90},
 // configuration 0, each run to failure with the settings before 2026-12-16 (`fixed`: the
-// paper's fixed increment) and with today's defaults (`default`: the adaptive increment),
+// paper's fixed increment, the build-order sweep) and with today's defaults (`default`: the
+// adaptive increment, the law's sweep streams),
 // both on one thread, as a campaign runs them (`-j 2` runs two at once). The projection
 // weights each eta's mean wall time by its 5 x 19 runs. Prints every run and the two
 // projections (one core; a `-j 2` campaign takes about half).
@@ -35,7 +36,10 @@ int main(int argc, char** argv) {
         dem::BrazilianSettings s = dem::settings_from_sample(sample);
         s.simulation.law = law;
         s.write_files = false;
-        if (mode == 0) s.max_load_increment = 0.0;  // fixed
+        if (mode == 0) {  // fixed
+          s.max_load_increment = 0.0;
+          s.simulation.sweep_streams = 1;
+        }
         dem::BrazilianRunInfo info;
         const auto t0 = std::chrono::steady_clock::now();
         const meshes::Result r = dem::run_brazilian_test(sample, "generated", s, "", &info);

@@ -1,7 +1,9 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
-// run three times in the same process: `fixed` (the paper's fixed increment, the default
-// before 2026-12-16), `default` (today's defaults: the adaptive increment, one thread) and
-// `threads` (the defaults with the sweep in 2 parts on `threads` threads). Prints steps, NLGS
+// run `repeats` times in the same process: `fixed` (the paper's fixed increment and the
+// build-order sweep, the defaults before 2026-12-16), `adaptive` (the adaptive increment, the
+// build-order sweep: the defaults of 2026-12-16), `default` (today's defaults: the adaptive
+// increment, the law's sweep streams, one thread) and `threads` (the defaults with the sweep
+// in 2 parts on `threads` threads). Prints steps, NLGS
 // iterations per step, steps at the iteration cap (never silent), the strength, the CPU
 // time of the process and the ratios to `fixed`. Medians of `repeats` runs per mode.
 // Arguments: [largest N0 (400)] [threads (2)] [laws: plateau | mohr-brittle | both (plateau)]
@@ -89,7 +91,9 @@ int main(int argc, char** argv) {
         dem::BrazilianSettings defaults = dem::settings_from_sample(sample);
         defaults.simulation.law = law;
         defaults.write_files = false;
-        dem::BrazilianSettings fixed = defaults;
+        dem::BrazilianSettings adaptive = defaults;
+        adaptive.simulation.sweep_streams = 1;
+        dem::BrazilianSettings fixed = adaptive;
         fixed.max_load_increment = 0.0;
         dem::BrazilianSettings threaded = defaults;
         threaded.simulation.sweep_parts = 2;
@@ -98,6 +102,8 @@ int main(int argc, char** argv) {
                     dem::to_string(law));
         const Timed a = run(sample, fixed, repeats);
         print("fixed", a, nullptr);
+        const Timed d = run(sample, adaptive, repeats);
+        print("adaptive", d, &a);
         const Timed b = run(sample, defaults, repeats);
         print("default", b, &a);
         const Timed c = run(sample, threaded, repeats);

@@ -69,6 +69,10 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
     throw InputError(fmt::format("{}: sweep parts must lie in [1, 64] (got {})", source,
                                  s.simulation.sweep_parts));
   }
+  if (s.simulation.sweep_streams < 0 || s.simulation.sweep_streams > 64) {
+    throw InputError(fmt::format("{}: sweep streams must lie in [0, 64] (got {})", source,
+                                 s.simulation.sweep_streams));
+  }
   if (s.simulation.threads < 1 || s.simulation.threads > 64) {
     throw InputError(
         fmt::format("{}: threads must lie in [1, 64] (got {})", source, s.simulation.threads));
@@ -102,7 +106,8 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["parallel_sine"] = s.simulation.parallel_sine;
   j["viability_gap"] = s.simulation.viability_gap;
   j["scale_warm_start"] = s.simulation.scale_warm_start;
-  j["sweep_parts"] = s.simulation.sweep_parts;  // not threads: results do not depend on it
+  j["sweep_parts"] = s.simulation.sweep_parts;           // not threads: results do not depend on it
+  j["sweep_streams"] = sweep_streams_for(s.simulation);  // the law's default resolved
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
   j["lost_equilibrium_steps"] = s.lost_equilibrium_steps;

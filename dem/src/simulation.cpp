@@ -23,13 +23,30 @@ bool key_less(int a0, int b0, int fa0, int fb0, int a1, int b1, int fa1, int fb1
   return std::tie(a0, b0, fa0, fb0) < std::tie(a1, b1, fa1, fb1);
 }
 
+int interleaved_position(int j, int n, int streams) {
+  // Streams of sizes q + 1 (the first n mod S) and q, taken in turn: element i of stream s
+  // goes to i * S + s.
+  const int q = n / streams, rem = n % streams;
+  const int long_part = rem * (q + 1);
+  const int s = j < long_part ? j / (q + 1) : rem + (j - long_part) / q;
+  const int i = j < long_part ? j % (q + 1) : (j - long_part) % q;
+  return i * streams + s;
+}
+
 }  // namespace
+
+int sweep_streams_for(const SimulationSettings& settings) {
+  if (settings.sweep_streams != 0) return settings.sweep_streams;
+  return settings.law == BondLaw::kMohrBrittle ? 1 : 4;
+}
 
 Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& settings)
     : sample_(sample), settings_(settings) {
-  if (settings_.sweep_parts < 1 || settings_.sweep_parts > 64 || settings_.threads < 1 ||
-      settings_.threads > 64) {
-    throw std::invalid_argument("Simulation: sweep_parts and threads must lie in [1, 64]");
+  settings_.sweep_streams = sweep_streams_for(settings_);
+  if (settings_.sweep_parts < 1 || settings_.sweep_parts > 64 || settings_.sweep_streams < 1 ||
+      settings_.sweep_streams > 64 || settings_.threads < 1 || settings_.threads > 64) {
+    throw std::invalid_argument(
+        "Simulation: sweep_parts, sweep_streams and threads must lie in [1, 64]");
   }
   bodies_ = make_bodies(sample_, 1.0);
   const double platen_mass =
@@ -219,10 +236,14 @@ const WarmImpulse* Simulation::find_warm(const Interaction& k) const {
 }
 
 void Simulation::order_records_for_sweep() {
-  // Stable partition by part (sweep_parts = the tail): within a part the build order
-  // (bond points in sample order, then detected contacts in detection order), so with one
-  // part the sweep visits the bonds as an unpartitioned sweep would.
+  // Partition by part (sweep_parts = the tail). Within a part the build order (bond points
+  // in sample order, then detected contacts in detection order) is cut into sweep_streams
+  // consecutive runs whose records are taken in turn. Consecutive records of the build
+  // order share their bodies (the two points of a bond, the bonds of a cell), so each
+  // local solve would wait for the last one's impulse; records of distant runs rarely
+  // share one, and the processor overlaps their solves (docs/dem.md, "Sweep order").
   const int parts = settings_.sweep_parts;
+  const int streams = settings_.sweep_streams;
   std::vector<int>& count = part_end_;
   count.assign(parts + 1, 0);
   for (Interaction& k : unordered_) {
@@ -232,15 +253,21 @@ void Simulation::order_records_for_sweep() {
     k.part = pa == pb ? pa : parts;
     ++count[k.part];
   }
+  part_size_.assign(count.begin(), count.end());
+  part_begin_.resize(parts + 1);
   int begin = 0;
   for (int p = 0; p <= parts; ++p) {
-    const int n = count[p];
-    count[p] = begin;  // now the next free position of part p
-    begin += n;
+    part_begin_[p] = begin;
+    count[p] = 0;  // now the number of records of part p placed so far
+    begin += part_size_[p];
   }
   records_.resize(unordered_.size());
-  for (const Interaction& k : unordered_) records_[count[k.part]++] = k;
-  part_end_.pop_back();  // count[p] is now the end of part p; the tail ends at the end
+  for (const Interaction& k : unordered_) {
+    const int j = count[k.part]++;
+    records_[part_begin_[k.part] + interleaved_position(j, part_size_[k.part], streams)] = k;
+  }
+  for (int p = 0; p < parts; ++p) part_end_[p] = part_begin_[p] + part_size_[p];
+  part_end_.pop_back();  // the tail ends at the end
 }
 
 void Simulation::predict_configuration() {

@@ -54,8 +54,18 @@ struct SimulationSettings {
   // 1 (default): the unpartitioned order, bond points in sample order first. More parts
   // change the order, and the mohr-brittle strength with it (docs/dem.md).
   int sweep_parts = 1;
+  // Within each part the records are cut into this many runs of the build order, taken in
+  // turn (records 0, q, 2q, ... first). It sets the sweep order (recorded, like the parts):
+  // 4 lets the processor overlap four independent local solves where a record of the build
+  // order waits for the last one's impulse; 1 is the build order. 0: the law's default
+  // (sweep_streams_for), 4 for the plateau law, 1 for the mohr-brittle law, whose strength
+  // follows the sweep order (docs/dem.md, "Sweep order").
+  int sweep_streams = 0;
   int threads = 1;  // threads sweeping the parts; results do not depend on it
 };
+
+// The sweep streams a simulation uses: settings.sweep_streams, or the law's default when 0.
+int sweep_streams_for(const SimulationSettings& settings);
 
 // A force on a body growing linearly in time: f(t) = f0 + f1 t (fx, fy, moment).
 struct ExternalLoad {
@@ -177,6 +187,7 @@ class Simulation {
   std::vector<int> slot_;      // sweep slot of each body (cells by centroid x, then platens)
   std::vector<int> part_of_;   // sweep part of each body (sweep_parts for the platens)
   std::vector<int> part_end_;  // of the last step's records
+  std::vector<int> part_begin_, part_size_;  // scratch of order_records_for_sweep
   std::vector<SweepBody> sweep_bodies_;
   std::vector<Interaction> unordered_;
   std::unique_ptr<SweepPool> pool_;
