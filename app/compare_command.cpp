@@ -14,6 +14,7 @@
 #include "cellbreak/compare/campaign_runner.hpp"
 #include "cellbreak/compare/pair_comparison.hpp"
 #include "cellbreak/compare/report_writer.hpp"
+#include "cellbreak/compare/results_page.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
@@ -86,6 +87,7 @@ struct CampaignOptions {
   int threads = 1;
   bool retry_failed = false;
   bool dry_run = false;
+  std::vector<std::string> jobs;  // --job: only these, and no report
 };
 
 // "cellbreak 0.1.0 (git v0.1-12-gabcdef0)", the commit left out outside a git checkout.
@@ -96,9 +98,14 @@ std::string version_text() {
 
 // The report of a campaign directory from its files alone: the one path of `campaign`
 // (after its runs) and `report`. Returns the exit status (0 the verdict passes, 1 not).
-int report_campaign(const compare::CampaignSpec& spec, const fs::path& dir) {
+int report_campaign(const compare::CampaignSpec& spec, const fs::path& dir,
+                    const std::string& results_page = "") {
   const compare::CampaignSummary analysis = compare::analyse_campaign(spec, dir);
   const bool passed = compare::write_report(analysis, dir, version_text());
+  if (!results_page.empty()) {
+    compare::write_results_page(analysis, dir, results_page, version_text());
+    std::printf("results page: %s\n", (fs::path(results_page) / "index.html").string().c_str());
+  }
   print_verdicts(analysis.verdicts);
   int missing = 0;
   for (const compare::LoadedRun& r : analysis.runs) missing += r.error == "not run" ? 1 : 0;
@@ -113,6 +120,7 @@ int report_campaign(const compare::CampaignSpec& spec, const fs::path& dir) {
 
 struct ReportOptions {
   std::string directory;
+  std::string results_page;  // --results-page OUT
   bool dry_run = false;
 };
 
@@ -130,20 +138,33 @@ compare::CampaignSpec campaign_of_directory(const std::string& directory) {
 }
 
 int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOptions& o) {
+  const std::vector<compare::Job> jobs = compare::select_jobs(spec, o.jobs);
   if (o.dry_run) {
-    std::printf("campaign: %zu jobs, not run (--dry-run)\n", compare::campaign_jobs(spec).size());
+    std::printf("campaign: %zu jobs, not run (--dry-run)\n", jobs.size());
     return 0;
   }
   compare::RunnerOptions r;
   r.output = o.output;
   r.threads = o.threads;
   r.retry_failed = o.retry_failed;
+  r.only = o.jobs;
   compare::rank_from_environment(r.rank, r.ranks);
   const auto summary = compare::run_campaign(spec, r);
   if (r.rank != 0) return 0;
   std::fprintf(stderr, "campaign: %d jobs: %d found finished, %d run now ok, %d failed now\n",
                summary.jobs, summary.skipped, summary.succeeded, summary.failed);
-  return report_campaign(spec, r.output);
+  if (o.jobs.empty()) return report_campaign(spec, r.output);
+  // Some runs of the campaign only: no report (`cellbreak report DIR` renders it); the
+  // status says whether each of them finished ok.
+  int status = 0;
+  for (const compare::Job& j : jobs) {
+    bool ok = false;
+    const fs::path dir = compare::run_directory(r.output, j.run) / j.directory_name;
+    const bool done = compare::job_finished(dir, &ok);
+    std::printf("%s: %s\n", dir.string().c_str(), done && ok ? "ok" : "failed");
+    if (!(done && ok)) status = 3;
+  }
+  return status;
 }
 
 }  // namespace
@@ -180,6 +201,9 @@ void add_compare_commands(CLI::App& app, int& status) {
     cmd->add_option("-o,--output", o->output, "Campaign directory")->required();
     add_quantity(cmd, "-j,--jobs", o->threads, "Runs at a time", kJobs)->capture_default_str();
     cmd->add_flag("--retry-failed", o->retry_failed, "Run again the jobs recorded as failed");
+    cmd->add_option("--job", o->jobs,
+                    "Run only this job (repeatable; e.g. eta_1/config_0/theta_30/dem, the run "
+                    "table's names) and write no report");
     cmd->add_flag("--dry-run", o->dry_run,
                   "Read and check the campaign, count its jobs, run and write nothing");
     cmd->callback([o, &status] {
@@ -212,11 +236,19 @@ void add_compare_commands(CLI::App& app, int& status) {
     auto o = std::make_shared<ReportOptions>();
     cmd->add_option("CAMPAIGN_DIR", o->directory, "Campaign directory (holds campaign.json)")
         ->required();
+    cmd->add_option("--results-page", o->results_page,
+                    "Also write the results in a form to keep in a repository into this "
+                    "directory: summary.json, reproduction.md, campaign.json, the figures, a "
+                    "small index.html listing each run's regeneration command");
     cmd->add_flag("--dry-run", o->dry_run,
                   "Read and check the directory's campaign.json, write nothing");
     cmd->callback([o, &status] {
       const compare::CampaignSpec spec = campaign_of_directory(o->directory);
-      status = o->dry_run ? 0 : report_campaign(spec, o->directory);
+      if (!o->results_page.empty() &&
+          fs::weakly_canonical(o->results_page) == fs::weakly_canonical(o->directory)) {
+        throw InputError("--results-page: " + o->results_page + ": is the campaign directory");
+      }
+      status = o->dry_run ? 0 : report_campaign(spec, o->directory, o->results_page);
     });
   }
 }

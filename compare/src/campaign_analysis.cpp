@@ -24,7 +24,7 @@ std::string relative_to_root(const fs::path& dir, const std::string& file, const
 LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& root) {
   LoadedRun r;
   r.job = job;
-  r.label = run_label(job.run) + "/" + job.directory_name;
+  r.label = job_label(job);
   const fs::path dir = run_directory(root, job.run) / job.directory_name;
   bool ok = false;
   if (!job_finished(dir, &ok)) {

@@ -8,6 +8,10 @@ std::string run_label(const RunKey& run) {
   return fmt::format("eta_{}/config_{}/theta_{}", run.eta, run.configuration, run.theta_deg);
 }
 
+std::string job_label(const Job& job) {
+  return run_label(job.run) + "/" + job.directory_name;
+}
+
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run) {
   return root / fmt::format("eta_{}", run.eta) / fmt::format("config_{}", run.configuration) /
          fmt::format("theta_{}", run.theta_deg);

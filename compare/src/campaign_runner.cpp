@@ -5,6 +5,7 @@
 
 #include <cerrno>
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
@@ -312,6 +313,29 @@ void remove_stale_temporaries(const fs::path& root) {
 
 }  // namespace
 
+std::vector<Job> select_jobs(const CampaignSpec& spec, const std::vector<std::string>& only) {
+  std::vector<Job> jobs = campaign_jobs(spec);
+  if (only.empty()) return jobs;
+  std::vector<Job> chosen;
+  for (const std::string& name : only) {
+    const auto it =
+        std::find_if(jobs.begin(), jobs.end(), [&](const Job& j) { return job_label(j) == name; });
+    if (it == jobs.end()) {
+      throw InputError(fmt::format(
+          "--job {}: not a job of campaign {} (names: eta_E/config_C/theta_T/dem, .../fem, "
+          ".../fem_ecn_V)",
+          name, spec.name));
+    }
+    if (std::none_of(chosen.begin(), chosen.end(),
+                     [&](const Job& j) { return j.index == it->index; })) {
+      chosen.push_back(*it);
+    }
+  }
+  std::sort(chosen.begin(), chosen.end(),
+            [](const Job& a, const Job& b) { return a.index < b.index; });
+  return chosen;
+}
+
 RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& options_in) {
   RunnerOptions options = options_in;
   if (options.executable.empty()) options.executable = fs::read_symlink("/proc/self/exe");
@@ -319,10 +343,10 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
   if (options.ranks < 1 || options.rank < 0 || options.rank >= options.ranks) {
     throw InputError(fmt::format("rank {} of {}: invalid", options.rank, options.ranks));
   }
+  const std::vector<Job> jobs = select_jobs(spec, options.only);
   record_spec(spec, options.output);
   remove_stale_temporaries(options.output);
 
-  const std::vector<Job> jobs = campaign_jobs(spec);
   const auto job_dir = [&](const Job& j) {
     return run_directory(options.output, j.run) / j.directory_name;
   };
@@ -357,7 +381,7 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
       const bool ok = execution.run_job(job);
       (ok ? succeeded : failed).fetch_add(1);
       progress.job_finished(
-          run_label(job.run) + "/" + job.directory_name, ok,
+          job_label(job), ok,
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
   };

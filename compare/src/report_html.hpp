@@ -9,6 +9,19 @@
 
 namespace cellbreak::compare::report_html {
 
+// The pages' style sheet (the report and the results page).
+inline constexpr const char* kStyle = R"(<style>
+body { font-family: sans-serif; margin: 2em; color: #222; }
+table { border-collapse: collapse; margin: 1em 0; font-size: 90%; }
+td, th { border: 1px solid #bbb; padding: 3px 6px; text-align: left; }
+tr.pass td:last-child { background: #d5f5d5; } tr.fail td { background: #f9d6d5; }
+figure { display: inline-block; margin: 1em; vertical-align: top; }
+figcaption { font-size: 85%; max-width: 600px; }
+.banner { font-size: 130%; padding: 0.5em; }
+.banner.pass { background: #d5f5d5; } .banner.fail { background: #f9d6d5; }
+table.ratio td.in { background: #d5f5d5; } table.ratio td.out { background: #f9d6d5; }
+</style>)";
+
 std::string escape(const std::string& text);
 // "&ndash;" when not finite; integers without a decimal point.
 std::string number(double value, int digits = 3);
@@ -16,6 +29,8 @@ std::string link(const std::string& href, const std::string& text);
 // "eta_2/config_0/theta_30/dem" -> "eta_2_config_0_theta_30_dem"
 std::string flat_name(const std::string& label);
 
+// The headline (the FEM/DEM ratio as E/Cn -> inf) and the verdict with the job counts.
+std::string banner(const CampaignSummary& summary);
 std::string verdict_table(const CampaignSummary& summary);
 std::string observations_table(const CampaignSummary& summary);
 // The reproduction rows (reproduction_table.hpp): ours per method with its uncertainty and

@@ -258,4 +258,34 @@ std::string runs_table(const CampaignSummary& s, const std::string& force_curve_
   return h + "</table>\n";
 }
 
+// The headline first (the FEM/DEM ratio as E/Cn -> inf), then every check together.
+std::string banner(const CampaignSummary& s) {
+  const int jobs = static_cast<int>(s.runs.size());
+  std::string headline;
+  if (!s.strength_ratio_limit.empty()) {
+    int limits = 0;
+    for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits += l.basis == "limit";
+    const int n = static_cast<int>(s.strength_ratio_limit.size());
+    const std::string basis =
+        limits == n ? std::string("the limit E/Cn &rarr; &infin; at every (eta, theta)")
+                    : fmt::format(
+                          "the limit at {} of {} (eta, theta); elsewhere a finite E/Cn, "
+                          "no limit (see the table)",
+                          limits, n);
+    headline = fmt::format(
+        "<p class=\"banner {}\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: "
+        "<b>{}</b> (tolerance {}; judged on {}).</p>\n",
+        s.headline_passed ? "pass" : "fail", s.headline_passed ? "pass" : "FAILED",
+        number(s.spec.tolerances.strength_ratio), basis);
+  }
+  return headline +
+         fmt::format(
+             "<p class=\"banner {}\">Verdict (the exit status: the headline and the run "
+             "checks): <b>{}</b> &mdash; {} jobs, {} finished, {} failed.</p>\n"
+             "<p>Every check, those beside the verdict too (theta_c and Hiramatsu, at the first "
+             "E/Cn): {}. Every number here is in <a href=\"summary.json\">summary.json</a>.</p>\n",
+             s.verdict_passed ? "pass" : "fail", s.verdict_passed ? "pass" : "FAILED", jobs,
+             jobs - s.failed, s.failed, s.all_passed ? "all passed" : "some FAILED");
+}
+
 }  // namespace cellbreak::compare::report_html

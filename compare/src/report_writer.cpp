@@ -16,18 +16,6 @@ namespace html = report_html;
 
 namespace {
 
-constexpr const char* kStyle = R"(<style>
-body { font-family: sans-serif; margin: 2em; color: #222; }
-table { border-collapse: collapse; margin: 1em 0; font-size: 90%; }
-td, th { border: 1px solid #bbb; padding: 3px 6px; text-align: left; }
-tr.pass td:last-child { background: #d5f5d5; } tr.fail td { background: #f9d6d5; }
-figure { display: inline-block; margin: 1em; vertical-align: top; }
-figcaption { font-size: 85%; max-width: 600px; }
-.banner { font-size: 130%; padding: 0.5em; }
-.banner.pass { background: #d5f5d5; } .banner.fail { background: #f9d6d5; }
-table.ratio td.in { background: #d5f5d5; } table.ratio td.out { background: #f9d6d5; }
-</style>)";
-
 void write_angular_csvs(const CampaignSummary& s, const fs::path& dir) {
   fs::create_directories(dir);
   for (const LoadedRun& r : s.runs) {
@@ -61,36 +49,6 @@ std::string force_curves(const CampaignSummary& s, const fs::path& root, const f
   return opening;
 }
 
-// The headline first (the FEM/DEM ratio as E/Cn -> inf), then every check together.
-std::string banner(const CampaignSummary& s) {
-  const int jobs = static_cast<int>(s.runs.size());
-  std::string headline;
-  if (!s.strength_ratio_limit.empty()) {
-    int limits = 0;
-    for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits += l.basis == "limit";
-    const int n = static_cast<int>(s.strength_ratio_limit.size());
-    const std::string basis =
-        limits == n ? std::string("the limit E/Cn &rarr; &infin; at every (eta, theta)")
-                    : fmt::format(
-                          "the limit at {} of {} (eta, theta); elsewhere a finite E/Cn, "
-                          "no limit (see the table)",
-                          limits, n);
-    headline = fmt::format(
-        "<p class=\"banner {}\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: "
-        "<b>{}</b> (tolerance {}; judged on {}).</p>\n",
-        s.headline_passed ? "pass" : "fail", s.headline_passed ? "pass" : "FAILED",
-        html::number(s.spec.tolerances.strength_ratio), basis);
-  }
-  return headline +
-         fmt::format(
-             "<p class=\"banner {}\">Verdict (the exit status: the headline and the run "
-             "checks): <b>{}</b> &mdash; {} jobs, {} finished, {} failed.</p>\n"
-             "<p>Every check, those beside the verdict too (theta_c and Hiramatsu, at the first "
-             "E/Cn): {}. Every number here is in <a href=\"summary.json\">summary.json</a>.</p>\n",
-             s.verdict_passed ? "pass" : "fail", s.verdict_passed ? "pass" : "FAILED", jobs,
-             jobs - s.failed, s.failed, s.all_passed ? "all passed" : "some FAILED");
-}
-
 std::string failed_runs(const CampaignSummary& s) {
   if (s.failed == 0) return {};
   std::string h = "<h2 id=\"failures\">Failed runs</h2><ul>\n";
@@ -115,10 +73,10 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
 
   std::string h = "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\n";
   h += "<title>cellbreak validation report: " + html::escape(s.spec.name) + "</title>\n";
-  h += std::string(kStyle) + "</head><body>\n";
+  h += std::string(html::kStyle) + "</head><body>\n";
   h += "<h1>cellbreak: DEM and FEM on identical samples &mdash; campaign " +
        html::escape(s.spec.name) + "</h1>\n";
-  h += banner(s);
+  h += html::banner(s);
   if (!opening.empty()) {
     h += "<h2 id=\"force-curves\">Force against normalised time, first sample (every sample: "
          "the F(t) links of the run table)</h2>\n" +

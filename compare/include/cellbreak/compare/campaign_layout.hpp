@@ -30,6 +30,9 @@ struct Job {
 
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
 std::string run_label(const RunKey& run);  // "eta_3/config_0/theta_30"
+// "eta_3/config_0/theta_30/fem_ecn_50000": the job's directory under the campaign's, and
+// its name for `cellbreak campaign --job`.
+std::string job_label(const Job& job);
 std::vector<RunKey> campaign_runs(const CampaignSpec& spec);
 std::vector<Job> campaign_jobs(const CampaignSpec& spec);
 

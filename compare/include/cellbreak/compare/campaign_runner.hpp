@@ -10,6 +10,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "cellbreak/compare/campaign_layout.hpp"
 
@@ -23,21 +24,29 @@ struct RunnerOptions {
   int ranks = 1;
   bool retry_failed = false;
   double wait_poll_seconds = 0.5;
+  // Run only these jobs (job_label names, `--job`); empty: every job. A name that is not a
+  // job of the campaign is bad input.
+  std::vector<std::string> only;
 };
 
 struct RunnerSummary {
-  int jobs = 0;       // in the whole campaign
+  int jobs = 0;       // in the whole campaign (those of `only`, when given)
   int mine = 0;       // given to this rank
   int skipped = 0;    // found finished on disk
   int succeeded = 0;  // run now and ok
   int failed = 0;     // run now and failed
 };
 
+// The jobs named in `only` (job_label), in campaign order; every job when `only` is empty.
+// Throws InputError naming the first name that is not a job of the campaign.
+std::vector<Job> select_jobs(const CampaignSpec& spec, const std::vector<std::string>& only);
+
 // Reads rank and size from the MPI launcher's environment variables (0, 1 without).
 void rank_from_environment(int& rank, int& ranks);
 
-// Writes DIR/campaign.json (the spec) and runs this rank's jobs; rank 0 then waits for
-// all jobs. Throws InputError when DIR holds a different campaign.
+// Writes DIR/campaign.json (the spec) and runs this rank's jobs (of `only`, when given);
+// rank 0 then waits for all of them. Throws InputError when DIR holds a different campaign
+// or `only` names a job it does not have.
 RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& options);
 
 // True when the job's done.json exists; `ok` tells its status.
