@@ -1,6 +1,7 @@
 #include "cellbreak/dem/simulation.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <iomanip>
 #include <stdexcept>
@@ -420,6 +421,8 @@ void Simulation::advance_configuration() {
 }
 
 StepReport Simulation::step(std::ostream* dump) {
+  using Clock = std::chrono::steady_clock;
+  const auto start = Clock::now();
   const double t_theta = time_ + settings_.theta * settings_.time_step;
   StepReport report;
   predict_configuration();
@@ -431,13 +434,17 @@ StepReport Simulation::step(std::ostream* dump) {
   for (Interaction& k : records_) relative_velocity(k, bodies_, k.ub_n, k.ub_t);
   apply_free_velocities(t_theta);
   if (dump != nullptr) write_local_problem(*dump, step_, *this, records_);
+  const auto nlgs_start = Clock::now();
   report.nlgs = solve_records();
+  report.nlgs_seconds = std::chrono::duration<double>(Clock::now() - nlgs_start).count();
   if (dump != nullptr) write_local_solution(*dump, records_, report.nlgs);
   accumulate_external_work(t_theta);
   update_points_and_energies(report);
   cache_contact_impulses();
   last_load_size_ = load_size(t_theta);
   advance_configuration();
+  report.other_seconds =
+      std::chrono::duration<double>(Clock::now() - start).count() - report.nlgs_seconds;
   return report;
 }
 

@@ -90,6 +90,11 @@ struct StepReport {
   // Active points whose regime differs from the same point's regime in the last step
   // (a contact that was not there counts as a change).
   int regime_changes = 0;
+  // Wall time of the NLGS solve (sweeps, with the warm start applied to the bodies) and of
+  // the rest of the step (detection, records, laws, energies), s: for benchmarks only,
+  // never written to a result.
+  double nlgs_seconds = 0.0;
+  double other_seconds = 0.0;
 };
 
 // The impulse of a detected contact of the last step, by its key (a, b, fa, fb).
