@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 #include <utility>
+#include <vector>
 
 #include "cellbreak/meshes/geometry.hpp"
 
@@ -131,12 +132,18 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
       }
     }
   }
-  // Broad phase: sweep and prune along x on boxes grown by half the alert distance.
+  // Broad phase on boxes grown by half the alert distance: a uniform grid whose spacing is
+  // the largest box side, each box filed under the grid cell of its lower corner. Two boxes
+  // that overlap then have lower corners at most one grid cell apart along each axis, so each
+  // box is tested against the 3 x 3 cells around its own: O(N) tests, where a sweep along x
+  // tests a whole column of the disk per box, O(N^1.5) (docs/dem.md, "Detection").
   struct Box {
     double x0, x1, y0, y1;
   };
   std::vector<Box> boxes(static_cast<std::size_t>(n));
-  std::vector<int> order(static_cast<std::size_t>(n));
+  double spacing = 0.0, gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0;
+  double gx1 = -gx0, gy1 = -gx0;
+  std::vector<char> finite(static_cast<std::size_t>(n), 0);
   for (int c = 0; c < n; ++c) {
     Box b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -148,19 +155,55 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     }
     const double h = 0.5 * in.alert;
     boxes[c] = {b.x0 - h, b.x1 + h, b.y0 - h, b.y1 + h};
-    order[c] = c;
+    // A non-finite position pairs with nothing; the step's own check then stops the run.
+    if (!std::isfinite(b.x0 + b.x1 + b.y0 + b.y1)) continue;
+    finite[c] = 1;
+    spacing = std::max({spacing, boxes[c].x1 - boxes[c].x0, boxes[c].y1 - boxes[c].y0});
+    gx0 = std::min(gx0, boxes[c].x0);
+    gy0 = std::min(gy0, boxes[c].y0);
+    gx1 = std::max(gx1, boxes[c].x0);
+    gy1 = std::max(gy1, boxes[c].y0);
   }
-  std::sort(order.begin(), order.end(), [&](int i, int j) {
-    return boxes[i].x0 < boxes[j].x0 || (boxes[i].x0 == boxes[j].x0 && i < j);
-  });
   std::vector<std::pair<int, int>> pairs;
-  for (std::size_t p = 0; p < order.size(); ++p) {
-    const Box& bi = boxes[order[p]];
-    for (std::size_t q = p + 1; q < order.size(); ++q) {
-      const Box& bj = boxes[order[q]];
-      if (bj.x0 > bi.x1) break;
-      if (bj.y0 > bi.y1 || bi.y0 > bj.y1) continue;
-      pairs.emplace_back(std::min(order[p], order[q]), std::max(order[p], order[q]));
+  // Any spacing at least the largest side keeps the test exact; a coarser one keeps the grid
+  // within 4 N + 16 cells when fragments have flown far apart.
+  const double width = gx1 - gx0, height = gy1 - gy0;
+  const double cells_allowed = 4.0 * n + 16.0;
+  if (spacing > 0.0 && (width / spacing + 1.0) * (height / spacing + 1.0) > cells_allowed) {
+    spacing =
+        std::max(spacing, std::sqrt(width * height / cells_allowed) + 1e-9 * (width + height));
+    while ((width / spacing + 1.0) * (height / spacing + 1.0) > cells_allowed) spacing *= 2.0;
+  }
+  if (spacing > 0.0) {
+    const int columns = static_cast<int>(width / spacing) + 1;
+    const int rows = static_cast<int>(height / spacing) + 1;
+    const auto grid_column = [&](int c) { return static_cast<int>((boxes[c].x0 - gx0) / spacing); };
+    const auto grid_row = [&](int c) { return static_cast<int>((boxes[c].y0 - gy0) / spacing); };
+    // Counting sort by grid cell (row-major; by index within a cell).
+    std::vector<int> start(static_cast<std::size_t>(columns) * rows + 1, 0);
+    for (int c = 0; c < n; ++c) {
+      if (finite[c]) ++start[grid_row(c) * columns + grid_column(c) + 1];
+    }
+    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+    std::vector<int> filed(static_cast<std::size_t>(start.back()));
+    std::vector<int> next(start.begin(), start.end() - 1);
+    for (int c = 0; c < n; ++c) {
+      if (finite[c]) filed[next[grid_row(c) * columns + grid_column(c)]++] = c;
+    }
+    for (int a = 0; a < n; ++a) {
+      if (!finite[a]) continue;
+      const int i = grid_column(a), j = grid_row(a);
+      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, columns - 1);
+      for (int jj = std::max(j - 1, 0); jj <= std::min(j + 1, rows - 1); ++jj) {
+        for (int k = start[jj * columns + i0]; k < start[jj * columns + i1 + 1]; ++k) {
+          const int b = filed[k];
+          if (b <= a) continue;  // each pair once, from its lower index
+          const Box& p = boxes[a];
+          const Box& q = boxes[b];
+          if (q.x0 > p.x1 || p.x0 > q.x1 || q.y0 > p.y1 || p.y0 > q.y1) continue;
+          pairs.emplace_back(a, b);
+        }
+      }
     }
   }
   std::sort(pairs.begin(), pairs.end());

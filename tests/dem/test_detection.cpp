@@ -1,7 +1,13 @@
 // Narrow phase: vertex-edge gives one point, edge-edge two, vertex-vertex none; pairs
-// holding a live bond are never re-detected.
+// holding a live bond are never re-detected; the broad phase offers exactly the pairs whose
+// grown boxes overlap, in (i, j) order, whatever the cells' sizes and spread.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <utility>
 #include <vector>
 
 #include "cellbreak/dem/detection.hpp"
@@ -68,6 +74,67 @@ TEST(Detection, BondedPairsAreSkippedAndPlatensFound) {
   detect_contacts(
       in, [](int, int) { return false; }, out);
   EXPECT_EQ(out.size(), 10u);  // and the shared edge, edge-edge
+}
+
+// Squares of random sizes on a jittered lattice (many touching or near), one fragment far
+// away (the grid turns coarse) and one cell at NaN (it pairs with nothing): the pairs the
+// broad phase hands to skip_pair are those of a test of every pair, in the same order.
+TEST(Detection, BroadPhaseOffersExactlyTheOverlappingBoxes) {
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> size(0.5, 1.5), jitter(-0.3, 0.3);
+  std::vector<Vec2> v;
+  std::vector<int> begin{0};
+  const auto add = [&](const std::vector<Vec2>& cell) {
+    v.insert(v.end(), cell.begin(), cell.end());
+    begin.push_back(static_cast<int>(v.size()));
+  };
+  for (int i = 0; i < 20; ++i) {
+    for (int j = 0; j < 20; ++j)
+      add(square(1.2 * i + jitter(random), 1.2 * j + jitter(random), size(random)));
+  }
+  add(square(1e7, -3e6, 1.0));
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  add({{nan, nan}, {nan, nan}, {nan, nan}});
+  DetectionInput in;
+  in.vertices = v;
+  in.vertex_begin = begin;
+  in.n_cells = static_cast<int>(begin.size()) - 1;
+  in.bottom_body = in.n_cells;
+  in.top_body = in.n_cells + 1;
+  in.bottom_platen = in.top_platen = false;
+  in.alert = 0.05;
+  std::vector<std::pair<int, int>> offered;
+  std::vector<ContactPoint> out;
+  detect_contacts(
+      in,
+      [&](int i, int j) {
+        offered.emplace_back(i, j);
+        return true;
+      },
+      out);
+  EXPECT_TRUE(out.empty());
+  std::vector<std::pair<int, int>> expected;
+  const auto box = [&](int c, int axis, bool upper) {
+    double e =
+        upper ? -std::numeric_limits<double>::infinity() : std::numeric_limits<double>::infinity();
+    for (int k = begin[c]; k < begin[c + 1]; ++k) {
+      const double x = axis == 0 ? v[k].x : v[k].y;
+      e = upper ? std::max(e, x) : std::min(e, x);
+    }
+    return e + (upper ? 0.5 : -0.5) * in.alert;
+  };
+  for (int i = 0; i < in.n_cells - 1; ++i) {  // the NaN cell (last) pairs with nothing
+    for (int j = i + 1; j < in.n_cells - 1; ++j) {
+      bool overlap = true;
+      for (int axis = 0; axis < 2; ++axis) {
+        overlap = overlap && !(box(j, axis, false) > box(i, axis, true) ||
+                               box(i, axis, false) > box(j, axis, true));
+      }
+      if (overlap) expected.emplace_back(i, j);
+    }
+  }
+  ASSERT_GT(expected.size(), 400u);
+  EXPECT_EQ(offered, expected);
 }
 
 }  // namespace
