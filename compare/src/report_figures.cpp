@@ -102,17 +102,26 @@ PlotFigure weibull_figure(const CampaignSummary& s, const std::string& method) {
 }
 
 PlotFigure weibull_modulus_figure(const CampaignSummary& s) {
-  PlotFigure f{"weibull_m_vs_eta", "Weibull modulus against eta", "eta", "m", false, {}};
+  PlotFigure f{"weibull_m_vs_eta",
+               "Weibull modulus against eta (bootstrap 95 % interval over configurations)",
+               "eta",
+               "m",
+               false,
+               {}};
   for (const std::string& method : s.spec.methods) {
-    PlotSeries ls{method + " least squares", "linespoints", {}, {}, {}, {}, {}};
-    PlotSeries ml{method + " MLE (unbiased)", "linespoints", {}, {}, {}, {}, {}};
+    PlotSeries ls{method + " least squares", "yrange", {}, {}, {}, {}, {}};
+    PlotSeries ml{method + " MLE (unbiased)", "yrange", {}, {}, {}, {}, {}};
     for (const EtaCurves& e : s.per_eta) {
       if (e.find(method) == nullptr) continue;
       const WeibullSummary& w = e.find(method)->weibull;
       ls.x.push_back(e.eta);
       ls.y.push_back(w.least_squares ? w.least_squares->m : kMissing);
+      ls.low.push_back(w.intervals.least_squares.low);
+      ls.high.push_back(w.intervals.least_squares.high);
       ml.x.push_back(e.eta);
       ml.y.push_back(w.maximum_likelihood ? w.maximum_likelihood->m_unbiased : kMissing);
+      ml.low.push_back(w.intervals.maximum_likelihood.low);
+      ml.high.push_back(w.intervals.maximum_likelihood.high);
     }
     f.series.push_back(ls);
     f.series.push_back(ml);
