@@ -9,6 +9,7 @@ add_library(cellbreak_dem
   src/local_problem_dump.cpp
   src/nlgs.cpp
   src/simulation.cpp
+  src/sweep_order.cpp
   src/sweep_pool.cpp
   src/vtk_frames.cpp
 )

@@ -8,6 +8,7 @@
 #include <tuple>
 
 #include "cellbreak/dem/local_problem_dump.hpp"
+#include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/meshes/geometry.hpp"
 
 namespace cellbreak::dem {
@@ -22,16 +23,6 @@ Vec2 rotate(double c, double s, Vec2 r) {
 
 bool key_less(int a0, int b0, int fa0, int fb0, int a1, int b1, int fa1, int fb1) {
   return std::tie(a0, b0, fa0, fb0) < std::tie(a1, b1, fa1, fb1);
-}
-
-int interleaved_position(int j, int n, int streams) {
-  // Streams of sizes q + 1 (the first n mod S) and q, taken in turn: element i of stream s
-  // goes to i * S + s.
-  const int q = n / streams, rem = n % streams;
-  const int long_part = rem * (q + 1);
-  const int s = j < long_part ? j / (q + 1) : rem + (j - long_part) / q;
-  const int i = j < long_part ? j % (q + 1) : (j - long_part) % q;
-  return i * streams + s;
 }
 
 }  // namespace
@@ -237,38 +228,8 @@ const WarmImpulse* Simulation::find_warm(const Interaction& k) const {
 }
 
 void Simulation::order_records_for_sweep() {
-  // Partition by part (sweep_parts = the tail). Within a part the build order (bond points
-  // in sample order, then detected contacts in detection order) is cut into sweep_streams
-  // consecutive runs whose records are taken in turn. Consecutive records of the build
-  // order share their bodies (the two points of a bond, the bonds of a cell), so each
-  // local solve would wait for the last one's impulse; records of distant runs rarely
-  // share one, and the processor overlaps their solves (docs/dem.md, "Sweep order").
-  const int parts = settings_.sweep_parts;
-  const int streams = settings_.sweep_streams;
-  std::vector<int>& count = part_end_;
-  count.assign(parts + 1, 0);
-  for (Interaction& k : unordered_) {
-    k.sa = slot_[k.a];
-    k.sb = slot_[k.b];
-    const int pa = part_of_[k.a], pb = part_of_[k.b];
-    k.part = pa == pb ? pa : parts;
-    ++count[k.part];
-  }
-  part_size_.assign(count.begin(), count.end());
-  part_begin_.resize(parts + 1);
-  int begin = 0;
-  for (int p = 0; p <= parts; ++p) {
-    part_begin_[p] = begin;
-    count[p] = 0;  // now the number of records of part p placed so far
-    begin += part_size_[p];
-  }
-  records_.resize(unordered_.size());
-  for (const Interaction& k : unordered_) {
-    const int j = count[k.part]++;
-    records_[part_begin_[k.part] + interleaved_position(j, part_size_[k.part], streams)] = k;
-  }
-  for (int p = 0; p < parts; ++p) part_end_[p] = part_begin_[p] + part_size_[p];
-  part_end_.pop_back();  // the tail ends at the end
+  order_for_sweep(unordered_, slot_, part_of_, settings_.sweep_parts, settings_.sweep_streams,
+                  records_, part_end_, order_scratch_);
 }
 
 void Simulation::predict_configuration() {

@@ -26,6 +26,7 @@
 #include "cellbreak/dem/detection.hpp"
 #include "cellbreak/dem/interaction.hpp"
 #include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
@@ -192,7 +193,7 @@ class Simulation {
   std::vector<int> slot_;      // sweep slot of each body (cells by centroid x, then platens)
   std::vector<int> part_of_;   // sweep part of each body (sweep_parts for the platens)
   std::vector<int> part_end_;  // of the last step's records
-  std::vector<int> part_begin_, part_size_;  // scratch of order_records_for_sweep
+  SweepOrderScratch order_scratch_;
   std::vector<SweepBody> sweep_bodies_;
   std::vector<Interaction> unordered_;
   std::unique_ptr<SweepPool> pool_;

@@ -1,0 +1,35 @@
+// The order in which the NLGS sweeps the step's records. Each record gets its two bodies'
+// sweep slots and its part (the part of both bodies when they share one, else the tail);
+// the records are grouped by part (parts 0 .. P-1, then the tail), and within each group the
+// build order is cut into S consecutive runs taken in turn: element i of run r goes to
+// position i S + r (runs of q + 1 records first, the n mod S of them, then runs of q).
+// Consecutive records of the build order share bodies (the two points of a bond, the bonds
+// of a cell), so each local solve would wait for the last one's impulse; records of distant
+// runs rarely share one, and the processor overlaps their solves (docs/dem.md, "Sweep
+// order"). S = 1 keeps the build order within each part.
+#pragma once
+
+#include <span>
+#include <vector>
+
+#include "cellbreak/dem/interaction.hpp"
+
+namespace cellbreak::dem {
+
+// Reusable storage of order_for_sweep, so that a step allocates nothing once warm.
+struct SweepOrderScratch {
+  std::vector<int> placed, begin, size;
+};
+
+// Position of element j (of n) of the build order once S runs are taken in turn.
+int interleaved_position(int j, int n, int streams);
+
+// `unordered`: the records in build order (their sa, sb and part are set here). `slot`,
+// `part_of`: per body. Writes `records` in sweep order and `part_end`, the ends of the P
+// parts (the tail runs from the last end to the end).
+void order_for_sweep(std::span<Interaction> unordered, std::span<const int> slot,
+                     std::span<const int> part_of, int parts, int streams,
+                     std::vector<Interaction>& records, std::vector<int>& part_end,
+                     SweepOrderScratch& scratch);
+
+}  // namespace cellbreak::dem
