@@ -41,7 +41,7 @@ RunAnalysis analyse_run(const meshes::Result& result, double bin_width_deg) {
   return a;
 }
 
-nlohmann::json run_analysis_to_json(const RunAnalysis& a) {
+nlohmann::json run_analysis_to_json(const RunAnalysis& a, bool with_distribution) {
   const auto deg = [](double rad) { return rad * 180.0 / std::numbers::pi; };
   const auto& an = a.anisotropies;
   const auto& m = a.model;
@@ -83,6 +83,7 @@ nlohmann::json run_analysis_to_json(const RunAnalysis& a) {
   j["sigma_exact_all_yy_over_cn"] = a.sigma_exact_all_yy_over_cn;
   j["fragmentation_energy"] = a.fragmentation_energy;
   j["fragmentation_energy_over_gc_b"] = a.fragmentation_energy_over_gc_b;
+  if (!with_distribution) return j;
   // The binned distributions (null in empty bins: JSON has no NaN).
   const auto or_null = [](double v) {
     return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();

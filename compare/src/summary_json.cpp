@@ -70,7 +70,7 @@ json to_json(const LoadedRun& r) {
     j["criterion"] = r.criterion;
     j["stop_reason"] = r.stop_reason;
     j["failure_step"] = r.failure_step;
-    j["analysis"] = run_analysis_to_json(r.analysis);
+    j["analysis"] = run_analysis_to_json(r.analysis, false);  // bins: report/angular/
   }
   return j;
 }

@@ -38,7 +38,9 @@ struct RunAnalysis {
 
 RunAnalysis analyse_run(const meshes::Result& result, double bin_width_deg = 5.0);
 
-// Deterministic JSON of the scalars (no paths, no timings).
-nlohmann::json run_analysis_to_json(const RunAnalysis& analysis);
+// Deterministic JSON of the scalars (no paths, no timings), and the binned distributions
+// when `with_distribution` (a campaign's summary leaves them out: they are its report's
+// angular/<run>.csv, and 3.5 kB per run).
+nlohmann::json run_analysis_to_json(const RunAnalysis& analysis, bool with_distribution = true);
 
 }  // namespace cellbreak::compare
