@@ -159,7 +159,7 @@ int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOption
   int status = 0;
   for (const compare::Job& j : jobs) {
     bool ok = false;
-    const fs::path dir = compare::run_directory(r.output, j.run) / j.directory_name;
+    const fs::path dir = compare::job_directory(r.output, j);
     const bool done = compare::job_finished(dir, &ok);
     std::printf("%s: %s\n", dir.string().c_str(), done && ok ? "ok" : "failed");
     if (!(done && ok)) status = 3;

@@ -25,7 +25,7 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
   LoadedRun r;
   r.job = job;
   r.label = job_label(job);
-  const fs::path dir = run_directory(root, job.run) / job.directory_name;
+  const fs::path dir = job_directory(root, job);
   bool ok = false;
   if (!job_finished(dir, &ok)) {
     r.error = "not run";

@@ -8,6 +8,10 @@ std::string run_label(const RunKey& run) {
   return fmt::format("eta_{}/config_{}/theta_{}", run.eta, run.configuration, run.theta_deg);
 }
 
+std::filesystem::path job_directory(const std::filesystem::path& root, const Job& job) {
+  return run_directory(root, job.run) / job.directory_name;
+}
+
 std::string job_label(const Job& job) {
   return run_label(job.run) + "/" + job.directory_name;
 }

@@ -347,9 +347,7 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
   record_spec(spec, options.output);
   remove_stale_temporaries(options.output);
 
-  const auto job_dir = [&](const Job& j) {
-    return run_directory(options.output, j.run) / j.directory_name;
-  };
+  const auto job_dir = [&](const Job& j) { return job_directory(options.output, j); };
   RunnerSummary summary;
   summary.jobs = static_cast<int>(jobs.size());
   std::vector<const Job*> pending;

@@ -19,12 +19,20 @@ namespace html = report_html;
 
 namespace {
 
-bool is_its_preset(const CampaignSpec& spec) {
+// `--preset NAME` when the spec is that preset, else the campaign.json beside the page.
+std::string campaign_argument(const CampaignSpec& spec) {
   try {
-    return campaign_to_json(campaign_preset(spec.name)) == campaign_to_json(spec);
+    if (campaign_to_json(campaign_preset(spec.name)) == campaign_to_json(spec))
+      return "--preset " + spec.name;
   } catch (const InputError&) {
-    return false;  // no preset of that name
+    // no preset of that name
   }
+  return "campaign.json";
+}
+
+std::string command_text(const std::string& campaign, const std::string& output,
+                         const std::string& label) {
+  return fmt::format("cellbreak campaign {} -o {} --job {}", campaign, output, label);
 }
 
 // The sum of the jobs' own wall times (done.json), in seconds; the count of jobs that had one.
@@ -32,7 +40,7 @@ double job_seconds(const CampaignSummary& s, const fs::path& root, int& counted)
   double total = 0.0;
   counted = 0;
   for (const LoadedRun& r : s.runs) {
-    const fs::path done = run_directory(root, r.job.run) / r.job.directory_name / kDoneMarker;
+    const fs::path done = job_directory(root, r.job) / kDoneMarker;
     if (!fs::is_regular_file(done)) continue;
     try {
       const nlohmann::json j = meshes::read_json_file(done);
@@ -58,8 +66,9 @@ std::string run_table(const CampaignSummary& s) {
   std::string h =
       "<table><tr><th>job</th><th>failure (stop)</th><th>sigma_yy/Cn</th><th>sigma_c/Cn</th>"
       "<th>regenerate it</th></tr>\n";
+  const std::string campaign = campaign_argument(s.spec);  // once: it compares two specs
   for (const LoadedRun& r : s.runs) {
-    const std::string command = html::escape(regenerate_command(s.spec, r.label, s.spec.name));
+    const std::string command = html::escape(command_text(campaign, s.spec.name, r.label));
     if (!r.ok) {
       h += fmt::format(
           "<tr class=\"fail\"><td>{}</td><td colspan=\"3\">not analysed: {}</td>"
@@ -80,9 +89,7 @@ std::string run_table(const CampaignSummary& s) {
 
 std::string regenerate_command(const CampaignSpec& spec, const std::string& label,
                                const std::string& output) {
-  const std::string campaign =
-      is_its_preset(spec) ? "--preset " + spec.name : std::string("campaign.json");
-  return fmt::format("cellbreak campaign {} -o {} --job {}", campaign, output, label);
+  return command_text(campaign_argument(spec), output, label);
 }
 
 void write_results_page(const CampaignSummary& s, const fs::path& root, const fs::path& out,

@@ -29,6 +29,8 @@ struct Job {
 };
 
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
+// DIR/eta_E/config_C/theta_T/<directory_name>: where the job writes its run.
+std::filesystem::path job_directory(const std::filesystem::path& root, const Job& job);
 std::string run_label(const RunKey& run);  // "eta_3/config_0/theta_30"
 // "eta_3/config_0/theta_30/fem_ecn_50000": the job's directory under the campaign's, and
 // its name for `cellbreak campaign --job`.
