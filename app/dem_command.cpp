@@ -46,6 +46,7 @@ constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  
 constexpr QuantityRange kPlatenMass{1e-9, 1e9, false, false, false, true};      // kg/m; 0: auto
 constexpr QuantityRange kEquilibriumTolerance{1e-6, 1.0};
 constexpr QuantityRange kLostEquilibriumSteps{1.0, 1e6, false, false, true};
+constexpr QuantityRange kHoldSteps{0.0, 1e9, false, false, true};
 constexpr QuantityRange kSplitFraction{0.001, 0.5};
 constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
 constexpr QuantityRange kTravelFraction{1e-6, 1.0};
@@ -260,6 +261,11 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--lost-equilibrium-steps", s.lost_equilibrium_steps,
                "Failure: this many consecutive converged steps out of equilibrium",
                kLostEquilibriumSteps)
+      ->capture_default_str();
+  add_quantity(cmd, "--hold-steps", s.hold_steps,
+               "Failure: after a loss of equilibrium hold the load this many steps at most; "
+               "equilibrium regained: loading resumes (0: no hold)",
+               kHoldSteps)
       ->capture_default_str();
   add_quantity(cmd, "--split-fraction", s.failure.split_fraction,
                "Failure: two cohesive fragments of at least this fraction of the disk area",

@@ -83,6 +83,10 @@ void add_fem_command(CLI::App& app, int& status) {
                   "Interface law: implex (extrapolated in the step), implex-corrected (IMPL-EX "
                   "predictor, implicit corrector) or implicit")
       ->capture_default_str();
+  cmd->add_option("--interface-points", p.interface_points,
+                  "Interface point weights: lobatto (a cohesive zone along each edge) or "
+                  "bond-ends (the DEM's bond: lc/2 at each end of the shared edge)")
+      ->capture_default_str();
   add_quantity(cmd, "--corrector-iterations", p.corrector_iterations,
                "implex-corrected: Newton iterations of the implicit corrector before a cut",
                kCorrectorIterations)

@@ -24,6 +24,10 @@ bool AdaptiveLoad::calm(const LoadStepOutcome& step) {
 }
 
 bool AdaptiveLoad::accept(const LoadStepOutcome& step) {
+  if (holding_) {
+    streak_ = 0;
+    return true;
+  }
   const bool is_quiet = quiet(step);
   const bool is_calm = calm(step);
   // A rigid increment (above the plastic cap) is only valid for rigid loading; a plastic

@@ -80,6 +80,7 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   if (s.lost_equilibrium_steps < 1) {
     throw InputError(source + ": lost-equilibrium steps must be at least 1");
   }
+  if (s.hold_steps < 0) throw InputError(source + ": hold steps must be >= 0");
   meshes::validate_failure_settings(s.failure, source);
   if (s.output_every < 0) throw InputError(source + ": output-every must be >= 0");
   if (s.simulation.alert_distance < 0.0 || s.simulation.platen_mass < 0.0 ||
@@ -111,6 +112,7 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["platen_mass"] = s.simulation.platen_mass;
   j["equilibrium_tolerance"] = s.equilibrium_tolerance;
   j["lost_equilibrium_steps"] = s.lost_equilibrium_steps;
+  j["hold_steps"] = s.hold_steps;
   j["split_fraction"] = s.failure.split_fraction;
   j["steps_after_failure"] = s.failure.steps_after_failure;
   j["travel_fraction"] = s.travel_fraction;
@@ -180,40 +182,78 @@ std::string curve_row(const Simulation& sim, const StepReport& report, std::int6
 }
 
 // The DEM's side of the failure criterion: a step is in equilibrium when the bottom
-// reaction equals the applied force within the tolerance; equilibrium is lost for good
-// after lost_equilibrium_steps consecutive converged steps out of it (an unconverged
-// step's reaction is not trusted either way: it neither starts nor ends such a run), or
-// when the platen has travelled its limit.
+// reaction equals the applied force within the tolerance. After lost_equilibrium_steps
+// consecutive converged steps out of it (an unconverged step's reaction is not trusted
+// either way: it neither starts nor ends such a run) the load is held: if as many
+// converged steps in a row regain equilibrium within hold_steps, the flow was contained
+// and loading resumes; otherwise (or when the platen has travelled its limit) equilibrium
+// is lost for good. Without the hold a local mechanism that locks again after a few
+// hundred steps ends the run as if the disk had collapsed (docs/dem.md, "Failure").
 class EquilibriumWatch {
  public:
   EquilibriumWatch(const meshes::Sample& sample, const BrazilianSettings& settings)
       : settings_(settings), cohesive_(sample.bonds.size(), 1) {}
 
+  bool holding() const { return holding_; }
+  std::int64_t holds() const { return holds_; }
+  std::int64_t held_steps() const { return held_steps_; }
+
   meshes::StepVerdict observe(meshes::FailureMonitor& failure, const Simulation& sim,
                               const StepReport& report, int step, double load, bool travelled) {
     const bool equilibrium =
         std::abs(report.bottom_force - load) <= settings_.equilibrium_tolerance * load;
-    if (report.nlgs.converged) lost_run_ = equilibrium ? 0 : lost_run_ + 1;
+    if (report.nlgs.converged) {
+      lost_run_ = equilibrium ? 0 : lost_run_ + 1;
+      regained_run_ = equilibrium ? regained_run_ + 1 : 0;
+    }
+    bool lost = false;
+    if (holding_ && failure.failed()) holding_ = false;  // split while held
+    if (holding_) {
+      ++held_steps_;
+      ++hold_length_;
+      if (regained_run_ >= settings_.lost_equilibrium_steps) {
+        holding_ = false;
+      } else if (hold_length_ >= settings_.hold_steps) {
+        holding_ = false;
+        lost = true;
+      }
+    } else if (lost_run_ >= settings_.lost_equilibrium_steps) {
+      // Held once per loss, before failure; after it the stop rule sees the loss at once.
+      if (settings_.hold_steps > 0 && !failure.failed() && !released_lost_) {
+        holding_ = true;
+        hold_length_ = 0;
+        regained_run_ = 0;
+        ++holds_;
+      } else {
+        lost = true;
+      }
+    }
+    if (lost) released_lost_ = true;
     for (std::size_t k = 0; k < cohesive_.size(); ++k) {
       cohesive_[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
     }
-    return failure.observe(
-        {.step = step,
-         .cohesive = &cohesive_,
-         .equilibrium_lost = lost_run_ >= settings_.lost_equilibrium_steps || travelled,
-         .counts_for_strength = equilibrium,
-         // The force the sample carried: within the tolerance the applied force can run
-         // ahead of the reaction while a mechanism has started to flow (a plastic plateau),
-         // and Fc would then exceed the collapse load by up to the tolerance
-         // (docs/verification-ladder.md, the chord rung).
-         .strength_force = std::min(load, report.bottom_force),
-         .carried_force = report.bottom_force});
+    return failure.observe({.step = step,
+                            .cohesive = &cohesive_,
+                            .equilibrium_lost = lost || travelled,
+                            .counts_for_strength = equilibrium,
+                            // The force the sample carried: within the tolerance the applied force
+                            // can run ahead of the reaction while a mechanism has started to flow
+                            // (a plastic plateau), and Fc would then exceed the collapse load by up
+                            // to the tolerance (docs/verification-ladder.md, the chord rung).
+                            .strength_force = std::min(load, report.bottom_force),
+                            .carried_force = report.bottom_force});
   }
 
  private:
   const BrazilianSettings& settings_;
   std::vector<char> cohesive_;
-  int lost_run_ = 0;  // consecutive converged steps out of equilibrium
+  int lost_run_ = 0;      // consecutive converged steps out of equilibrium
+  int regained_run_ = 0;  // consecutive converged steps in equilibrium
+  bool holding_ = false;
+  bool released_lost_ = false;  // a hold ended without equilibrium: the loss is final
+  int hold_length_ = 0;         // steps of the current hold
+  std::int64_t holds_ = 0;
+  std::int64_t held_steps_ = 0;
 };
 
 // NLGS figures over the run.
@@ -339,6 +379,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
     if (dumping) control.use_fine();  // a dumped step is never redone
     std::optional<SimulationSnapshot> before;
     if (control.coarse()) before = sim.snapshot();
+    control.hold(equilibrium.holding());
     const double load = control.force_entering(theta);
     sim.set_load(0, {.body = top, .fy0 = -load});
     report = sim.step(dumping ? &dump : nullptr);
@@ -396,6 +437,8 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.law = to_string(settings.simulation.law);
   r.solver_settings = settings_to_json(settings);
   r.solver_statistics = statistics_json(step, tally, control, peak, last);
+  r.solver_statistics["equilibrium_holds"] = equilibrium.holds();
+  r.solver_statistics["held_steps"] = equilibrium.held_steps();
   r.stop_reason = stop_reason;
   r.sample = meshes::summarise_sample(sample, sample_path);
   // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step

@@ -112,7 +112,10 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
 }
 
 void CohesiveModel::Impl::setup_system(const ModelSetup& setup) {
-  GrainBoundaries boundaries = find_grain_boundaries(discretisation, setup.bonds);
+  GrainBoundaries boundaries = find_grain_boundaries(discretisation, setup.bonds,
+                                                     parameters.interface_points == "bond-ends"
+                                                         ? InterfaceWeights::kBondEnds
+                                                         : InterfaceWeights::kQuadrature);
   extremes = boundary_extremes(boundaries.outer);
   const InterfaceLaw law = interface_law_for(material, parameters, setup.cell_size);
   const bool symmetric_tangent = parameters.solver == "cg-amg";

@@ -41,6 +41,11 @@ std::vector<BoundaryFace> boundary_faces(const DoFHandler<2>& dof_handler, doubl
   return faces;
 }
 
+struct FaceEnds {
+  Point<2> a;
+  Point<2> b;
+};
+
 bool same_segment(const BoundaryFace& f, const BoundaryFace& g, double tolerance) {
   const bool same = f.a.distance(g.a) <= tolerance && f.b.distance(g.b) <= tolerance;
   const bool reversed = f.a.distance(g.b) <= tolerance && f.b.distance(g.a) <= tolerance;
@@ -90,7 +95,8 @@ void pair_faces(const std::vector<BoundaryFace>& faces, const std::vector<meshes
 
 // Quadrature points of the two sides matched by coordinates (a reversed pair lists side 1's
 // points in the opposite order); side 0's weights and normals.
-void match_points(const Discretisation& d, double tolerance, GrainBoundaries& boundaries) {
+void match_points(const Discretisation& d, double tolerance, GrainBoundaries& boundaries,
+                  std::vector<Point<2>>& positions) {
   FEFaceValues<2> side0(d.mapping, d.fe, d.face_quadrature,
                         update_quadrature_points | update_JxW_values | update_normal_vectors);
   FEFaceValues<2> side1(d.mapping, d.fe, d.face_quadrature, update_quadrature_points);
@@ -115,6 +121,7 @@ void match_points(const Discretisation& d, double tolerance, GrainBoundaries& bo
       pair.match[q] = best;
       boundaries.points.weight.push_back(side0.JxW(q));
       boundaries.points.normal.push_back(side0.normal_vector(q));
+      positions.push_back(side0.quadrature_point(q));
     }
   }
   FEFaceValues<2> boundary(d.mapping, d.fe, d.face_quadrature, update_JxW_values);
@@ -124,10 +131,50 @@ void match_points(const Discretisation& d, double tolerance, GrainBoundaries& bo
   }
 }
 
+// The DEM's bond on the FEM interface: all of a bond's weight at the two ends of its shared
+// edge, lc/2 each, none inside. A bond's ends are the face end points that only one of its
+// faces has (the edge midpoint and any refinement nodes are shared by two faces). On a
+// straight edge with a linear jump this rule is exact, as the trapezoid rule is; what it
+// changes is that the edge can only open or break at its two ends, like the DEM's bond.
+void lump_weights_at_bond_ends(const std::vector<FaceEnds>& ends,
+                               const std::vector<Point<2>>& positions, double tolerance,
+                               GrainBoundaries& boundaries) {
+  const unsigned int nq = boundaries.points.per_pair;
+  std::map<int, std::vector<std::size_t>> pairs_of_bond;
+  for (std::size_t i = 0; i < boundaries.pairs.size(); ++i)
+    pairs_of_bond[boundaries.pairs[i].bond].push_back(i);
+  for (const auto& [bond, pairs] : pairs_of_bond) {
+    double length = 0.0;
+    std::vector<Point<2>> points;
+    for (const std::size_t i : pairs) {
+      for (unsigned int q = 0; q < nq; ++q) length += boundaries.points.weight[i * nq + q];
+      points.push_back(ends[i].a);
+      points.push_back(ends[i].b);
+    }
+    std::vector<Point<2>> bond_ends;
+    for (const Point<2>& p : points) {
+      int count = 0;
+      for (const Point<2>& o : points) count += p.distance(o) <= tolerance ? 1 : 0;
+      if (count == 1) bond_ends.push_back(p);
+    }
+    if (bond_ends.size() != 2)
+      throw std::logic_error("fem: bond " + std::to_string(bond) + " has " +
+                             std::to_string(bond_ends.size()) + " ends, not 2");
+    for (const std::size_t i : pairs)
+      for (unsigned int q = 0; q < nq; ++q) {
+        const Point<2>& x = positions[i * nq + q];
+        const bool at_end =
+            x.distance(bond_ends[0]) <= tolerance || x.distance(bond_ends[1]) <= tolerance;
+        boundaries.points.weight[i * nq + q] = at_end ? 0.5 * length : 0.0;
+      }
+  }
+}
+
 }  // namespace
 
 GrainBoundaries find_grain_boundaries(const Discretisation& d,
-                                      const std::vector<meshes::Bond>& bonds) {
+                                      const std::vector<meshes::Bond>& bonds,
+                                      InterfaceWeights weights) {
   double extent = 0.0;
   const std::vector<BoundaryFace> faces = boundary_faces(d.dof_handler, extent);
   // Matched geometrically: same end points (either order) within a tolerance far below
@@ -135,7 +182,16 @@ GrainBoundaries find_grain_boundaries(const Discretisation& d,
   const double tolerance = 1e-9 * std::max(extent, 1e-300);
   GrainBoundaries boundaries;
   pair_faces(faces, bonds, tolerance, boundaries);
-  match_points(d, tolerance, boundaries);
+  std::vector<Point<2>> positions;
+  match_points(d, tolerance, boundaries, positions);
+  if (weights == InterfaceWeights::kBondEnds) {
+    std::vector<FaceEnds> ends;
+    ends.reserve(boundaries.pairs.size());
+    for (const auto& pair : boundaries.pairs)
+      ends.push_back(
+          {pair.cell0->face(pair.face0)->vertex(0), pair.cell0->face(pair.face0)->vertex(1)});
+    lump_weights_at_bond_ends(ends, positions, tolerance, boundaries);
+  }
   return boundaries;
 }
 

@@ -45,9 +45,15 @@ struct GrainBoundaries {
   std::vector<double> outer_weight;  // JxW per outer-face point, face * n_face_points + q
 };
 
+// How the interface points are weighted: the face quadrature's JxW (a cohesive zone), or the
+// DEM's two-point bond, lc/2 at each end of the shared edge and nothing inside
+// (docs/fem.md "Interface points").
+enum class InterfaceWeights { kQuadrature, kBondEnds };
+
 // Throws InputError when two cells share an edge without a bond.
 GrainBoundaries find_grain_boundaries(const Discretisation& d,
-                                      const std::vector<meshes::Bond>& bonds);
+                                      const std::vector<meshes::Bond>& bonds,
+                                      InterfaceWeights weights);
 
 // The platen positions and the horizontal diameter's end points from the outer boundary.
 struct BoundaryExtremes {

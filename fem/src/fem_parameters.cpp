@@ -29,6 +29,8 @@ void validate(const FemParameters& p) {
       p.integration == "implex" || p.integration == "implex-corrected" ||
           p.integration == "implicit",
       "--integration must be implex, implex-corrected or implicit, got '" + p.integration + "'");
+  require(p.interface_points == "lobatto" || p.interface_points == "bond-ends",
+          "--interface-points must be lobatto or bond-ends, got '" + p.interface_points + "'");
   require(p.corrector_iterations >= 1 && p.corrector_iterations <= 100,
           "--corrector-iterations must be in [1, 100]");
   require(p.reuse_factorization == "on" || p.reuse_factorization == "off",
@@ -57,30 +59,33 @@ void validate(const FemParameters& p) {
 }
 
 nlohmann::json to_json(const FemParameters& p) {
-  return nlohmann::json{{"refine", p.refine},
-                        {"degree", p.degree},
-                        {"alpha", p.alpha},
-                        {"drop_fraction", p.drop_fraction},
-                        {"viscosity", p.viscosity},
-                        {"solver", p.solver},
-                        {"integration", p.integration},
-                        {"corrector_iterations", p.corrector_iterations},
-                        {"reuse_factorization", p.reuse_factorization},
-                        {"steps_to_peak", p.steps_to_peak},
-                        {"step_growth", p.step_growth},
-                        {"step_reject", p.step_reject},
-                        {"implex_tolerance", p.implex_tolerance},
-                        {"max_steps", p.max_steps},
-                        {"max_cuts", p.max_cuts},
-                        {"max_newton", p.max_newton},
-                        {"newton_tolerance", p.newton_tolerance},
-                        {"stop_fraction", p.stop_fraction},
-                        {"split_fraction", p.split_fraction},
-                        {"steps_after_failure", p.steps_after_failure},
-                        {"output_every", p.output_every},
-                        {"control", "lateral expansion of the horizontal diameter"},
-                        {"interface_quadrature", "Gauss-Lobatto"},
-                        {"bulk", "linear elastic, plane stress"}};
+  return nlohmann::json{
+      {"refine", p.refine},
+      {"degree", p.degree},
+      {"alpha", p.alpha},
+      {"drop_fraction", p.drop_fraction},
+      {"viscosity", p.viscosity},
+      {"solver", p.solver},
+      {"integration", p.integration},
+      {"interface_points", p.interface_points},
+      {"corrector_iterations", p.corrector_iterations},
+      {"reuse_factorization", p.reuse_factorization},
+      {"steps_to_peak", p.steps_to_peak},
+      {"step_growth", p.step_growth},
+      {"step_reject", p.step_reject},
+      {"implex_tolerance", p.implex_tolerance},
+      {"max_steps", p.max_steps},
+      {"max_cuts", p.max_cuts},
+      {"max_newton", p.max_newton},
+      {"newton_tolerance", p.newton_tolerance},
+      {"stop_fraction", p.stop_fraction},
+      {"split_fraction", p.split_fraction},
+      {"steps_after_failure", p.steps_after_failure},
+      {"output_every", p.output_every},
+      {"control", "lateral expansion of the horizontal diameter"},
+      {"interface_quadrature",
+       p.interface_points == "lobatto" ? "Gauss-Lobatto" : "the bond's two ends, lc/2 each"},
+      {"bulk", "linear elastic, plane stress"}};
 }
 
 }  // namespace cellbreak::fem

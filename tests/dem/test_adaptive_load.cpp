@@ -104,6 +104,23 @@ TEST(AdaptiveLoad, FixedWhenTheCapIsTheFineIncrement) {
   EXPECT_EQ(c.coarse_steps(), 0);
 }
 
+// A held load stays at its level whatever the steps, and loading resumes finely.
+TEST(AdaptiveLoad, HeldLoadStaysAtItsLevelAndResumesWithTheFineIncrement) {
+  AdaptiveLoad c(1.0, 8.0, 2.0, 10);
+  for (int k = 0; k < 10; ++k) ASSERT_TRUE(c.accept(quiet_step()));
+  ASSERT_GT(c.increment(), 1.0);
+  const double level = c.level();
+  c.hold(true);
+  for (int k = 0; k < 5; ++k) {
+    EXPECT_EQ(c.force_entering(0.5), level);
+    ASSERT_TRUE(c.accept(quiet_step()));
+    EXPECT_EQ(c.level(), level);
+  }
+  c.hold(false);
+  EXPECT_EQ(c.increment(), 1.0);
+  EXPECT_EQ(c.force_entering(0.5), level + 0.5);
+}
+
 // Fixed and adaptive increment on the test sample; relative tolerances: the plateau law is
 // path-insensitive (0.02 % for a 4x increment), the brittle law moves with the solver
 // path by ~10 % (warm start, sweep order: docs/dem.md).
@@ -165,7 +182,9 @@ TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
           static_cast<int>(i) >= first_failing && static_cast<int>(i) <= a.peak.failure_step;
       if (breaks || to_failure) {
         breaking_steps += breaks;
-        EXPECT_NEAR(increment, fine, 1e-6 * fine) << "step " << i;
+        // Fine, or held (no increment) after a loss of equilibrium.
+        const double expected = std::abs(increment) < 1e-6 * fine ? 0.0 : fine;
+        EXPECT_NEAR(increment, expected, 1e-6 * fine) << "step " << i;
       }
     }
     EXPECT_EQ(coarse_rows, ai.coarse_steps);

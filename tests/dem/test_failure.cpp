@@ -123,7 +123,45 @@ TEST(DemFailure, MohrBrittleConfigurationOneFailsLikeConfigurationZero) {
     EXPECT_EQ(r->info.steps, r->result.peak.failure_step + 201);
     EXPECT_LT(r->result.peak.step, r->result.peak.failure_step);
   }
-  EXPECT_LE(r1.info.steps, 2 * r0.info.steps);
+  // Re-jammed, it ran 960 000 steps; it now splits within a few thousand (1 958 with the
+  // hold of docs/dem.md "Failure", 1 212 before it).
+  EXPECT_LT(r1.info.steps, 20000);
+}
+
+// The plateau test sample's plastic mechanisms (docs/dem.md "Failure"). At the default load
+// rate the first one ends a run without the hold at sigma_c/Cn = 1.224, no bond broken,
+// although the disk regains equilibrium ~100 steps later at that load; loaded ten times
+// slower (1e-5 Cn d per step, no hold) the same rule gives 1.439, so that first loss was
+// the load rate's, not the disk's. Holding the load reaches the slow figure at the default
+// rate: the held run must split within 3 % of it (the plateau law's solver-path spread with
+// the hold, docs/measurements.md; measured 1.4757 against 1.4388, +2.6 %).
+TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
+  const meshes::Sample sample = generated(1.0, 0, 0.0);
+  BrazilianSettings s = settings_from_sample(sample);
+  s.write_files = false;
+  BrazilianSettings no_hold = s;
+  no_hold.hold_steps = 0;
+  BrazilianSettings slow = no_hold;
+  slow.load_increment = 1e-5;
+  slow.max_load_increment = 0.0;  // a fixed increment
+  const meshes::Result held = run_brazilian_test(sample, "generated", s, "");
+  const meshes::Result fast = run_brazilian_test(sample, "generated", no_hold, "");
+  const meshes::Result quasi_static = run_brazilian_test(sample, "generated", slow, "");
+  for (const auto* r : {&held, &fast, &quasi_static}) {
+    std::printf(
+        "[ figures  ] hold %lld steps, increment %.0e: sigma_c/Cn = %.4f (%s), %lld holds\n",
+        static_cast<long long>(r->solver_settings.at("hold_steps").get<int>()),
+        r->solver_settings.at("load_increment").get<double>(), r->peak.sigma_c_over_cn,
+        meshes::to_string(r->peak.criterion),
+        static_cast<long long>(r->solver_statistics.at("equilibrium_holds").get<int>()));
+    ASSERT_TRUE(r->peak.found);
+  }
+  EXPECT_EQ(fast.peak.criterion, meshes::FailureCriterion::kEquilibriumLost);
+  EXPECT_EQ(fast.solver_statistics.at("broken_bonds_at_peak").get<int>(), 0);
+  EXPECT_LT(fast.peak.sigma_c_over_cn, 0.9 * quasi_static.peak.sigma_c_over_cn);
+  EXPECT_GE(held.solver_statistics.at("equilibrium_holds").get<int>(), 1);
+  EXPECT_EQ(held.peak.criterion, meshes::FailureCriterion::kSplit);
+  EXPECT_NEAR(held.peak.sigma_c_over_cn / quasi_static.peak.sigma_c_over_cn, 1.0, 0.03);
 }
 
 // With 3 NLGS iterations per step every step is unconverged: none of them may count as a

@@ -95,7 +95,10 @@ TEST(SweepOrder, PlateauStrengthStaysWithinTheSolverPathSensitivity) {
       ASSERT_TRUE(r.peak.found) << streams << " streams";
       strength[streams == 1 ? 0 : 1] = r.peak.sigma_c_over_cn;
     }
-    EXPECT_LT(std::abs(strength[1] / strength[0] - 1.0), 0.005)
+    // 3 %: the plateau law's solver-path spread once contained flows are held (η = 1:
+    // 1.4459 in build order, 1.4757 with 4 streams; the same sample loaded 3-100 times
+    // slower gives 1.439-1.476, docs/measurements.md); η = 4 moves by far less.
+    EXPECT_LT(std::abs(strength[1] / strength[0] - 1.0), 0.03)
         << "eta " << eta << ": " << strength[0] << " -> " << strength[1];
   }
   SimulationSettings brittle;

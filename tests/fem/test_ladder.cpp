@@ -52,6 +52,24 @@ TEST(LadderFem, ColumnInShearWithClampedEndsCarriesCtL) {
   EXPECT_NEAR(f.limit / (m.ct * kSide), 1.0, 0.01);
 }
 
+// --interface-points bond-ends puts each bond's whole length at the two ends of its edge
+// (the DEM's two points): a uniform jump is integrated exactly by both rules, so both column
+// limits are the same hand values within the same 1 %.
+TEST(LadderFem, ColumnLimitsAreTheSameWithTheBondsTwoEndPoints) {
+  meshes::Material m = stiff_material();
+  m.ct = 0.5 * m.cn;
+  FemParameters p = column_parameters();
+  p.interface_points = "bond-ends";
+  const auto tension = testing::fem_column_limit(testing::FemColumnLoading::kTension, kSide, m, p);
+  const auto shear = testing::fem_column_limit(testing::FemColumnLoading::kShear, kSide, m, p);
+  std::printf("[ figures  ] bond-ends: column tension %.6f Cn L, shear %.6f Ct L\n",
+              tension.limit / (m.cn * kSide), shear.limit / (m.ct * kSide));
+  EXPECT_TRUE(tension.converged);
+  EXPECT_TRUE(shear.converged);
+  EXPECT_NEAR(tension.limit / (m.cn * kSide), 1.0, 0.01);
+  EXPECT_NEAR(shear.limit / (m.ct * kSide), 1.0, 0.01);
+}
+
 // The last row's top platen force of a run's curve.csv, N.
 double last_force(const std::filesystem::path& curve) {
   std::ifstream in(curve);

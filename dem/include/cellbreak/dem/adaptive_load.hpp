@@ -39,10 +39,19 @@ class AdaptiveLoad {
   double increment() const { return increment_; }
   bool coarse() const { return increment_ > fine_; }
   // The force entering the next step (at t + theta h): level + theta * increment.
-  double force_entering(double theta) const { return level_ + theta * increment_; }
+  double force_entering(double theta) const {
+    return holding_ ? level_ : level_ + theta * increment_;
+  }
   double level() const { return level_; }  // reached at the end of the last accepted step
   // The next step must use the fine increment (e.g. the step of a local-problem dump).
   void use_fine() { increment_ = fine_; }
+  // While held the load stays at its level (a step adds nothing), so that a contained flow
+  // can settle at the load that started it (brazilian_test.hpp); released, loading resumes
+  // with the fine increment.
+  void hold(bool on) {
+    if (on) increment_ = fine_;
+    holding_ = on;
+  }
 
   // Rigid, proportional loading: no regime change, nothing broke, NLGS converged in a few
   // iterations, and every bond point sticks.
@@ -64,6 +73,7 @@ class AdaptiveLoad {
   double level_ = 0.0;
   std::int64_t redone_ = 0;
   std::int64_t coarse_steps_ = 0;
+  bool holding_ = false;
   int streak_ = 0;  // quiet (rigid) or calm (plastic) steps in a row
   // Grow only after this many such steps in a row, so that a redone step is followed by a
   // few fine ones before the increment grows again.

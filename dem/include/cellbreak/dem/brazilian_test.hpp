@@ -2,14 +2,15 @@
 // by load_increment * Cn * d per step (up to max_load_increment while the response is
 // rigid and proportional, adaptive_load.hpp). The run fails (meshes/failure_monitor.hpp) at the
 // first step where the cohesive bonds have split the disk into two large fragments, or at
-// the first sustained loss of equilibrium: the bottom reaction short of the applied force
-// by more than equilibrium_tolerance over lost_equilibrium_steps consecutive converged
-// steps, or the platen past travel_fraction * d. Fc is the largest force carried (the
-// applied force or the bottom reaction, the smaller) by a step in equilibrium before that
-// step; the run stops steps_after_failure steps later, or when
-// the step budget is spent (no failure: Fc is then a lower bound).
-// Writes DIR/result.json, DIR/curve.csv, DIR/vtk/{cells,bonds,interfaces}_NNNN.vtp and
-// DIR/vtk/dem.pvd (frames every k steps and at the peak) and returns the Result.
+// the first sustained loss of equilibrium: the bottom reaction off the applied force by
+// more than equilibrium_tolerance over lost_equilibrium_steps consecutive converged steps
+// and still off after the load has been held for up to hold_steps more (a contained flow
+// regains it at the held load and loading resumes), or the platen past travel_fraction * d. Fc is
+// the largest force carried (the applied force or the bottom reaction, the smaller) by a step in
+// equilibrium before that step; the run stops steps_after_failure steps later, or when the step
+// budget is spent (no failure: Fc is then a lower bound). Writes DIR/result.json, DIR/curve.csv,
+// DIR/vtk/{cells,bonds,interfaces}_NNNN.vtp and DIR/vtk/dem.pvd (frames every k steps and at the
+// peak) and returns the Result.
 #pragma once
 
 #include <cstdint>
@@ -40,6 +41,11 @@ struct BrazilianSettings {
   int quiet_iterations = 10;  // "converged in a few iterations" for the adaptive increment
   double equilibrium_tolerance = 0.02;
   int lost_equilibrium_steps = 10;  // consecutive converged steps out of equilibrium
+  // After lost_equilibrium_steps out of equilibrium the load is held for up to this many
+  // steps: a contained flow (a local mechanism that locks again) regains equilibrium at the
+  // held load, and loading resumes; a collapse does not, and equilibrium is lost for good.
+  // 0: no hold (the loss is final at once).
+  int hold_steps = 5000;
   meshes::FailureSettings failure{.split_fraction = 0.1, .steps_after_failure = 200};
   double travel_fraction = 0.01;  // failure (or stop, after failure) at this platen travel
   std::int64_t max_steps = 1000000;

@@ -22,6 +22,10 @@ struct FemParameters {
   // mapping from its converged state: the committed equilibrium is the implicit one) or
   // "implicit" (backward-Euler return mapping inside Newton from the step's start).
   std::string integration = "implex";
+  // Weights of the interface points: "lobatto" (the Gauss-Lobatto rule of every face: a
+  // cohesive zone along the whole edge) or "bond-ends" (the DEM's bond: lc/2 at each end of
+  // the shared edge, nothing inside; docs/fem.md "Interface points").
+  std::string interface_points = "lobatto";
   // implex-corrected: Newton iterations of the implicit corrector before the step is cut.
   int corrector_iterations = 8;
   // "on": keep the tangent and its factorisation (or AMG hierarchy) while no interface or
