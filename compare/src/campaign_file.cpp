@@ -386,9 +386,15 @@ CampaignSpec campaign_preset(const std::string& name) {
     // Rigid cells can carry a load in pure compression columns (eta > 1, theta near 90):
     // a budget of 1e5 steps (sigma_yy up to 10 Cn at the default increment) bounds them.
     c.dem.args = {"--max-steps", "100000"};
-    c.fem.timeout_seconds = 240;
     // The headline verdict is the FEM/DEM ratio as E/Cn -> inf (docs/compare.md): three
     // decades of stiffness give the limit and a check of its first-order extrapolation.
+    // At 5e5 the default IMPL-EX integration is not converged in the load step (its rupture
+    // cascades overshoot: 0.57-0.66 of the DEM where the corrected FEM gives 0.90-0.99), so
+    // the quick preset runs the FEM with the implicit corrector, at 160 steps to the
+    // estimated peak (within 0.3 % of 640 at 5e5 on the N0 = 100 test sample, docs/fem.md).
+    // Its FEM runs take 10-60 s here; the campaign about 7.5 min on 2 cores.
+    c.fem.args = {"--integration", "implex-corrected", "--steps-to-peak", "160"};
+    c.fem.timeout_seconds = 600;
     c.fem_young_over_cn = {5e3, 5e4, 5e5};
   } else if (name == "paper") {
     c.name = "paper";

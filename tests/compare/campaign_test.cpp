@@ -76,6 +76,9 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   // The FEM at three stiffnesses, for the E/Cn -> inf limit of the headline verdict:
   // 8 runs x (1 DEM + 3 FEM).
   EXPECT_EQ(quick.fem_young_over_cn, (std::vector<double>{5e3, 5e4, 5e5}));
+  // ... step-converged at 5e5: the implicit corrector, not IMPL-EX alone.
+  EXPECT_EQ(quick.fem.args, (std::vector<std::string>{"--integration", "implex-corrected",
+                                                      "--steps-to-peak", "160"}));
   EXPECT_EQ(campaign_jobs(quick).size(), 32u);
   const auto paper = campaign_preset("paper");
   EXPECT_EQ(paper.eta.size(), 6u);
