@@ -392,7 +392,7 @@ CampaignSpec campaign_preset(const std::string& name) {
     // cascades overshoot: 0.57-0.66 of the DEM where the corrected FEM gives 0.90-0.99), so
     // the quick preset runs the FEM with the implicit corrector, at 160 steps to the
     // estimated peak (within 0.3 % of 640 at 5e5 on the N0 = 100 test sample, docs/fem.md).
-    // Its FEM runs take 10-60 s here; the campaign about 7.5 min on 2 cores.
+    // Its FEM runs take 10-220 s here; the campaign about 7.5 min on 2 cores.
     c.fem.args = {"--integration", "implex-corrected", "--steps-to-peak", "160"};
     c.fem.timeout_seconds = 600;
     c.fem_young_over_cn = {5e3, 5e4, 5e5};
