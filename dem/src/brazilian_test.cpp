@@ -206,20 +206,21 @@ class EquilibriumWatch {
       lost_run_ = equilibrium ? 0 : lost_run_ + 1;
       regained_run_ = equilibrium ? regained_run_ + 1 : 0;
     }
+    // After failure (a loss reported here fails the run at once) nothing is held: the
+    // monitor only counts the steps after failure.
     bool lost = false;
-    if (holding_ && failure.failed()) holding_ = false;  // split while held
-    if (holding_) {
+    if (failure.failed()) {
+      holding_ = false;
+    } else if (holding_) {
       ++held_steps_;
       ++hold_length_;
       if (regained_run_ >= settings_.lost_equilibrium_steps) {
         holding_ = false;
       } else if (hold_length_ >= settings_.hold_steps) {
-        holding_ = false;
         lost = true;
       }
     } else if (lost_run_ >= settings_.lost_equilibrium_steps) {
-      // Held once per loss, before failure; after it the stop rule sees the loss at once.
-      if (settings_.hold_steps > 0 && !failure.failed() && !released_lost_) {
+      if (settings_.hold_steps > 0) {
         holding_ = true;
         hold_length_ = 0;
         regained_run_ = 0;
@@ -228,7 +229,6 @@ class EquilibriumWatch {
         lost = true;
       }
     }
-    if (lost) released_lost_ = true;
     for (std::size_t k = 0; k < cohesive_.size(); ++k) {
       cohesive_[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
     }
@@ -250,8 +250,7 @@ class EquilibriumWatch {
   int lost_run_ = 0;      // consecutive converged steps out of equilibrium
   int regained_run_ = 0;  // consecutive converged steps in equilibrium
   bool holding_ = false;
-  bool released_lost_ = false;  // a hold ended without equilibrium: the loss is final
-  int hold_length_ = 0;         // steps of the current hold
+  int hold_length_ = 0;  // steps of the current hold
   std::int64_t holds_ = 0;
   std::int64_t held_steps_ = 0;
 };
