@@ -40,6 +40,7 @@ using meshes::QuantityRange;
 constexpr QuantityRange kThetaMethod{0.5, 1.0};
 constexpr QuantityRange kTolerance{1e-14, 1.0};
 constexpr QuantityRange kIterations{1.0, 1e6, false, false, true};
+constexpr QuantityRange kAndersonDepth{0.0, 16.0, false, false, true};
 constexpr QuantityRange kAlertDistance{1e-9, 1.0, false, false, false, true};  // m; 0: auto
 constexpr QuantityRange kParallelSine{1e-6, 0.5};
 constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  // m; 0: auto
@@ -236,6 +237,14 @@ void add_dem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   add_quantity(cmd, "--max-iterations", s.simulation.nlgs.max_iterations,
                "NLGS iteration cap per step", kIterations)
+      ->capture_default_str();
+  add_quantity(cmd, "--anderson-depth", s.simulation.nlgs.anderson_depth,
+               "Past NLGS sweeps Anderson-mixed in a step that has not converged after "
+               "--anderson-start sweeps (0: plain Gauss-Seidel)",
+               kAndersonDepth)
+      ->capture_default_str();
+  add_quantity(cmd, "--anderson-start", s.simulation.nlgs.anderson_start,
+               "Plain NLGS sweeps of a step before the Anderson mixing starts", kIterations)
       ->capture_default_str();
   add_quantity(cmd, "--alert-distance", s.simulation.alert_distance,
                "Contact detection alert distance, m (0: 1e-3 d)", kAlertDistance)

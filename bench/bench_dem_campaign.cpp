@@ -1,14 +1,15 @@
 // Projected DEM time of the paper's campaign (6 eta x 5 configurations x 19 theta = 570
 // runs at N0 = 400) from a stratified subset: every eta, theta in {0, 30, 60, 90},
-// configuration 0, each run to failure in up to three modes: `fixed` (the paper's fixed
+// configuration 0, each run to failure in up to four modes: `fixed` (the paper's fixed
 // increment, the build-order sweep, no hold: the settings before 2026-12-16), `first-loss`
 // (the adaptive increment and the law's sweep streams, but the first loss of equilibrium
-// fails: the defaults before the hold) and `default` (today's, with the hold), each on one
-// thread, as a campaign runs them (`-j 2` runs two at once). The projection weights each
-// eta's mean wall time by its 5 x 19 runs. Prints every run (with its strength) and the
-// projections (one core; a `-j 2` campaign takes about half).
-// Arguments: [N0 (400)] [law (plateau)] [etas (6)] [modes: all | fixed | first-loss |
-//            default (all)]. One mode per process lets two run side by side.
+// fails: the defaults before the hold), `unmixed` (with the hold, but plain Gauss-Seidel:
+// the defaults before the Anderson mixing) and `default` (today's), each on one thread, as a
+// campaign runs them (`-j 2` runs two at once). The projection weights each eta's mean wall time by
+// its 5 x 19 runs. Prints every run (with its strength) and the projections (one core; a `-j 2`
+// campaign takes about half). Arguments: [N0 (400)] [law (plateau)] [etas (6)] [modes: all | fixed
+// | first-loss |
+//            unmixed | default (all)]. One mode per process lets two run side by side.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -24,17 +25,22 @@ int main(int argc, char** argv) {
       dem::bond_law_from_string(argc > 2 ? argv[2] : "plateau", "bench_dem_campaign: law");
   const int etas = argc > 3 ? std::atoi(argv[3]) : 6;
   const std::string only = argc > 4 ? argv[4] : "all";
-  const char* const names[3] = {"fixed", "first-loss", "default"};
-  bool run_mode[3] = {false, false, false};
-  for (int mode = 0; mode < 3; ++mode) run_mode[mode] = only == "all" || only == names[mode];
-  if (!run_mode[0] && !run_mode[1] && !run_mode[2]) {
-    std::fprintf(stderr, "bench_dem_campaign: modes: all, fixed, first-loss or default\n");
+  constexpr int kModes = 4;
+  const char* const names[kModes] = {"fixed", "first-loss", "unmixed", "default"};
+  bool run_mode[kModes] = {false, false, false, false};
+  bool any = false;
+  for (int mode = 0; mode < kModes; ++mode) {
+    run_mode[mode] = only == "all" || only == names[mode];
+    any = any || run_mode[mode];
+  }
+  if (!any) {
+    std::fprintf(stderr, "bench_dem_campaign: modes: all, fixed, first-loss, unmixed or default\n");
     return 2;
   }
   std::printf("on a shared machine compare the ratios, not the seconds\n");
-  double projected[3] = {0.0, 0.0, 0.0};
+  double projected[kModes] = {0.0, 0.0, 0.0, 0.0};
   for (int eta = 1; eta <= etas; ++eta) {
-    double sum[3] = {0.0, 0.0, 0.0};
+    double sum[kModes] = {0.0, 0.0, 0.0, 0.0};
     int runs = 0;
     for (const double theta : {0.0, 30.0, 60.0, 90.0}) {
       meshes::GeneratorParameters p;
@@ -42,7 +48,7 @@ int main(int argc, char** argv) {
       p.theta_deg = theta;
       p.n_reference = n0;
       const meshes::Sample sample = meshes::generate_sample(p);
-      for (int mode = 0; mode < 3; ++mode) {
+      for (int mode = 0; mode < kModes; ++mode) {
         if (!run_mode[mode]) continue;
         dem::BrazilianSettings s = dem::settings_from_sample(sample);
         s.simulation.law = law;
@@ -52,6 +58,7 @@ int main(int argc, char** argv) {
           s.simulation.sweep_streams = 1;
         }
         if (mode < 2) s.hold_steps = 0;
+        if (mode < 3) s.simulation.nlgs.anderson_depth = 0;
         dem::BrazilianRunInfo info;
         const auto t0 = std::chrono::steady_clock::now();
         const meshes::Result r = dem::run_brazilian_test(sample, "generated", s, "", &info);
@@ -68,10 +75,10 @@ int main(int argc, char** argv) {
       }
       ++runs;
     }
-    for (int mode = 0; mode < 3; ++mode) projected[mode] += sum[mode] / runs * 5 * 19;
+    for (int mode = 0; mode < kModes; ++mode) projected[mode] += sum[mode] / runs * 5 * 19;
   }
   const double scale = 6.0 / etas;  // when fewer than 6 eta were run
-  for (int mode = 0; mode < 3; ++mode)
+  for (int mode = 0; mode < kModes; ++mode)
     if (run_mode[mode])
       std::printf(
           "projected DEM time of the 570-run campaign on one core (N0 = %d%s), %s: %.2f h\n", n0,

@@ -1,9 +1,12 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
 // run `repeats` times in the same process: `fixed` (the paper's fixed increment and the
 // build-order sweep, the defaults before 2026-12-16), `adaptive` (the adaptive increment, the
-// build-order sweep: the defaults of 2026-12-16), `default` (today's defaults: the adaptive
-// increment, the law's sweep streams, one thread) and `threads` (the defaults with the sweep
-// in 2 parts on `threads` threads). Prints steps, NLGS
+// build-order sweep: the defaults of 2026-12-16), `unmixed` (today's defaults without the
+// NLGS's Anderson mixing), `default` (today's defaults: the adaptive increment, the law's
+// sweep streams, the Anderson mixing, one thread) and `threads` (the defaults with the sweep
+// in 2 parts on `threads` threads), and `to-fail` (`threads` stopped at the failure step,
+// without the steps after failure that show the crack: the runs of the baseline
+// ended there). Prints steps, NLGS
 // iterations per step, steps at the iteration cap (never silent), the strength, the CPU
 // time of the process and the ratios to `fixed`. Medians of `repeats` runs per mode.
 // Arguments: [largest N0 (400)] [threads (2)] [laws: plateau | mohr-brittle | both (plateau)]
@@ -91,23 +94,31 @@ int main(int argc, char** argv) {
         dem::BrazilianSettings defaults = dem::settings_from_sample(sample);
         defaults.simulation.law = law;
         defaults.write_files = false;
-        dem::BrazilianSettings adaptive = defaults;
+        dem::BrazilianSettings unmixed = defaults;
+        unmixed.simulation.nlgs.anderson_depth = 0;
+        dem::BrazilianSettings adaptive = unmixed;
         adaptive.simulation.sweep_streams = 1;
         dem::BrazilianSettings fixed = adaptive;
         fixed.max_load_increment = 0.0;
         dem::BrazilianSettings threaded = defaults;
         threaded.simulation.sweep_parts = 2;
         threaded.simulation.threads = threads;
+        dem::BrazilianSettings to_failure = threaded;
+        to_failure.failure.steps_after_failure = 0;
         std::printf("N0 = %d, eta = %.0f (%zu cells), %s:\n", n0, eta, sample.cells.size(),
                     dem::to_string(law));
         const Timed a = run(sample, fixed, repeats);
         print("fixed", a, nullptr);
         const Timed d = run(sample, adaptive, repeats);
         print("adaptive", d, &a);
+        const Timed u = run(sample, unmixed, repeats);
+        print("unmixed", u, &a);
         const Timed b = run(sample, defaults, repeats);
         print("default", b, &a);
         const Timed c = run(sample, threaded, repeats);
         print("threads", c, &a);
+        const Timed f = run(sample, to_failure, repeats);
+        print("to-fail", f, &a);
       }
     }
   }

@@ -2,6 +2,7 @@
 add_library(cellbreak_dem
   src/bodies.cpp
   src/adaptive_load.cpp
+  src/anderson_mixing.cpp
   src/bond_law.cpp
   src/brazilian_test.cpp
   src/detection.cpp

@@ -64,6 +64,13 @@ void validate_settings(const BrazilianSettings& s, const std::string& source) {
   if (s.simulation.nlgs.max_iterations < 1) {
     throw InputError(source + ": max iterations must be at least 1");
   }
+  if (s.simulation.nlgs.anderson_depth < 0 || s.simulation.nlgs.anderson_depth > 16) {
+    throw InputError(fmt::format("{}: Anderson depth must lie in [0, 16] (got {})", source,
+                                 s.simulation.nlgs.anderson_depth));
+  }
+  if (s.simulation.nlgs.anderson_start < 1) {
+    throw InputError(source + ": Anderson start must be at least 1");
+  }
   if (s.max_steps < 1) throw InputError(source + ": max steps must be at least 1");
   if (s.simulation.sweep_parts < 1 || s.simulation.sweep_parts > 64) {
     throw InputError(fmt::format("{}: sweep parts must lie in [1, 64] (got {})", source,
@@ -103,6 +110,8 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["quiet_iterations"] = s.quiet_iterations;
   j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
   j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
+  j["nlgs_anderson_depth"] = s.simulation.nlgs.anderson_depth;
+  j["nlgs_anderson_start"] = s.simulation.nlgs.anderson_start;
   j["alert_distance"] = s.simulation.alert_distance;
   j["parallel_sine"] = s.simulation.parallel_sine;
   j["viability_gap"] = s.simulation.viability_gap;
@@ -257,7 +266,7 @@ class EquilibriumWatch {
 
 // NLGS figures over the run.
 struct SolverTally {
-  std::int64_t iterations = 0, unconverged = 0, local_solves = 0;
+  std::int64_t iterations = 0, unconverged = 0, local_solves = 0, mixes = 0;
   std::int64_t first_unconverged = -1;
   int max_iterations = 0;
   double max_residual = 0.0;
@@ -265,6 +274,7 @@ struct SolverTally {
   void add(const StepReport& report, std::int64_t step) {
     iterations += report.nlgs.iterations;
     local_solves += report.nlgs.local_solves;
+    mixes += report.nlgs.mixed_iterations;
     max_iterations = std::max(max_iterations, report.nlgs.iterations);
     max_residual = std::max(max_residual, report.nlgs.residual);
     if (!report.nlgs.converged && unconverged++ == 0) first_unconverged = step;
@@ -311,6 +321,7 @@ nlohmann::json statistics_json(std::int64_t steps, const SolverTally& t,
   stats["redone_steps"] = control.redone_steps();
   stats["max_final_residual"] = t.max_residual;
   stats["local_solves"] = t.local_solves;
+  stats["anderson_mixes"] = t.mixes;
   stats["broken_bonds_at_peak"] = peak.broken_bonds;
   stats["broken_bonds_at_end"] = last.broken_bonds;
   return stats;

@@ -1,9 +1,12 @@
 #include "cellbreak/dem/nlgs.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <optional>
 
+#include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 
 namespace cellbreak::dem {
@@ -63,6 +66,70 @@ void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums
   sums = {change, size, solves};
 }
 
+// Sweeps between two Anderson steps: a step costs about two sweeps (the history's dot
+// products, the velocities rebuilt from the impulses), and mixing the map of five sweeps took
+// fewer sweeps in all than mixing after every one on the stalled steps measured
+// (docs/measurements.md, "Anderson mixing"), and 1.6x less time per step.
+constexpr int kMixEvery = 5;
+// A mix after which the residual is more than this factor above the smallest since the
+// mixing started is undone in effect: the history restarts from the sweep's iterate.
+constexpr double kRestartGrowth = 2.0;
+
+// The Anderson step of the NLGS: the impulses of the records as one vector, mixed after each
+// sweep; the body velocities are then set to those of the mixed impulses, from the state at
+// which the mixing started (velocities are affine in the impulses).
+class ImpulseMixing {
+ public:
+  ImpulseMixing(std::span<const Interaction> records, std::span<const SweepBody> bodies, int depth)
+      : mixer_(depth, 2 * records.size()),
+        base_bodies_(bodies.begin(), bodies.end()),
+        base_r_(gather(records)),
+        x_(base_r_),
+        g_(base_r_.size()) {}
+
+  // After a sweep: mixes, and writes the next iterate into the records and bodies.
+  bool step(std::span<Interaction> records, std::span<SweepBody> bodies) {
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      g_[2 * k] = records[k].r_n;
+      g_[2 * k + 1] = records[k].r_t;
+    }
+    const bool mixed = mixer_.mix(x_, g_);
+    if (mixed) {
+      std::copy(base_bodies_.begin(), base_bodies_.end(), bodies.begin());
+      for (std::size_t k = 0; k < records.size(); ++k) {
+        Interaction& q = records[k];
+        if (!q.active) continue;
+        q.r_n = g_[2 * k];
+        q.r_t = g_[2 * k + 1];
+        apply_impulse(q, q.r_n - base_r_[2 * k], q.r_t - base_r_[2 * k + 1], bodies);
+      }
+    }
+    x_.swap(g_);
+    return mixed;
+  }
+
+  // A sweep that made the residual grow: forget the history, keep the sweep's iterate.
+  void restart(std::span<const Interaction> records) {
+    mixer_.reset();
+    x_ = gather(records);
+  }
+
+ private:
+  static std::vector<double> gather(std::span<const Interaction> records) {
+    std::vector<double> r(2 * records.size());
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      r[2 * k] = records[k].r_n;
+      r[2 * k + 1] = records[k].r_t;
+    }
+    return r;
+  }
+
+  AndersonMixer mixer_;
+  std::vector<SweepBody> base_bodies_;
+  std::vector<double> base_r_;
+  std::vector<double> x_, g_;  // the iterate a sweep started from, where it ended
+};
+
 }  // namespace
 
 NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
@@ -79,6 +146,8 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
   const std::function<void(int)> job = [&](int t) {
     for (int p = t; p < parts; p += threads) sweep(part(p), bodies, sums[p]);
   };
+  std::optional<ImpulseMixing> mixing;
+  double best_mixed_residual = std::numeric_limits<double>::infinity();
   for (int it = 1; it <= settings.max_iterations; ++it) {
     if (pool != nullptr && parts > 1) {
       pool->run(job);
@@ -100,6 +169,25 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       stats.converged = true;
       break;
     }
+    // Mix every kMixEvery sweeps from anderson_start on, never after the last sweep: the
+    // step ends on a sweep, and so its impulses satisfy the laws.
+    if (settings.anderson_depth <= 0 || it < settings.anderson_start ||
+        (it - settings.anderson_start) % kMixEvery != 0 || it == settings.max_iterations) {
+      continue;
+    }
+    if (!mixing || stats.residual > kRestartGrowth * best_mixed_residual) {
+      // The first pair of the history starts here; or the last mix made the residual grow,
+      // and the history starts again.
+      if (!mixing) {
+        mixing.emplace(interactions, bodies, settings.anderson_depth);
+      } else {
+        mixing->restart(interactions);
+      }
+      best_mixed_residual = stats.residual;
+      continue;
+    }
+    best_mixed_residual = std::min(best_mixed_residual, stats.residual);
+    if (mixing->step(interactions, bodies)) ++stats.mixed_iterations;
   }
   return stats;
 }

@@ -121,9 +121,11 @@ TEST(AdaptiveLoad, HeldLoadStaysAtItsLevelAndResumesWithTheFineIncrement) {
   EXPECT_EQ(c.force_entering(0.5), level + 0.5);
 }
 
-// Fixed and adaptive increment on the test sample; relative tolerances: the plateau law is
-// path-insensitive (0.02 % for a 4x increment), the brittle law moves with the solver
-// path by ~10 % (warm start, sweep order: docs/dem.md).
+// Fixed and adaptive increment on the test sample; relative tolerances: the solver-path
+// spread of each law (docs/dem.md). The plateau law's is 3 % with the hold, which follows
+// the mechanisms near the peak (the sweep order alone moves the test sample by 2.1 %;
+// measured here +1.38 % with the Anderson mixing, +0.25 % without); the brittle law moves
+// with the solver path by ~10 % (warm start, sweep order).
 TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
   meshes::GeneratorParameters p;
   p.eta = 1.0;
@@ -159,7 +161,7 @@ TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
         a.peak.sigma_c_over_cn, static_cast<long long>(ai.steps),
         static_cast<long long>(ai.coarse_steps), static_cast<long long>(ai.redone_steps),
         100 * shift);
-    EXPECT_LT(std::abs(shift), law == BondLaw::kPlateau ? 0.005 : 0.15);
+    EXPECT_LT(std::abs(shift), law == BondLaw::kPlateau ? 0.03 : 0.15);
     // Every step in which a bond broke, and the failure step with the run of steps out of
     // equilibrium that led to it, were taken with the fine increment: the increment of step i is
     // recovered from the applied force F_i = L_(i-1) + theta dF_i, L_i = L_(i-1) + dF_i

@@ -94,6 +94,17 @@ TEST_F(DemCli, NonPositiveTolerance) {
   EXPECT_FALSE(fs::exists(out()));
 }
 
+TEST_F(DemCli, AndersonSettingsOutOfRange) {
+  for (const char* bad : {" --anderson-depth 17", " --anderson-depth -1", " --anderson-start 0",
+                          " --anderson-depth 2.5"}) {
+    const Outcome o = run(sample() + " -o " + out() + bad);
+    expect_one_line_error(o, "anderson");
+    EXPECT_EQ(o.status, 2) << bad;
+    EXPECT_FALSE(fs::exists(out())) << bad;
+  }
+  EXPECT_EQ(run(sample() + " -o " + out() + " --anderson-depth 0 --dry-run").status, 0);
+}
+
 TEST_F(DemCli, UnknownOption) {
   const Outcome o = run(sample() + " -o " + out() + " --bogus 3");
   expect_one_line_error(o, "bogus");
@@ -134,7 +145,7 @@ TEST_F(DemCli, ShortRunWritesResultCurveAndDump) {
   std::ifstream dump(fs::path(out()) / "local_problem_5.txt");
   std::string first;
   std::getline(dump, first);
-  EXPECT_EQ(first, "# cellbreak-dem-local-problem 2");
+  EXPECT_EQ(first, "# cellbreak-dem-local-problem 3");
 }
 
 }  // namespace

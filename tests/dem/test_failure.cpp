@@ -130,19 +130,22 @@ TEST(DemFailure, MohrBrittleConfigurationOneFailsLikeConfigurationZero) {
 
 // The plateau test sample's plastic mechanisms (docs/dem.md "Failure"). At the default load
 // rate the first one ends a run without the hold at sigma_c/Cn = 1.224, no bond broken,
-// although the disk regains equilibrium ~100 steps later at that load; loaded ten times
-// slower (1e-5 Cn d per step, no hold) the same rule gives 1.439, so that first loss was
-// the load rate's, not the disk's. Holding the load reaches the slow figure at the default
-// rate: the held run must split within 3 % of it (the plateau law's solver-path spread with
-// the hold, docs/measurements.md; measured 1.4757 against 1.4388, +2.6 %).
+// although the disk regains equilibrium ~100 steps later at that load; loaded 33 times
+// slower (3e-6 Cn d per step) the same rule gives 1.437, so that first loss is the load
+// rate's. Held, the load goes on to the strength that a run loaded ~3 times slower (3e-5,
+// a fixed increment) also reaches with the hold: the held run must split within 3 % of it
+// (the plateau law's solver-path spread with the hold, docs/measurements.md; measured 1.4723
+// against 1.4413, +2.2 %, and 1.4523 / 1.4467 held at fixed 1e-4 / 1e-5). The reference is
+// a held run because without the hold the rate below which the first loss is not taken
+// moves with the solver: 1e-5 gave 1.439 with plain sweeps, 1.218 with the Anderson mixing.
 TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
   const meshes::Sample sample = generated(1.0, 0, 0.0);
   BrazilianSettings s = settings_from_sample(sample);
   s.write_files = false;
   BrazilianSettings no_hold = s;
   no_hold.hold_steps = 0;
-  BrazilianSettings slow = no_hold;
-  slow.load_increment = 1e-5;
+  BrazilianSettings slow = s;
+  slow.load_increment = 3e-5;
   slow.max_load_increment = 0.0;  // a fixed increment
   const meshes::Result held = run_brazilian_test(sample, "generated", s, "");
   const meshes::Result fast = run_brazilian_test(sample, "generated", no_hold, "");
@@ -159,8 +162,10 @@ TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
   EXPECT_EQ(fast.peak.criterion, meshes::FailureCriterion::kEquilibriumLost);
   EXPECT_EQ(fast.solver_statistics.at("broken_bonds_at_peak").get<int>(), 0);
   EXPECT_LT(fast.peak.sigma_c_over_cn, 0.9 * quasi_static.peak.sigma_c_over_cn);
-  EXPECT_GE(held.solver_statistics.at("equilibrium_holds").get<int>(), 1);
-  EXPECT_EQ(held.peak.criterion, meshes::FailureCriterion::kSplit);
+  for (const auto* r : {&held, &quasi_static}) {
+    EXPECT_GE(r->solver_statistics.at("equilibrium_holds").get<int>(), 1);
+    EXPECT_EQ(r->peak.criterion, meshes::FailureCriterion::kSplit);
+  }
   EXPECT_NEAR(held.peak.sigma_c_over_cn / quasi_static.peak.sigma_c_over_cn, 1.0, 0.03);
 }
 

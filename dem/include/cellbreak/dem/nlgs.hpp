@@ -3,7 +3,11 @@
 // (solve_local), apply the impulse change to the two bodies in place. Converged when the
 // quadratic-mean relative change of the impulses over one sweep,
 // sqrt(sum |r_new - r_old|^2 / sum |r_new|^2), is below the tolerance; the iteration cap
-// bounds the work and the caller counts the unconverged steps. No allocation inside.
+// bounds the work and the caller counts the unconverged steps. A step still unconverged after
+// `anderson_start` sweeps has its impulses Anderson-mixed after every fifth further sweep
+// (anderson_mixing.hpp; `anderson_depth` 0: plain Gauss-Seidel); the body velocities follow
+// the mixed impulses, and the step always ends on a sweep, so its impulses satisfy the laws.
+// Allocates only when the mixing starts.
 //
 // The sweep works on its own compact body array (SweepBody, one 48-byte record per body,
 // indexed by the records' slots sa, sb), so that the records of one region of the disk
@@ -28,6 +32,8 @@ class SweepPool;
 struct NlgsSettings {
   double tolerance = 1e-5;
   int max_iterations = 2000;
+  int anderson_depth = 5;   // past iterates mixed (0: off)
+  int anderson_start = 20;  // plain sweeps before the mixing starts
 };
 
 struct NlgsStats {
@@ -35,6 +41,7 @@ struct NlgsStats {
   double residual = 0.0;
   bool converged = false;
   std::int64_t local_solves = 0;
+  int mixed_iterations = 0;  // sweeps followed by an Anderson step
 };
 
 // What the sweep reads and writes of a body.

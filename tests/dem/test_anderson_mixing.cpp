@@ -1,0 +1,199 @@
+// Anderson mixing of the NLGS (anderson_mixing.hpp, nlgs.hpp). The mixer alone on a linear
+// fixed point, where mixing with a full history is GMRES and so exact in dimension + 1
+// steps; then the NLGS on a bonded chain pulled at one end, the problem on which
+// Gauss-Seidel is slowest (the pull crosses one cell per sweep and comes back reflected):
+// with and without the mixing it must reach the closed-form solution (every cell at rest,
+// every bond carrying the pulled cell's momentum), the mixed one in fewer sweeps, and the
+// same bits on one or two threads.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+#include "cellbreak/dem/anderson_mixing.hpp"
+#include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/dem/sweep_pool.hpp"
+
+namespace cellbreak::dem {
+namespace {
+
+// x <- A x + b with A of spectral radius 0.99: the plain iteration gains 1 % per step.
+std::array<double, 3> linear_map(const std::array<double, 3>& x) {
+  const double a[3][3] = {{0.99, 0.0, 0.0}, {0.0, 0.6, 0.2}, {0.0, -0.2, 0.5}};
+  const double b[3] = {1.0, 2.0, -1.0};
+  std::array<double, 3> y{};
+  for (int i = 0; i < 3; ++i) {
+    y[i] = b[i];
+    for (int j = 0; j < 3; ++j) y[i] += a[i][j] * x[j];
+  }
+  return y;
+}
+
+TEST(AndersonMixing, SolvesALinearFixedPointInDimensionPlusOneSteps) {
+  // The fixed point x* = (I - A)^-1 b.
+  std::array<double, 3> exact{};
+  for (int k = 0; k < 100000; ++k) exact = linear_map(exact);
+  AndersonMixer mixer(5, 3);
+  std::array<double, 3> x{}, plain{};
+  for (int k = 0; k < 6; ++k) {
+    std::array<double, 3> g = linear_map(x);
+    mixer.mix(x, g);
+    x = g;
+    plain = linear_map(plain);
+  }
+  double error = 0.0, plain_error = 0.0;
+  for (int i = 0; i < 3; ++i) {
+    error = std::max(error, std::abs(x[i] - exact[i]));
+    plain_error = std::max(plain_error, std::abs(plain[i] - exact[i]));
+  }
+  EXPECT_LT(error, 1e-9 * std::abs(exact[0]));
+  EXPECT_GT(plain_error, 0.5 * std::abs(exact[0]));  // 6 plain steps: still 94 % off
+}
+
+TEST(AndersonMixing, NoHistoryLeavesTheIterateAndResetForgets) {
+  AndersonMixer mixer(3, 2);
+  std::array<double, 2> x{1.0, 1.0}, g{2.0, 3.0};
+  EXPECT_FALSE(mixer.mix(x, g));  // the first pair: nothing to mix with
+  EXPECT_EQ(g[0], 2.0);
+  EXPECT_EQ(g[1], 3.0);
+  std::array<double, 2> x2 = g, g2{2.5, 3.5};
+  EXPECT_TRUE(mixer.mix(x2, g2));
+  mixer.reset();
+  std::array<double, 2> g3{4.0, 5.0};
+  EXPECT_FALSE(mixer.mix(g2, g3));
+  EXPECT_EQ(g3[0], 4.0);
+  EXPECT_THROW(AndersonMixer(0, 2), std::invalid_argument);
+  EXPECT_THROW(AndersonMixer(17, 2), std::invalid_argument);
+}
+
+// A chain of n unit square cells (unit mass and inertia 1/6) along x, cell 0 fixed, each
+// pair glued by a plateau bond at the two corners of their shared edge (caps far above the
+// loads: every point sticks), the last cell with a free velocity of 1 m/s along x. The
+// end-of-step state: every cell at rest, and each bond's two points together carry the
+// pulled cell's momentum, 1 N s, as a tension along the chain.
+struct Chain {
+  std::vector<Interaction> records;
+  std::vector<SweepBody> bodies;
+  std::vector<int> part_end;
+};
+
+Chain pulled_chain(int n, bool two_parts) {
+  Bodies b;
+  b.n_cells = n;
+  const auto size = static_cast<std::size_t>(n + 2);
+  b.x.assign(size, 0.0);
+  b.y.assign(size, 0.0);
+  b.vx.assign(size, 0.0);
+  b.vy.assign(size, 0.0);
+  b.omega.assign(size, 0.0);
+  b.inv_mass_x.assign(size, 1.0);
+  b.inv_mass_y.assign(size, 1.0);
+  b.inv_inertia.assign(size, 6.0);
+  for (int i = 0; i < n; ++i) b.x[i] = i;
+  for (const std::size_t i : {std::size_t{0}, size - 2, size - 1}) {
+    b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;  // cell 0 and the platens
+  }
+  Chain c;
+  for (int i = 0; i + 1 < n; ++i) {
+    for (const double side : {-0.5, 0.5}) {
+      Interaction k;
+      k.a = k.sa = i;
+      k.b = k.sb = i + 1;
+      k.law = PointLaw::kPlateauBond;
+      k.nx = 1.0;
+      k.ny = 0.0;
+      k.px = i + 0.5;
+      k.py = side;
+      k.cap_n = k.cap_t = 1e6;
+      prepare_interaction(k, b, b.x, b.y);
+      c.records.push_back(k);
+    }
+  }
+  if (two_parts) {
+    // Bonds 0 .. n/2-2 touch cells 0 .. n/2-1 only, bonds n/2 .. n-2 cells n/2 .. n-1: two
+    // independent parts; the bond between cells n/2-1 and n/2 is the serial tail.
+    std::vector<Interaction> ordered;
+    const int middle = n / 2 - 1;
+    for (const Interaction& k : c.records) {
+      if (k.a < middle) ordered.push_back(k);
+    }
+    c.part_end.push_back(static_cast<int>(ordered.size()));
+    for (const Interaction& k : c.records) {
+      if (k.a > middle) ordered.push_back(k);
+    }
+    c.part_end.push_back(static_cast<int>(ordered.size()));
+    for (const Interaction& k : c.records) {
+      if (k.a == middle) ordered.push_back(k);
+    }
+    c.records = ordered;
+  }
+  c.bodies = sweep_bodies(b);
+  c.bodies[n - 1].vx = 1.0;
+  return c;
+}
+
+void expect_closed_form(const Chain& c, int n, const char* what) {
+  SCOPED_TRACE(what);
+  for (int i = 0; i < n; ++i) {
+    EXPECT_NEAR(c.bodies[i].vx, 0.0, 1e-6) << "cell " << i;
+    EXPECT_NEAR(c.bodies[i].vy, 0.0, 1e-6) << "cell " << i;
+  }
+  // Two points per bond make the chain hyperstatic: statics fixes each bond's resultant,
+  // not how its two points share it.
+  std::vector<double> r_n(n - 1, 0.0), r_t(n - 1, 0.0);
+  for (const Interaction& k : c.records) {
+    r_n[k.a] += k.r_n;
+    r_t[k.a] += k.r_t;
+    EXPECT_EQ(k.regime, LocalRegime::kStick);
+  }
+  for (int i = 0; i + 1 < n; ++i) {
+    EXPECT_NEAR(r_n[i], -1.0, 1e-6) << "bond between " << i << " and " << i + 1;  // tension
+    EXPECT_NEAR(r_t[i], 0.0, 1e-6) << "bond between " << i << " and " << i + 1;
+  }
+}
+
+TEST(AndersonMixing, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
+  // Measured: 77 517 sweeps plain, 146 mixed. At a 1e-8 tolerance the plain sweeps stop
+  // after 48 392 sweeps still more than 1e-6 off the closed form: on this chain a small
+  // change per sweep is not a small error.
+  const int n = 12;
+  NlgsSettings plain{.tolerance = 1e-10, .max_iterations = 200000, .anderson_depth = 0};
+  NlgsSettings mixed = plain;
+  mixed.anderson_depth = 5;
+  Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
+  const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
+  const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, mixed);
+  std::printf("[ figures  ] pulled chain of %d cells: %d sweeps plain (%g), %d mixed (%d mixes)\n",
+              n, sa.iterations, sa.residual, sb.iterations, sb.mixed_iterations);
+  ASSERT_TRUE(sa.converged);
+  ASSERT_TRUE(sb.converged);
+  EXPECT_EQ(sa.mixed_iterations, 0);
+  EXPECT_GT(sb.mixed_iterations, 0);
+  EXPECT_LT(sb.iterations, sa.iterations / 10);
+  expect_closed_form(a, n, "plain");
+  expect_closed_form(b, n, "mixed");
+}
+
+TEST(AndersonMixing, MixedNlgsGivesTheSameBitsOnOneOrTwoThreads) {
+  const int n = 12;
+  const NlgsSettings mixed{.tolerance = 1e-10, .max_iterations = 200000, .anderson_depth = 5};
+  Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
+  SweepPool pool(2);
+  const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, mixed, nullptr);
+  const NlgsStats s2 = solve_nlgs(two.records, two.bodies, two.part_end, mixed, &pool);
+  ASSERT_TRUE(s1.converged);
+  EXPECT_GT(s1.mixed_iterations, 0);
+  EXPECT_EQ(s1.iterations, s2.iterations);
+  EXPECT_EQ(s1.residual, s2.residual);
+  for (std::size_t k = 0; k < one.records.size(); ++k) {
+    EXPECT_EQ(one.records[k].r_n, two.records[k].r_n);
+    EXPECT_EQ(one.records[k].r_t, two.records[k].r_t);
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
+  expect_closed_form(one, n, "two parts");
+}
+
+}  // namespace
+}  // namespace cellbreak::dem
