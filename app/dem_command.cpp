@@ -239,8 +239,8 @@ void add_dem_command(CLI::App& app, int& status) {
                "NLGS iteration cap per step", kIterations)
       ->capture_default_str();
   add_quantity(cmd, "--anderson-depth", s.simulation.nlgs.anderson_depth,
-               "Past NLGS sweeps Anderson-mixed in a step that has not converged after "
-               "--anderson-start sweeps (0: plain Gauss-Seidel)",
+               "NLGS iterates (one every fifth sweep) Anderson-mixed in a step that has not "
+               "converged after --anderson-start sweeps (0: plain Gauss-Seidel)",
                kAndersonDepth)
       ->capture_default_str();
   add_quantity(cmd, "--anderson-start", s.simulation.nlgs.anderson_start,

@@ -66,18 +66,18 @@ void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums
   sums = {change, size, solves};
 }
 
-// Sweeps between two Anderson steps: a step costs about two sweeps (the history's dot
-// products, the velocities rebuilt from the impulses), and mixing the map of five sweeps took
-// fewer sweeps in all than mixing after every one on the stalled steps measured
-// (docs/measurements.md, "Anderson mixing"), and 1.6x less time per step.
+// Sweeps between two Anderson steps: a mix costs about two sweeps (the history's dot
+// products, the velocities rebuilt from the impulses), and mixing the map of five sweeps
+// took about as many sweeps as mixing after every one on the stalled steps measured, at 1.6x
+// less time per sweep (docs/measurements.md, "Anderson mixing").
 constexpr int kMixEvery = 5;
 // A mix after which the residual is more than this factor above the smallest since the
 // mixing started is undone in effect: the history restarts from the sweep's iterate.
 constexpr double kRestartGrowth = 2.0;
 
-// The Anderson step of the NLGS: the impulses of the records as one vector, mixed after each
-// sweep; the body velocities are then set to those of the mixed impulses, from the state at
-// which the mixing started (velocities are affine in the impulses).
+// The Anderson step of the NLGS: the impulses of the records as one vector, mixed after every
+// kMixEvery sweeps; the body velocities are then set to those of the mixed impulses, from the state
+// at which the mixing started (velocities are affine in the impulses).
 class ImpulseMixing {
  public:
   ImpulseMixing(std::span<const Interaction> records, std::span<const SweepBody> bodies, int depth)
