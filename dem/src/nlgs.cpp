@@ -83,16 +83,16 @@ class ImpulseMixing {
   ImpulseMixing(std::span<const Interaction> records, std::span<const SweepBody> bodies, int depth)
       : mixer_(depth, 2 * records.size()),
         base_bodies_(bodies.begin(), bodies.end()),
-        base_r_(gather(records)),
-        x_(base_r_),
-        g_(base_r_.size()) {}
+        base_r_(2 * records.size()),
+        x_(2 * records.size()),
+        g_(2 * records.size()) {
+    gather(records, base_r_);
+    x_ = base_r_;
+  }
 
   // After a sweep: mixes, and writes the next iterate into the records and bodies.
   bool step(std::span<Interaction> records, std::span<SweepBody> bodies) {
-    for (std::size_t k = 0; k < records.size(); ++k) {
-      g_[2 * k] = records[k].r_n;
-      g_[2 * k + 1] = records[k].r_t;
-    }
+    gather(records, g_);
     const bool mixed = mixer_.mix(x_, g_);
     if (mixed) {
       std::copy(base_bodies_.begin(), base_bodies_.end(), bodies.begin());
@@ -111,17 +111,15 @@ class ImpulseMixing {
   // A sweep that made the residual grow: forget the history, keep the sweep's iterate.
   void restart(std::span<const Interaction> records) {
     mixer_.reset();
-    x_ = gather(records);
+    gather(records, x_);
   }
 
  private:
-  static std::vector<double> gather(std::span<const Interaction> records) {
-    std::vector<double> r(2 * records.size());
+  static void gather(std::span<const Interaction> records, std::vector<double>& r) {
     for (std::size_t k = 0; k < records.size(); ++k) {
       r[2 * k] = records[k].r_n;
       r[2 * k + 1] = records[k].r_t;
     }
-    return r;
   }
 
   AndersonMixer mixer_;
