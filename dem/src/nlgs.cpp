@@ -173,14 +173,13 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
         (it - settings.anderson_start) % kMixEvery != 0 || it == settings.max_iterations) {
       continue;
     }
-    if (!mixing || stats.residual > kRestartGrowth * best_mixed_residual) {
-      // The first pair of the history starts here; or the last mix made the residual grow,
-      // and the history starts again.
-      if (!mixing) {
-        mixing.emplace(interactions, bodies, settings.anderson_depth);
-      } else {
-        mixing->restart(interactions);
-      }
+    if (!mixing) {  // the first pair of the history starts here
+      mixing.emplace(interactions, bodies, settings.anderson_depth);
+      best_mixed_residual = stats.residual;
+      continue;
+    }
+    if (stats.residual > kRestartGrowth * best_mixed_residual) {  // the last mix made it worse
+      mixing->restart(interactions);
       best_mixed_residual = stats.residual;
       continue;
     }
