@@ -3,20 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace cellbreak::dem {
 
-namespace {
-
-double dot(const double* a, const double* b, std::size_t n) {
-  double s = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s += a[i] * b[i];
-  return s;
-}
-
-}  // namespace
-
-AndersonMixer::AndersonMixer(int depth, std::size_t size)
+AndersonMixer::AndersonMixer(int depth, std::size_t size, int chunks)
     : depth_(depth),
       size_(size),
       previous_f_(size),
@@ -24,11 +15,12 @@ AndersonMixer::AndersonMixer(int depth, std::size_t size)
       df_(static_cast<std::size_t>(depth) * size),
       dg_(static_cast<std::size_t>(depth) * size),
       gram_(static_cast<std::size_t>(depth) * depth),
-      f_(size),
+      partial_(static_cast<std::size_t>(chunks)),
       a_(static_cast<std::size_t>(depth) * depth),
       b_(depth),
       c_(depth) {
   if (depth < 1 || depth > 16) throw std::invalid_argument("Anderson depth must be in [1, 16]");
+  if (chunks < 1) throw std::invalid_argument("Anderson mixing needs at least one chunk");
 }
 
 void AndersonMixer::reset() {
@@ -38,34 +30,124 @@ void AndersonMixer::reset() {
 }
 
 bool AndersonMixer::mix(std::span<const double> x, std::span<double> g) {
-  const std::size_t n = size_;
-  for (std::size_t i = 0; i < n; ++i) f_[i] = g[i] - x[i];
-  if (have_previous_) {
-    double* df = &df_[static_cast<std::size_t>(next_) * n];
-    double* dg = &dg_[static_cast<std::size_t>(next_) * n];
-    for (std::size_t i = 0; i < n; ++i) {
-      df[i] = f_[i] - previous_f_[i];
-      dg[i] = g[i] - previous_g_[i];
+  accumulate(0, 0, size_, x, g);
+  if (!solve()) return false;
+  correct(0, size_, g);
+  return true;
+}
+
+namespace {
+
+// The fused pass of accumulate() for M columns, M a constant so that the accumulators stay in
+// registers. Each accumulator adds its terms in index order.
+template <int M>
+void accumulate_fixed(std::size_t n, std::size_t begin, std::size_t end, const double* x,
+                      const double* g, double* previous_f, double* previous_g, double* df,
+                      double* df_new, double* dg_new, double* gram, double* b) {
+  double gs[M] = {}, bs[M] = {};
+  for (std::size_t i = begin; i < end; ++i) {
+    const double f = g[i] - x[i];
+    const double d = f - previous_f[i];
+    df_new[i] = d;
+    dg_new[i] = g[i] - previous_g[i];
+    previous_f[i] = f;
+    previous_g[i] = g[i];
+    for (int j = 0; j < M; ++j) {
+      const double dj = df[static_cast<std::size_t>(j) * n + i];
+      gs[j] += d * dj;
+      bs[j] += dj * f;
     }
-    count_ = std::min(count_ + 1, depth_);
-    for (int j = 0; j < count_; ++j) {
-      const double v = dot(df, &df_[static_cast<std::size_t>(j) * n], n);
-      gram_[static_cast<std::size_t>(next_) * depth_ + j] = v;
-      gram_[static_cast<std::size_t>(j) * depth_ + next_] = v;
-    }
-    next_ = (next_ + 1) % depth_;
   }
-  std::copy(f_.begin(), f_.end(), previous_f_.begin());
-  std::copy(g.begin(), g.end(), previous_g_.begin());
-  have_previous_ = true;
-  if (count_ == 0) return false;
+  for (int j = 0; j < M; ++j) {
+    gram[j] = gs[j];
+    b[j] = bs[j];
+  }
+}
+
+template <int... M>
+void accumulate_any(int m, std::integer_sequence<int, M...>, std::size_t n, std::size_t begin,
+                    std::size_t end, const double* x, const double* g, double* previous_f,
+                    double* previous_g, double* df, double* df_new, double* dg_new, double* gram,
+                    double* b) {
+  ((m == M + 1 ? accumulate_fixed<M + 1>(n, begin, end, x, g, previous_f, previous_g, df, df_new,
+                                         dg_new, gram, b)
+               : void()),
+   ...);
+}
+
+// g[i] -= sum_j c_j dg_j[i] for M columns, in column order.
+template <int M>
+void correct_fixed(std::size_t n, std::size_t begin, std::size_t end, const double* c,
+                   const double* dg, double* g) {
+  for (std::size_t i = begin; i < end; ++i) {
+    double v = g[i];
+    for (int j = 0; j < M; ++j) v -= c[j] * dg[static_cast<std::size_t>(j) * n + i];
+    g[i] = v;
+  }
+}
+
+template <int... M>
+void correct_any(int m, std::integer_sequence<int, M...>, std::size_t n, std::size_t begin,
+                 std::size_t end, const double* c, const double* dg, double* g) {
+  ((m == M + 1 ? correct_fixed<M + 1>(n, begin, end, c, dg, g) : void()), ...);
+}
+
+}  // namespace
+
+void AndersonMixer::accumulate_columns(int m, std::size_t begin, std::size_t end,
+                                       std::span<const double> x, std::span<const double> g,
+                                       double* gram, double* b) {
+  const std::size_t n = size_;
+  accumulate_any(m, std::make_integer_sequence<int, 16>(), n, begin, end, x.data(), g.data(),
+                 previous_f_.data(), previous_g_.data(), df_.data(),
+                 &df_[static_cast<std::size_t>(next_) * n],
+                 &dg_[static_cast<std::size_t>(next_) * n], gram, b);
+}
+
+void AndersonMixer::accumulate(int chunk, std::size_t begin, std::size_t end,
+                               std::span<const double> x, std::span<const double> g) {
+  // The columns the coming solve() uses: the stored ones and the new one (none the first time).
+  const int m = have_previous_ ? std::min(count_ + 1, depth_) : 0;
+  double gram[16] = {};
+  double b[16] = {};
+  if (!have_previous_) {
+    for (std::size_t i = begin; i < end; ++i) {
+      previous_f_[i] = g[i] - x[i];
+      previous_g_[i] = g[i];
+    }
+  } else {
+    accumulate_columns(m, begin, end, x, g, gram, b);
+  }
+  Partial& p = partial_[static_cast<std::size_t>(chunk)];
+  std::copy(gram, gram + 16, p.gram);
+  std::copy(b, b + 16, p.b);
+}
+
+bool AndersonMixer::solve() {
+  used_ = 0;
+  if (!have_previous_) {
+    have_previous_ = true;
+    return false;
+  }
+  const int m = std::min(count_ + 1, depth_);
+  auto sum = [this](double(Partial::*values)[16], int j) {  // chunk order, fixed
+    double v = (partial_[0].*values)[j];
+    for (std::size_t c = 1; c < partial_.size(); ++c) v += (partial_[c].*values)[j];
+    return v;
+  };
+  for (int j = 0; j < m; ++j) {
+    const double v = sum(&Partial::gram, j);
+    gram_[static_cast<std::size_t>(next_) * depth_ + j] = v;
+    gram_[static_cast<std::size_t>(j) * depth_ + next_] = v;
+  }
+  count_ = m;
+  next_ = (next_ + 1) % depth_;
 
   // Normal equations (dF^T dF) gamma = dF^T f, Gaussian elimination with partial pivoting.
-  const int m = count_;
   double largest = 0.0;
   for (int i = 0; i < m; ++i) {
     for (int j = 0; j < m; ++j) a_[i * m + j] = gram_[static_cast<std::size_t>(i) * depth_ + j];
-    b_[i] = dot(&df_[static_cast<std::size_t>(i) * n], f_.data(), n);
+    b_[i] = sum(&Partial::b, i);
     largest = std::max(largest, a_[i * m + i]);
   }
   if (!(largest > 0.0) || !std::isfinite(largest)) return false;
@@ -94,12 +176,13 @@ bool AndersonMixer::mix(std::span<const double> x, std::span<double> g) {
   for (int j = 0; j < m; ++j) {
     if (!std::isfinite(c_[j])) return false;
   }
-  for (int j = 0; j < m; ++j) {
-    const double* dg = &dg_[static_cast<std::size_t>(j) * n];
-    const double gamma = c_[j];
-    for (std::size_t i = 0; i < n; ++i) g[i] -= gamma * dg[i];
-  }
+  used_ = m;
   return true;
+}
+
+void AndersonMixer::correct(std::size_t begin, std::size_t end, std::span<double> g) const {
+  correct_any(used_, std::make_integer_sequence<int, 16>(), size_, begin, end, c_.data(),
+              dg_.data(), g.data());
 }
 
 }  // namespace cellbreak::dem

@@ -75,57 +75,165 @@ constexpr int kMixEvery = 5;
 // mixing started is undone in effect: the history restarts from the sweep's iterate.
 constexpr double kRestartGrowth = 2.0;
 
+// The records as the sweep's parts followed by its tail. The mixing works on chunks of them:
+// with more than one part, chunk p < P is part p (run on the thread that sweeps it, so its
+// records and bodies stay in that core's cache) and chunk P the tail, on the calling thread
+// after the parts; with one part, a single chunk of all records (the order of a serial mix).
+// The chunking depends on the parts only, never on the threads.
+class MixingChunks {
+ public:
+  MixingChunks(std::span<Interaction> records, std::span<const int> part_end, SweepPool* pool)
+      : records_(records),
+        part_end_(part_end),
+        parallel_(part_end.size() > 1 ? static_cast<int>(part_end.size()) : 0),
+        pool_(parallel_ > 0 && pool != nullptr ? pool : nullptr),
+        threads_(pool_ != nullptr ? pool_->threads() : 1) {}
+
+  int count() const { return parallel_ + 1; }
+  std::size_t begin(int c) const {
+    return parallel_ == 0 || c == 0 ? 0 : static_cast<std::size_t>(part_end_[c - 1]);
+  }
+  std::size_t end(int c) const {
+    return parallel_ == 0 || c == parallel_ ? records_.size()
+                                            : static_cast<std::size_t>(part_end_[c]);
+  }
+  std::span<Interaction> records(int c) const {
+    return records_.subspan(begin(c), end(c) - begin(c));
+  }
+  // work(c) on every chunk: the parts concurrently, then the tail. `per_thread` is built once
+  // by the caller from `work` (thread t takes parts t, t + T, ...): see thread_job().
+  void run(const std::function<void(int)>& per_thread, const std::function<void(int)>& work) const {
+    if (parallel_ > 0) {
+      if (pool_ != nullptr) {
+        pool_->run(per_thread);
+      } else {
+        per_thread(0);
+      }
+    }
+    work(parallel_);
+  }
+  std::function<void(int)> thread_job(const std::function<void(int)>& work) const {
+    return [this, &work](int t) {
+      for (int p = t; p < parallel_; p += threads_) work(p);
+    };
+  }
+
+ private:
+  std::span<Interaction> records_;
+  std::span<const int> part_end_;
+  int parallel_;  // chunks worked on concurrently (the parts), 0 with one part
+  SweepPool* pool_;
+  int threads_;
+};
+
 // The Anderson step of the NLGS: the impulses of the records as one vector, mixed after every
 // kMixEvery sweeps; the body velocities are then set to those of the mixed impulses, from the state
-// at which the mixing started (velocities are affine in the impulses).
+// at which the mixing started (velocities are affine in the impulses). Each phase runs chunk by
+// chunk (MixingChunks); a body is restored by the chunk that owns it, the part whose records touch
+// it (the tail for the platens and for cells touched only by tail records).
 class ImpulseMixing {
  public:
-  ImpulseMixing(std::span<const Interaction> records, std::span<const SweepBody> bodies, int depth)
-      : mixer_(depth, 2 * records.size()),
-        base_bodies_(bodies.begin(), bodies.end()),
+  ImpulseMixing(std::span<Interaction> records, std::span<SweepBody> bodies,
+                std::span<const int> part_end, int depth, SweepPool* pool)
+      : chunks_(records, part_end, pool),
+        bodies_(bodies),
+        mixer_(depth, 2 * records.size(), chunks_.count()),
+        owner_(bodies.size(), chunks_.count() - 1),
+        base_bodies_(bodies.size()),
         base_r_(2 * records.size()),
         x_(2 * records.size()),
-        g_(2 * records.size()) {
-    gather(records, base_r_);
-    x_ = base_r_;
+        g_(2 * records.size()),
+        work_([this](int c) { work(c); }),
+        per_thread_(chunks_.thread_job(work_)) {
+    run(Phase::own);
+    run(Phase::start);
   }
 
   // After a sweep: mixes, and writes the next iterate into the records and bodies.
-  bool step(std::span<Interaction> records, std::span<SweepBody> bodies) {
-    gather(records, g_);
-    const bool mixed = mixer_.mix(x_, g_);
-    if (mixed) {
-      std::copy(base_bodies_.begin(), base_bodies_.end(), bodies.begin());
-      for (std::size_t k = 0; k < records.size(); ++k) {
-        Interaction& q = records[k];
-        if (!q.active) continue;
-        q.r_n = g_[2 * k];
-        q.r_t = g_[2 * k + 1];
-        apply_impulse(q, q.r_n - base_r_[2 * k], q.r_t - base_r_[2 * k + 1], bodies);
-      }
-    }
+  bool step() {
+    run(Phase::accumulate);
+    const bool mixed = mixer_.solve();
+    if (mixed) run(Phase::correct);
     x_.swap(g_);
     return mixed;
   }
 
   // A sweep that made the residual grow: forget the history, keep the sweep's iterate.
-  void restart(std::span<const Interaction> records) {
+  void restart() {
     mixer_.reset();
-    gather(records, x_);
+    run(Phase::restart);
   }
 
  private:
-  static void gather(std::span<const Interaction> records, std::vector<double>& r) {
-    for (std::size_t k = 0; k < records.size(); ++k) {
-      r[2 * k] = records[k].r_n;
-      r[2 * k + 1] = records[k].r_t;
+  enum class Phase { own, start, accumulate, correct, restart };
+
+  void run(Phase phase) {
+    phase_ = phase;
+    chunks_.run(per_thread_, work_);
+  }
+
+  void work(int c) {
+    const std::span<Interaction> records = chunks_.records(c);
+    const std::size_t first = chunks_.begin(c);
+    const std::size_t begin = 2 * first, end = 2 * chunks_.end(c);
+    switch (phase_) {
+      case Phase::own:  // parts share no body: each part marks its own
+        if (c + 1 == chunks_.count()) break;
+        for (const Interaction& q : records) owner_[q.sa] = owner_[q.sb] = c;
+        break;
+      case Phase::start:
+        for_owned(c, records, [&](int s) { base_bodies_[s] = bodies_[s]; });
+        gather(records, first, base_r_);
+        std::copy(base_r_.begin() + begin, base_r_.begin() + end, x_.begin() + begin);
+        break;
+      case Phase::accumulate:
+        gather(records, first, g_);
+        mixer_.accumulate(c, begin, end, x_, g_);
+        break;
+      case Phase::correct:
+        mixer_.correct(begin, end, g_);
+        for_owned(c, records, [&](int s) { bodies_[s] = base_bodies_[s]; });
+        for (std::size_t k = 0; k < records.size(); ++k) {
+          Interaction& q = records[k];
+          if (!q.active) continue;
+          const std::size_t i = 2 * (first + k);
+          q.r_n = g_[i];
+          q.r_t = g_[i + 1];
+          apply_impulse(q, q.r_n - base_r_[i], q.r_t - base_r_[i + 1], bodies_);
+        }
+        break;
+      case Phase::restart:
+        gather(records, first, x_);
+        break;
     }
   }
 
+  // f(slot) for each body of the chunk's records that the chunk owns (some more than once).
+  template <class F>
+  void for_owned(int c, std::span<const Interaction> records, F&& f) const {
+    for (const Interaction& q : records) {
+      if (owner_[q.sa] == c) f(q.sa);
+      if (owner_[q.sb] == c) f(q.sb);
+    }
+  }
+
+  static void gather(std::span<const Interaction> records, std::size_t first,
+                     std::vector<double>& r) {
+    for (std::size_t k = 0; k < records.size(); ++k) {
+      r[2 * (first + k)] = records[k].r_n;
+      r[2 * (first + k) + 1] = records[k].r_t;
+    }
+  }
+
+  MixingChunks chunks_;
+  std::span<SweepBody> bodies_;
   AndersonMixer mixer_;
+  std::vector<int> owner_;  // per body slot: the chunk that restores it
   std::vector<SweepBody> base_bodies_;
   std::vector<double> base_r_;
   std::vector<double> x_, g_;  // the iterate a sweep started from, where it ended
+  Phase phase_ = Phase::own;
+  std::function<void(int)> work_, per_thread_;
 };
 
 }  // namespace
@@ -174,17 +282,17 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       continue;
     }
     if (!mixing) {  // the first pair of the history starts here
-      mixing.emplace(interactions, bodies, settings.anderson_depth);
+      mixing.emplace(interactions, bodies, part_end, settings.anderson_depth, pool);
       best_mixed_residual = stats.residual;
       continue;
     }
     if (stats.residual > kRestartGrowth * best_mixed_residual) {  // the last mix made it worse
-      mixing->restart(interactions);
+      mixing->restart();
       best_mixed_residual = stats.residual;
       continue;
     }
     best_mixed_residual = std::min(best_mixed_residual, stats.residual);
-    if (mixing->step(interactions, bodies)) ++stats.mixed_iterations;
+    if (mixing->step()) ++stats.mixed_iterations;
   }
   return stats;
 }

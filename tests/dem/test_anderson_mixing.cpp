@@ -52,6 +52,27 @@ TEST(AndersonMixing, SolvesALinearFixedPointInDimensionPlusOneSteps) {
   EXPECT_GT(plain_error, 0.5 * std::abs(exact[0]));  // 6 plain steps: still 94 % off
 }
 
+TEST(AndersonMixing, ChunkedPhasesGiveTheWholeVectorsMixToRoundOff) {
+  // The same linear fixed point mixed as one vector and as three uneven chunks (1, 0 and 2
+  // components: an empty chunk is the NLGS's empty tail): the chunks only change the order in
+  // which the dot products are added.
+  AndersonMixer whole(5, 3), chunked(5, 3, 3);
+  std::array<double, 3> x{}, y{};
+  const std::size_t cut[4] = {0, 1, 1, 3};
+  for (int k = 0; k < 6; ++k) {
+    std::array<double, 3> g = linear_map(x), h = linear_map(y);
+    const bool mixed = whole.mix(x, g);
+    for (int c = 0; c < 3; ++c) chunked.accumulate(c, cut[c], cut[c + 1], y, h);
+    ASSERT_EQ(chunked.solve(), mixed) << "step " << k;
+    if (mixed) {
+      for (int c = 2; c >= 0; --c) chunked.correct(cut[c], cut[c + 1], h);  // any order
+    }
+    x = g;
+    y = h;
+    for (int i = 0; i < 3; ++i) EXPECT_NEAR(y[i], x[i], 1e-12 * std::abs(x[0])) << "step " << k;
+  }
+}
+
 TEST(AndersonMixing, NoHistoryLeavesTheIterateAndResetForgets) {
   AndersonMixer mixer(3, 2);
   std::array<double, 2> x{1.0, 1.0}, g{2.0, 3.0};
