@@ -172,6 +172,46 @@ LocalRegime regime_from_name(DumpReader& r, const std::string& name) {
 
 }  // namespace
 
+namespace {
+
+// The parts must be independent (no body in two of them), or a threaded solve would race.
+// The sweep array then holds the bodies of part 0, of part 1, ..., then the others (platens,
+// cells touched only by the tail), each group by index: as in a run (Simulation's sweep slots),
+// a thread's bodies are next to each other and share no cache line with another's but at a
+// group's edge, so that a threaded solve of a dump is timed as in the run.
+void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
+  const int nb = static_cast<int>(p.bodies.size());
+  const int parts = static_cast<int>(p.part_end.size());
+  std::vector<int> part_of(nb, parts);
+  for (int q = 0, begin = 0; q < parts; begin = p.part_end[q], ++q) {
+    for (int k = begin; k < p.part_end[q]; ++k) {
+      for (const int body : {p.records[k].a, p.records[k].b}) {
+        if (part_of[body] != parts && part_of[body] != q) {
+          r.fail(fmt::format("parts {} and {} share body {}: parts must be independent",
+                             part_of[body], q, body));
+        }
+        part_of[body] = q;
+      }
+    }
+  }
+  std::vector<int> slot(nb);
+  int next = 0;
+  for (int q = 0; q <= parts; ++q) {
+    for (int i = 0; i < nb; ++i) {
+      if (part_of[i] == q) slot[i] = next++;
+    }
+  }
+  std::vector<SweepBody> placed(nb);
+  for (int i = 0; i < nb; ++i) placed[slot[i]] = p.bodies[i];
+  p.bodies = std::move(placed);
+  for (Interaction& k : p.records) {
+    k.sa = slot[k.a];
+    k.sb = slot[k.b];
+  }
+}
+
+}  // namespace
+
 LocalProblem read_local_problem(std::istream& in, const std::string& source) {
   std::string first;
   if (!std::getline(in, first) || first.rfind("# cellbreak-dem-local-problem 3", 0) != 0) {
@@ -262,6 +302,7 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
     const long e = r.integer(p.part_end.empty() ? 0 : p.part_end.back(), np);
     p.part_end.push_back(static_cast<int>(e));
   }
+  place_bodies_by_part(r, p);
 
   if (r.next_line()) {
     r.keyword("solution");

@@ -3,6 +3,8 @@
 // read back and solved again reproduces its own solution block bit for bit.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+
 #include <sstream>
 #include <string>
 
@@ -10,6 +12,7 @@
 #include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/dem/local_solve.hpp"
 #include "cellbreak/dem/simulation.hpp"
+#include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 
@@ -122,13 +125,14 @@ std::string dump_of_a_loaded_step(int sweep_parts) {
 }
 
 TEST(LocalProblemDump, SolvingADumpReproducesItsSolution) {
-  for (const int parts : {1, 2}) {
-    std::istringstream in(dump_of_a_loaded_step(parts));
+  SweepPool pool(2);
+  for (const int parts : {1, 2, -2}) {  // -2: two parts solved on two threads
+    std::istringstream in(dump_of_a_loaded_step(std::abs(parts)));
     LocalProblem problem = read_local_problem(in, "dump");
     ASSERT_EQ(problem.solution.size(), problem.records.size());
     ASSERT_GT(problem.records.size(), 500u);
-    EXPECT_EQ(problem.part_end.size(), static_cast<std::size_t>(parts));
-    const NlgsStats stats = solve_local_problem(problem);
+    EXPECT_EQ(problem.part_end.size(), static_cast<std::size_t>(std::abs(parts)));
+    const NlgsStats stats = solve_local_problem(problem, parts < 0 ? &pool : nullptr);
     EXPECT_EQ(stats.iterations, problem.solution_stats.iterations);
     EXPECT_EQ(stats.residual, problem.solution_stats.residual);
     int differ = 0, not_stick = 0;
@@ -155,6 +159,22 @@ TEST(LocalProblemDump, TruncatedOrForeignFilesAreBadInput) {
   bad.replace(bad.find("plateau_bond"), 12, "elastic_bond");
   std::istringstream unknown(bad);
   EXPECT_THROW(read_local_problem(unknown, "dump"), InputError);
+}
+
+TEST(LocalProblemDump, PartsThatShareABodyAreBadInput) {
+  // Part 0 cut down to the first point: the second point of the same bond, now in part 1,
+  // has the same two cells.
+  std::string dump = dump_of_a_loaded_step(2);
+  const std::size_t at = dump.find("\nparts 2 ") + 1;
+  const std::size_t first_end = dump.find(' ', at + 8);
+  dump.replace(at, first_end - at, "parts 2 1");
+  std::istringstream in(dump);
+  try {
+    read_local_problem(in, "dump");
+    ADD_FAILURE() << "parts sharing a body were accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("share body"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

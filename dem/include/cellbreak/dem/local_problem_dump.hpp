@@ -32,8 +32,10 @@ void write_local_problem(std::ostream& out, int step, const Simulation& simulati
 void write_local_solution(std::ostream& out, std::span<const Interaction> records,
                           const NlgsStats& stats);
 
-// A dump read back: bodies with their free velocities (slot = body index), records with
-// their warm start, the sweep parts, the NLGS settings, and the dump's solution.
+// A dump read back: bodies with their free velocities in sweep-slot order (the bodies of part
+// 0, of part 1, ..., then the rest, each group by dump index: the records' sa, sb; a, b are the
+// dump's indices), records with their warm start, the sweep parts (independent, or the file is
+// bad input), the NLGS settings, and the dump's solution.
 struct LocalProblem {
   int step = 0;
   NlgsSettings nlgs;
