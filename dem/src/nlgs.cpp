@@ -148,6 +148,9 @@ class ImpulseMixing {
     run(Phase::own);
     run(Phase::start);
   }
+  // The jobs hold `this`: the object stays where it was built.
+  ImpulseMixing(const ImpulseMixing&) = delete;
+  ImpulseMixing& operator=(const ImpulseMixing&) = delete;
 
   // After a sweep: mixes, and writes the next iterate into the records and bodies.
   bool step() {
