@@ -30,6 +30,7 @@ void AndersonMixer::reset() {
 }
 
 bool AndersonMixer::mix(std::span<const double> x, std::span<double> g) {
+  if (partial_.size() != 1) throw std::logic_error("AndersonMixer::mix needs a one-chunk mixer");
   accumulate(0, 0, size_, x, g);
   if (!solve()) return false;
   correct(0, size_, g);

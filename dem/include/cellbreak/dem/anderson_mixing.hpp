@@ -28,7 +28,7 @@ class AndersonMixer {
 
   // `x`: the iterate the last sweep started from; `g`: where it ended (G(x)). On return g
   // holds the next iterate (unchanged when there is no history yet or the least-squares
-  // problem is singular). Returns whether g was changed.
+  // problem is singular). Returns whether g was changed. Only on a mixer of one chunk.
   bool mix(std::span<const double> x, std::span<double> g);
 
   // Phase 1 on [begin, end) of chunk `chunk`: chunks must tile the vector, each in its own
