@@ -206,7 +206,14 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
       }
     }
   }
-  std::sort(pairs.begin(), pairs.end());
+  // The pairs come grouped by their lower index, in increasing order: sorting each group by
+  // the other index gives the order of (a, b), at a few entries per sort.
+  for (std::size_t first = 0; first < pairs.size();) {
+    std::size_t last = first;
+    while (last < pairs.size() && pairs[last].first == pairs[first].first) ++last;
+    std::sort(pairs.begin() + first, pairs.begin() + last);
+    first = last;
+  }
   for (const auto& [i, j] : pairs) {
     if (skip_pair(i, j)) continue;
     collide_polygons(cell(i), i, cell(j), j, in.alert, in.parallel_sine, out);

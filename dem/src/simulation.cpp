@@ -65,6 +65,12 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   std::sort(pair_bonds_.begin(), pair_bonds_.end(), [](const PairBond& p, const PairBond& q) {
     return std::tie(p.i, p.j, p.bond) < std::tie(q.i, q.j, q.bond);
   });
+  // The bonds of cell i are pair_bonds_[pair_begin_[i], pair_begin_[i + 1]): a lookup scans a
+  // cell's few bonds, where a binary search over all of them grew with log N and missed the
+  // cache (docs/dem.md, "Detection").
+  pair_begin_.assign(static_cast<std::size_t>(bodies_.size()) + 1, 0);
+  for (const PairBond& p : pair_bonds_) ++pair_begin_[p.i + 1];
+  for (std::size_t k = 1; k < pair_begin_.size(); ++k) pair_begin_[k] += pair_begin_[k - 1];
 
   // Sweep slots: cells by centroid x (ties by index), then the platens; strips of equal
   // cell counts are the independent parts of the sweep, the platens belong to none.
@@ -110,12 +116,10 @@ double Simulation::load_size(double t) const {
 }
 
 bool Simulation::pair_has_live_bond(int i, int j) const {
-  auto it = std::lower_bound(pair_bonds_.begin(), pair_bonds_.end(), std::make_pair(i, j),
-                             [](const PairBond& p, const std::pair<int, int>& k) {
-                               return std::tie(p.i, p.j) < std::tie(k.first, k.second);
-                             });
-  for (; it != pair_bonds_.end() && it->i == i && it->j == j; ++it) {
-    if (!bond_broken(it->bond)) return true;
+  if (i < 0 || i + 1 >= static_cast<int>(pair_begin_.size())) return false;
+  for (int k = pair_begin_[i]; k < pair_begin_[i + 1]; ++k) {
+    const PairBond& p = pair_bonds_[k];
+    if (p.j == j && !bond_broken(p.bond)) return true;
   }
   return false;
 }

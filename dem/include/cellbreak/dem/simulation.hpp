@@ -205,6 +205,7 @@ class Simulation {
     int i, j, bond;
   };
   std::vector<PairBond> pair_bonds_;  // sorted by (i, j)
+  std::vector<int> pair_begin_;       // per cell i: where its entries start (a CSR index)
   // scratch, reused every step
   std::vector<double> xm_, ym_, am_, vbx_, vby_, vbw_;
   std::vector<double> cos_m_, sin_m_;  // of am_, once per body and step
