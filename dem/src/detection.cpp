@@ -190,31 +190,52 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     for (int c = 0; c < n; ++c) {
       if (finite[c]) filed[next[grid_row(c) * columns + grid_column(c)]++] = c;
     }
-    for (int a = 0; a < n; ++a) {
-      if (!finite[a]) continue;
-      const int i = grid_column(a), j = grid_row(a);
-      const int i0 = std::max(i - 1, 0), i1 = std::min(i + 1, columns - 1);
-      for (int jj = std::max(j - 1, 0); jj <= std::min(j + 1, rows - 1); ++jj) {
-        for (int k = start[jj * columns + i0]; k < start[jj * columns + i1 + 1]; ++k) {
-          const int b = filed[k];
-          if (b <= a) continue;  // each pair once, from its lower index
-          const Box& p = boxes[a];
-          const Box& q = boxes[b];
-          if (q.x0 > p.x1 || p.x0 > q.x1 || q.y0 > p.y1 || p.y0 > q.y1) continue;
-          pairs.emplace_back(a, b);
+    // The boxes in filing order, so that a grid cell's boxes lie side by side; the cells'
+    // own order is random in space and, at N0 = 6 400, every box test waited for a cache
+    // line (docs/dem.md, "Detection").
+    std::vector<Box> filed_boxes(filed.size());
+    for (std::size_t k = 0; k < filed.size(); ++k) filed_boxes[k] = boxes[filed[k]];
+    const auto test = [&](int k, int m) {
+      const Box& p = filed_boxes[k];
+      const Box& q = filed_boxes[m];
+      if (q.x0 > p.x1 || p.x0 > q.x1 || q.y0 > p.y1 || p.y0 > q.y1) return;
+      pairs.emplace_back(std::min(filed[k], filed[m]), std::max(filed[k], filed[m]));
+    };
+    // Each pair of boxes in neighbouring grid cells is tested once: within a grid cell, and
+    // against the forward half of the 3 x 3 stencil (east, and the three cells of the row
+    // above).
+    for (int j = 0; j < rows; ++j) {
+      for (int i = 0; i < columns; ++i) {
+        const int own_begin = start[j * columns + i], own_end = start[j * columns + i + 1];
+        for (int k = own_begin; k < own_end; ++k) {
+          for (int m = k + 1; m < own_end; ++m) test(k, m);
+          if (i + 1 < columns) {
+            for (int m = own_end; m < start[j * columns + i + 2]; ++m) test(k, m);
+          }
+          if (j + 1 < rows) {
+            const int above = (j + 1) * columns;
+            const int m0 = start[above + std::max(i - 1, 0)];
+            const int m1 = start[above + std::min(i + 1, columns - 1) + 1];
+            for (int m = m0; m < m1; ++m) test(k, m);
+          }
         }
       }
     }
   }
-  // The pairs come grouped by their lower index, in increasing order: sorting each group by
-  // the other index gives the order of (a, b), at a few entries per sort.
-  for (std::size_t first = 0; first < pairs.size();) {
-    std::size_t last = first;
-    while (last < pairs.size() && pairs[last].first == pairs[first].first) ++last;
-    std::sort(pairs.begin() + first, pairs.begin() + last);
-    first = last;
+  // The pairs in (lower, upper) order: a counting sort on the lower index, then each group
+  // (a few entries) sorted by the upper one.
+  std::vector<int> group(static_cast<std::size_t>(n) + 1, 0);
+  for (const auto& pair : pairs) ++group[pair.first + 1];
+  for (std::size_t k = 1; k < group.size(); ++k) group[k] += group[k - 1];
+  std::vector<std::pair<int, int>> sorted(pairs.size());
+  {
+    std::vector<int> fill(group.begin(), group.end() - 1);
+    for (const auto& pair : pairs) sorted[fill[pair.first]++] = pair;
   }
-  for (const auto& [i, j] : pairs) {
+  for (int a = 0; a < n; ++a) {
+    std::sort(sorted.begin() + group[a], sorted.begin() + group[a + 1]);
+  }
+  for (const auto& [i, j] : sorted) {
     if (skip_pair(i, j)) continue;
     collide_polygons(cell(i), i, cell(j), j, in.alert, in.parallel_sine, out);
   }

@@ -1,4 +1,4 @@
-// Contact detection for what is not a bond: a sweep-and-prune broad phase on the cells'
+// Contact detection for what is not a bond: a uniform-grid broad phase on the cells'
 // bounding boxes, a polygon-polygon narrow phase by reference-edge clipping (vertex-edge:
 // one point; edge-edge: two points; vertex-vertex discarded, paper 2.2), and the
 // polygon-platen contacts (every cell vertex within the alert distance of a platen line).
