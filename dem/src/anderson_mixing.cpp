@@ -7,20 +7,28 @@
 
 namespace cellbreak::dem {
 
-AndersonMixer::AndersonMixer(int depth, std::size_t size, int chunks)
-    : depth_(depth),
-      size_(size),
-      previous_f_(size),
-      previous_g_(size),
-      df_(static_cast<std::size_t>(depth) * size),
-      dg_(static_cast<std::size_t>(depth) * size),
-      gram_(static_cast<std::size_t>(depth) * depth),
-      partial_(static_cast<std::size_t>(chunks)),
-      a_(static_cast<std::size_t>(depth) * depth),
-      b_(depth),
-      c_(depth) {
+AndersonMixer::AndersonMixer(int depth, std::size_t size, int chunks) {
+  reshape(depth, size, chunks);
+}
+
+void AndersonMixer::reshape(int depth, std::size_t size, int chunks) {
   if (depth < 1 || depth > 16) throw std::invalid_argument("Anderson depth must be in [1, 16]");
   if (chunks < 1) throw std::invalid_argument("Anderson mixing needs at least one chunk");
+  depth_ = depth;
+  size_ = size;
+  // Every entry is written before it is read (the history is used up to count_ columns), so
+  // resizing without clearing keeps the arithmetic of a fresh mixer.
+  previous_f_.resize(size);
+  previous_g_.resize(size);
+  df_.resize(static_cast<std::size_t>(depth) * size);
+  dg_.resize(static_cast<std::size_t>(depth) * size);
+  gram_.resize(static_cast<std::size_t>(depth) * depth);
+  partial_.resize(static_cast<std::size_t>(chunks));
+  a_.resize(static_cast<std::size_t>(depth) * depth);
+  b_.resize(depth);
+  c_.resize(depth);
+  used_ = 0;
+  reset();
 }
 
 void AndersonMixer::reset() {

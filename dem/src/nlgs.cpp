@@ -134,17 +134,23 @@ class MixingChunks {
 class ImpulseMixing {
  public:
   ImpulseMixing(std::span<Interaction> records, std::span<SweepBody> bodies,
-                std::span<const int> part_end, int depth, SweepPool* pool)
+                std::span<const int> part_end, int depth, SweepPool* pool, NlgsWorkspace& storage)
       : chunks_(records, part_end, pool),
         bodies_(bodies),
-        mixer_(depth, 2 * records.size(), chunks_.count()),
-        owner_(bodies.size(), chunks_.count() - 1),
-        base_bodies_(bodies.size()),
-        base_r_(2 * records.size()),
-        x_(2 * records.size()),
-        g_(2 * records.size()),
+        mixer_(storage.mixer),
+        owner_(storage.owner),
+        base_bodies_(storage.base_bodies),
+        base_r_(storage.base_r),
+        x_(storage.x),
+        g_(storage.g),
         work_([this](int c) { work(c); }),
         per_thread_(chunks_.thread_job(work_)) {
+    mixer_.reshape(depth, 2 * records.size(), chunks_.count());
+    owner_.assign(bodies.size(), chunks_.count() - 1);
+    base_bodies_.resize(bodies.size());
+    base_r_.resize(2 * records.size());
+    x_.resize(2 * records.size());
+    g_.resize(2 * records.size());
     run(Phase::own);
     run(Phase::start);
   }
@@ -230,11 +236,12 @@ class ImpulseMixing {
 
   MixingChunks chunks_;
   std::span<SweepBody> bodies_;
-  AndersonMixer mixer_;
-  std::vector<int> owner_;  // per body slot: the chunk that restores it
-  std::vector<SweepBody> base_bodies_;
-  std::vector<double> base_r_;
-  std::vector<double> x_, g_;  // the iterate a sweep started from, where it ended
+  // In the caller's workspace (NlgsWorkspace), kept from one step to the next.
+  AndersonMixer& mixer_;
+  std::vector<int>& owner_;  // per body slot: the chunk that restores it
+  std::vector<SweepBody>& base_bodies_;
+  std::vector<double>& base_r_;
+  std::vector<double>&x_, &g_;  // the iterate a sweep started from, where it ended
   Phase phase_ = Phase::own;
   std::function<void(int)> work_, per_thread_;
 };
@@ -242,8 +249,11 @@ class ImpulseMixing {
 }  // namespace
 
 NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
-                     std::span<const int> part_end, const NlgsSettings& settings, SweepPool* pool) {
+                     std::span<const int> part_end, const NlgsSettings& settings, SweepPool* pool,
+                     NlgsWorkspace* workspace) {
   NlgsStats stats;
+  std::optional<NlgsWorkspace> own_workspace;
+  if (workspace == nullptr) workspace = &own_workspace.emplace();
   const int parts = static_cast<int>(part_end.size());
   std::vector<PartSums> sums(static_cast<std::size_t>(parts) + 1);
   auto part = [&](int p) {
@@ -285,7 +295,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       continue;
     }
     if (!mixing) {  // the first pair of the history starts here
-      mixing.emplace(interactions, bodies, part_end, settings.anderson_depth, pool);
+      mixing.emplace(interactions, bodies, part_end, settings.anderson_depth, pool, *workspace);
       best_mixed_residual = stats.residual;
       continue;
     }

@@ -90,6 +90,12 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
     slot_[i] = i;
     part_of_[i] = parts;
   }
+  bond_part_.resize(sample_.bonds.size());
+  for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
+    const meshes::Bond& bond = sample_.bonds[b];
+    bond_part_[b] = record_part(part_of_[bond.cell_i], part_of_[bond.cell_j], parts);
+  }
+  bond_live_.assign(sample_.bonds.size(), 1);
   pool_ = std::make_unique<SweepPool>(settings_.threads);
 }
 
@@ -119,7 +125,7 @@ bool Simulation::pair_has_live_bond(int i, int j) const {
   if (i < 0 || i + 1 >= static_cast<int>(pair_begin_.size())) return false;
   for (int k = pair_begin_[i]; k < pair_begin_[i + 1]; ++k) {
     const PairBond& p = pair_bonds_[k];
-    if (p.j == j && !bond_broken(p.bond)) return true;
+    if (p.j == j && bond_live_[p.bond]) return true;
   }
   return false;
 }
@@ -130,12 +136,22 @@ int Simulation::broken_bond_count() const {
   return n;
 }
 
-void Simulation::build_bond_records() {
+void Simulation::store_record(Interaction& k, std::size_t r) {
+  k.sa = slot_[k.a];
+  k.sb = slot_[k.b];
+  k.part = record_part(part_of_[k.a], part_of_[k.b], settings_.sweep_parts);
+  prepare_interaction(k, bodies_, xm_, ym_);
+  relative_velocity(k, bodies_, k.ub_n, k.ub_t);  // the velocities at the step's start
+  records_[record_position_[r]] = k;
+}
+
+std::size_t Simulation::build_bond_records() {
   const double h = settings_.time_step;
   const meshes::Material& mat = sample_.material;
   // Bond points, in the sample's bond order.
+  std::size_t r = 0;
   for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
-    if (bond_broken(static_cast<int>(b))) continue;
+    if (!bond_live_[b]) continue;
     const meshes::Bond& bond = sample_.bonds[b];
     const int i = bond.cell_i, j = bond.cell_j;
     const double ci = cos_m_[i], si = sin_m_[i];
@@ -170,14 +186,13 @@ void Simulation::build_bond_records() {
           k.r_t = warm_scale_ * p.r_t;
         }
       }
-      prepare_interaction(k, bodies_, xm_, ym_);
-      unordered_.push_back(k);
+      store_record(k, r++);
     }
   }
+  return r;
 }
 
-void Simulation::build_contact_records() {
-  const meshes::Material& mat = sample_.material;
+void Simulation::detect_step_contacts() {
   DetectionInput in;
   in.vertices = world_;
   in.vertex_begin = bodies_.vertex_begin;
@@ -192,6 +207,27 @@ void Simulation::build_contact_records() {
   in.parallel_sine = settings_.parallel_sine;
   detect_contacts(
       in, [this](int i, int j) { return pair_has_live_bond(i, j); }, contacts_);
+}
+
+void Simulation::place_records() {
+  // Bond points first (two per bond with a live point, in bond order), then the contacts.
+  record_part_.clear();
+  for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
+    if (!bond_live_[b]) continue;
+    record_part_.push_back(bond_part_[b]);
+    record_part_.push_back(bond_part_[b]);
+  }
+  for (const ContactPoint& c : contacts_) {
+    record_part_.push_back(record_part(part_of_[c.a], part_of_[c.b], settings_.sweep_parts));
+  }
+  place_for_sweep(record_part_, settings_.sweep_parts, settings_.sweep_streams, record_position_,
+                  part_end_, order_scratch_);
+  records_.resize(record_part_.size());
+}
+
+void Simulation::build_contact_records(std::size_t first) {
+  const meshes::Material& mat = sample_.material;
+  std::size_t r = first;
   for (const ContactPoint& c : contacts_) {
     Interaction k;
     k.a = c.a;
@@ -214,8 +250,7 @@ void Simulation::build_contact_records() {
         k.r_t = warm_scale_ * w->r_t;
       }
     }
-    prepare_interaction(k, bodies_, xm_, ym_);
-    unordered_.push_back(k);
+    store_record(k, r++);
   }
 }
 
@@ -229,11 +264,6 @@ const WarmImpulse* Simulation::find_warm(const Interaction& k) const {
     return &*it;
   }
   return nullptr;
-}
-
-void Simulation::order_records_for_sweep() {
-  order_for_sweep(unordered_, slot_, part_of_, settings_.sweep_parts, settings_.sweep_streams,
-                  records_, part_end_, order_scratch_);
 }
 
 void Simulation::predict_configuration() {
@@ -297,8 +327,9 @@ NlgsStats Simulation::solve_records() {
   for (const Interaction& k : records_) {
     if (k.active && (k.r_n != 0.0 || k.r_t != 0.0)) apply_impulse(k, k.r_n, k.r_t, sweep_bodies_);
   }
-  const NlgsStats stats = solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
-                                     pool_->threads() > 1 ? pool_.get() : nullptr);
+  const NlgsStats stats =
+      solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
+                 pool_->threads() > 1 ? pool_.get() : nullptr, &nlgs_workspace_);
   for (int i = 0; i < nb; ++i) {
     const SweepBody& s = sweep_bodies_[slot_[i]];
     bodies_.vx[i] = s.vx;
@@ -352,6 +383,7 @@ void Simulation::update_points_and_energies(StepReport& report) {
     if (end_of_step_update(settings_.law, sample_.material, k, ue_n, ue_t, step_,
                            points_[k.bond_point])) {
       ++report.broken_points_now;
+      bond_live_[k.bond_point / 2] = !bond_broken(k.bond_point / 2);
     }
   }
 }
@@ -392,11 +424,9 @@ StepReport Simulation::step(std::ostream* dump) {
   StepReport report;
   predict_configuration();
   compute_warm_scale(t_theta);
-  unordered_.clear();
-  build_bond_records();
-  build_contact_records();
-  order_records_for_sweep();
-  for (Interaction& k : records_) relative_velocity(k, bodies_, k.ub_n, k.ub_t);
+  detect_step_contacts();
+  place_records();
+  build_contact_records(build_bond_records());
   apply_free_velocities(t_theta);
   if (dump != nullptr) write_local_problem(*dump, step_, *this, records_);
   const auto nlgs_start = Clock::now();
@@ -428,6 +458,9 @@ SimulationSnapshot Simulation::snapshot() const {
 void Simulation::restore(const SimulationSnapshot& s) {
   bodies_ = s.bodies;
   points_ = s.points;
+  for (std::size_t b = 0; b < bond_live_.size(); ++b) {
+    bond_live_[b] = !bond_broken(static_cast<int>(b));
+  }
   records_ = s.records;
   part_end_ = s.part_end;
   warm_ = s.warm;

@@ -10,19 +10,12 @@ int interleaved_position(int j, int n, int streams) {
   return i * streams + s;
 }
 
-void order_for_sweep(std::span<Interaction> unordered, std::span<const int> slot,
-                     std::span<const int> part_of, int parts, int streams,
-                     std::vector<Interaction>& records, std::vector<int>& part_end,
+void place_for_sweep(std::span<const int> record_part, int parts, int streams,
+                     std::vector<int>& position, std::vector<int>& part_end,
                      SweepOrderScratch& scratch) {
   std::vector<int>& size = scratch.size;
   size.assign(parts + 1, 0);
-  for (Interaction& k : unordered) {
-    k.sa = slot[k.a];
-    k.sb = slot[k.b];
-    const int pa = part_of[k.a], pb = part_of[k.b];
-    k.part = pa == pb ? pa : parts;
-    ++size[k.part];
-  }
+  for (const int p : record_part) ++size[p];
   scratch.begin.resize(parts + 1);
   int begin = 0;
   for (int p = 0; p <= parts; ++p) {
@@ -30,10 +23,10 @@ void order_for_sweep(std::span<Interaction> unordered, std::span<const int> slot
     begin += size[p];
   }
   scratch.placed.assign(parts + 1, 0);
-  records.resize(unordered.size());
-  for (const Interaction& k : unordered) {
-    const int j = scratch.placed[k.part]++;
-    records[scratch.begin[k.part] + interleaved_position(j, size[k.part], streams)] = k;
+  position.resize(record_part.size());
+  for (std::size_t r = 0; r < record_part.size(); ++r) {
+    const int p = record_part[r];
+    position[r] = scratch.begin[p] + interleaved_position(scratch.placed[p]++, size[p], streams);
   }
   part_end.resize(parts);
   for (int p = 0; p < parts; ++p) part_end[p] = scratch.begin[p] + size[p];

@@ -25,6 +25,9 @@ class AndersonMixer {
  public:
   // `chunks`: how many pieces accumulate() is called on per mix (>= 1).
   AndersonMixer(int depth, std::size_t size, int chunks = 1);
+  // The mixer of a new (depth, size, chunks), with no history; keeps the storage it has, so
+  // that a mixer reused from step to step allocates only when the vector grows.
+  void reshape(int depth, std::size_t size, int chunks = 1);
 
   // `x`: the iterate the last sweep started from; `g`: where it ended (G(x)). On return g
   // holds the next iterate (unchanged when there is no history yet or the least-squares
@@ -53,8 +56,8 @@ class AndersonMixer {
   void accumulate_columns(int m, std::size_t begin, std::size_t end, std::span<const double> x,
                           std::span<const double> g, double* gram, double* b);
 
-  int depth_;
-  std::size_t size_;
+  int depth_ = 1;
+  std::size_t size_ = 0;
   int count_ = 0;  // differences stored (<= depth_)
   int next_ = 0;   // ring slot of the next difference
   bool have_previous_ = false;

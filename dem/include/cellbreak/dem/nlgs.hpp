@@ -22,6 +22,7 @@
 #include <span>
 #include <vector>
 
+#include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/bodies.hpp"
 #include "cellbreak/dem/interaction.hpp"
 
@@ -93,11 +94,23 @@ inline void apply_impulse(const Interaction& k, double d_n, double d_t,
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
                          std::span<const double> y);
 
+// Storage the NLGS keeps from one solve to the next: the mixing's history and its copies of
+// the impulses and bodies, about 8 MB at N0 = 6 400. Allocated afresh at every step that
+// mixed, that memory was zeroed and faulted in again whenever the allocator had handed it
+// back to the system: up to half the time of a step (docs/dem.md, "Anderson mixing").
+struct NlgsWorkspace {
+  AndersonMixer mixer{1, 0};
+  std::vector<int> owner;  // per body slot: the chunk of the records that restores it
+  std::vector<SweepBody> base_bodies;
+  std::vector<double> base_r, x, g;
+};
+
 // `part_end`: the ends of the independent parts, increasing; records from
-// part_end.back() (0 when empty) to the end are the serial tail. `pool` may be null.
+// part_end.back() (0 when empty) to the end are the serial tail. `pool` may be null;
+// `workspace` too (then the solve uses storage of its own).
 NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
                      std::span<const int> part_end, const NlgsSettings& settings,
-                     SweepPool* pool = nullptr);
+                     SweepPool* pool = nullptr, NlgsWorkspace* workspace = nullptr);
 
 // Serial NLGS on the simulation's Bodies in record order (slots = body indices).
 NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,

@@ -170,9 +170,10 @@ class Simulation {
   // The stages of a step, in order.
   void predict_configuration();
   void compute_warm_scale(double t_theta);
-  void build_bond_records();
-  void build_contact_records();
-  void order_records_for_sweep();
+  void detect_step_contacts();
+  void place_records();
+  std::size_t build_bond_records();
+  void build_contact_records(std::size_t first);
   void apply_free_velocities(double t_theta);
   NlgsStats solve_records();
   void accumulate_external_work(double t_theta);
@@ -181,6 +182,8 @@ class Simulation {
   void advance_configuration();
 
   bool pair_has_live_bond(int i, int j) const;
+  // Completes record r of the build order and stores it at its place in the sweep order.
+  void store_record(Interaction& k, std::size_t r);
   const WarmImpulse* find_warm(const Interaction& k) const;  // last step's, by key
 
   meshes::Sample sample_;
@@ -195,7 +198,11 @@ class Simulation {
   std::vector<int> part_end_;  // of the last step's records
   SweepOrderScratch order_scratch_;
   std::vector<SweepBody> sweep_bodies_;
-  std::vector<Interaction> unordered_;
+  NlgsWorkspace nlgs_workspace_;
+  std::vector<int> bond_part_;        // sweep part of each bond's records
+  std::vector<char> bond_live_;       // per bond: a point not broken (of points_, kept in step)
+  std::vector<int> record_part_;      // this step's records in build order: their part
+  std::vector<int> record_position_;  // ... and their place in records_
   std::unique_ptr<SweepPool> pool_;
   double last_load_size_ = 0.0;  // load_size at t + theta h of the last step
   std::vector<WarmImpulse>

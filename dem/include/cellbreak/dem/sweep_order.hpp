@@ -16,7 +16,7 @@
 
 namespace cellbreak::dem {
 
-// Reusable storage of order_for_sweep, so that a step allocates nothing once warm.
+// Reusable storage of place_for_sweep, so that a step allocates nothing once warm.
 struct SweepOrderScratch {
   std::vector<int> placed, begin, size;
 };
@@ -24,12 +24,19 @@ struct SweepOrderScratch {
 // Position of element j (of n) of the build order once S runs are taken in turn.
 int interleaved_position(int j, int n, int streams);
 
-// `unordered`: the records in build order (their sa, sb and part are set here). `slot`,
-// `part_of`: per body. Writes `records` in sweep order and `part_end`, the ends of the P
-// parts (the tail runs from the last end to the end).
-void order_for_sweep(std::span<Interaction> unordered, std::span<const int> slot,
-                     std::span<const int> part_of, int parts, int streams,
-                     std::vector<Interaction>& records, std::vector<int>& part_end,
+// The part of a record whose bodies are in parts pa and pb: theirs when they share one,
+// else the tail (`parts`).
+inline int record_part(int pa, int pb, int parts) {
+  return pa == pb ? pa : parts;
+}
+
+// `record_part`: the part of each record in build order. Writes `position`, where each
+// record goes in the sweep order, and `part_end`, the ends of the P parts (the tail runs
+// from the last end to the end). The records are then built in place: a step writes each
+// one once, where copying them into order cost a pass over all of them (docs/dem.md,
+// "Sweep order").
+void place_for_sweep(std::span<const int> record_part, int parts, int streams,
+                     std::vector<int>& position, std::vector<int>& part_end,
                      SweepOrderScratch& scratch);
 
 }  // namespace cellbreak::dem
