@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 #include <vector>
 
@@ -105,8 +106,10 @@ void collide_polygons(std::span<const Vec2> pa, int index_a, std::span<const Vec
 }
 
 void detect_contacts(const DetectionInput& in, const std::function<bool(int, int)>& skip_pair,
-                     std::vector<ContactPoint>& out) {
+                     std::vector<ContactPoint>& out, DetectionScratch* scratch) {
   out.clear();
+  std::optional<DetectionScratch> own_scratch;
+  DetectionScratch& w = scratch != nullptr ? *scratch : own_scratch.emplace();
   const int n = in.n_cells;
   auto cell = [&](int c) {
     return in.vertices.subspan(in.vertex_begin[c], in.vertex_begin[c + 1] - in.vertex_begin[c]);
@@ -137,13 +140,13 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
   // that overlap then have lower corners at most one grid cell apart along each axis, so each
   // box is tested against the 3 x 3 cells around its own: O(N) tests, where a sweep along x
   // tests a whole column of the disk per box, O(N^1.5) (docs/dem.md, "Detection").
-  struct Box {
-    double x0, x1, y0, y1;
-  };
-  std::vector<Box> boxes(static_cast<std::size_t>(n));
+  using Box = DetectionScratch::Box;
+  std::vector<Box>& boxes = w.boxes;
+  boxes.resize(static_cast<std::size_t>(n));
   double spacing = 0.0, gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0;
   double gx1 = -gx0, gy1 = -gx0;
-  std::vector<char> finite(static_cast<std::size_t>(n), 0);
+  std::vector<char>& finite = w.finite;
+  finite.assign(static_cast<std::size_t>(n), 0);
   for (int c = 0; c < n; ++c) {
     Box b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
@@ -164,7 +167,8 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     gx1 = std::max(gx1, boxes[c].x0);
     gy1 = std::max(gy1, boxes[c].y0);
   }
-  std::vector<std::pair<int, int>> pairs;
+  std::vector<std::pair<int, int>>& pairs = w.pairs;
+  pairs.clear();
   // Any spacing at least the largest side keeps the test exact; a coarser one keeps the grid
   // within 4 N + 16 cells when fragments have flown far apart.
   const double width = gx1 - gx0, height = gy1 - gy0;
@@ -180,20 +184,24 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     const auto grid_column = [&](int c) { return static_cast<int>((boxes[c].x0 - gx0) / spacing); };
     const auto grid_row = [&](int c) { return static_cast<int>((boxes[c].y0 - gy0) / spacing); };
     // Counting sort by grid cell (row-major; by index within a cell).
-    std::vector<int> start(static_cast<std::size_t>(columns) * rows + 1, 0);
+    std::vector<int>& start = w.start;
+    start.assign(static_cast<std::size_t>(columns) * rows + 1, 0);
     for (int c = 0; c < n; ++c) {
       if (finite[c]) ++start[grid_row(c) * columns + grid_column(c) + 1];
     }
     for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    std::vector<int> filed(static_cast<std::size_t>(start.back()));
-    std::vector<int> next(start.begin(), start.end() - 1);
+    std::vector<int>& filed = w.filed;
+    filed.resize(static_cast<std::size_t>(start.back()));
+    std::vector<int>& next = w.next;
+    next.assign(start.begin(), start.end() - 1);
     for (int c = 0; c < n; ++c) {
       if (finite[c]) filed[next[grid_row(c) * columns + grid_column(c)]++] = c;
     }
     // The boxes in filing order, so that a grid cell's boxes lie side by side; the cells'
     // own order is random in space and, at N0 = 6 400, every box test waited for a cache
     // line (docs/dem.md, "Detection").
-    std::vector<Box> filed_boxes(filed.size());
+    std::vector<Box>& filed_boxes = w.filed_boxes;
+    filed_boxes.resize(filed.size());
     for (std::size_t k = 0; k < filed.size(); ++k) filed_boxes[k] = boxes[filed[k]];
     const auto test = [&](int k, int m) {
       const Box& p = filed_boxes[k];
@@ -207,31 +215,30 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     for (int j = 0; j < rows; ++j) {
       for (int i = 0; i < columns; ++i) {
         const int own_begin = start[j * columns + i], own_end = start[j * columns + i + 1];
+        const int east_end = i + 1 < columns ? start[j * columns + i + 2] : own_end;
+        int m0 = 0, m1 = 0;
+        if (j + 1 < rows) {
+          const int above = (j + 1) * columns;
+          m0 = start[above + std::max(i - 1, 0)];
+          m1 = start[above + std::min(i + 1, columns - 1) + 1];
+        }
         for (int k = own_begin; k < own_end; ++k) {
-          for (int m = k + 1; m < own_end; ++m) test(k, m);
-          if (i + 1 < columns) {
-            for (int m = own_end; m < start[j * columns + i + 2]; ++m) test(k, m);
-          }
-          if (j + 1 < rows) {
-            const int above = (j + 1) * columns;
-            const int m0 = start[above + std::max(i - 1, 0)];
-            const int m1 = start[above + std::min(i + 1, columns - 1) + 1];
-            for (int m = m0; m < m1; ++m) test(k, m);
-          }
+          for (int m = k + 1; m < east_end; ++m) test(k, m);
+          for (int m = m0; m < m1; ++m) test(k, m);
         }
       }
     }
   }
   // The pairs in (lower, upper) order: a counting sort on the lower index, then each group
   // (a few entries) sorted by the upper one.
-  std::vector<int> group(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<int>& group = w.group;
+  group.assign(static_cast<std::size_t>(n) + 1, 0);
   for (const auto& pair : pairs) ++group[pair.first + 1];
   for (std::size_t k = 1; k < group.size(); ++k) group[k] += group[k - 1];
-  std::vector<std::pair<int, int>> sorted(pairs.size());
-  {
-    std::vector<int> fill(group.begin(), group.end() - 1);
-    for (const auto& pair : pairs) sorted[fill[pair.first]++] = pair;
-  }
+  std::vector<std::pair<int, int>>& sorted = w.sorted;
+  sorted.resize(pairs.size());
+  w.fill.assign(group.begin(), group.end() - 1);
+  for (const auto& pair : pairs) sorted[w.fill[pair.first]++] = pair;
   for (int a = 0; a < n; ++a) {
     std::sort(sorted.begin() + group[a], sorted.begin() + group[a + 1]);
   }

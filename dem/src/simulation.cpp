@@ -206,7 +206,8 @@ void Simulation::detect_step_contacts() {
   in.alert = settings_.alert_distance;
   in.parallel_sine = settings_.parallel_sine;
   detect_contacts(
-      in, [this](int i, int j) { return pair_has_live_bond(i, j); }, contacts_);
+      in, [this](int i, int j) { return pair_has_live_bond(i, j); }, contacts_,
+      &detection_scratch_);
 }
 
 void Simulation::place_records() {
@@ -352,6 +353,10 @@ void Simulation::accumulate_external_work(double t_theta) {
 
 void Simulation::update_points_and_energies(StepReport& report) {
   const double h = settings_.time_step;
+  // The contacts' impulses are gathered in the same pass (the records are read once: at
+  // N0 = 6 400 they are 9 MB, past the L2 cache); the last step's stay readable until the
+  // end, for the regime count.
+  next_warm_.clear();
   for (const Interaction& k : records_) {
     if (!k.active) {
       if (k.bond_point >= 0) points_[k.bond_point].r_n = points_[k.bond_point].r_t = 0.0;
@@ -370,6 +375,7 @@ void Simulation::update_points_and_energies(StepReport& report) {
     } else {
       const WarmImpulse* w = find_warm(k);
       report.regime_changes += w == nullptr || w->regime != k.regime;
+      next_warm_.push_back({k.a, k.b, k.feature_a, k.feature_b, k.r_n, k.r_t, k.regime});
     }
     if (k.law == PointLaw::kContact) {
       energies_.friction += -end_work;
@@ -390,11 +396,7 @@ void Simulation::update_points_and_energies(StepReport& report) {
 
 void Simulation::cache_contact_impulses() {
   // Each record carries its own key: no pairing by position with the detector's output.
-  warm_.clear();
-  for (const Interaction& k : records_) {
-    if (!k.active || k.bond_point >= 0) continue;
-    warm_.push_back({k.a, k.b, k.feature_a, k.feature_b, k.r_n, k.r_t, k.regime});
-  }
+  std::swap(warm_, next_warm_);
   std::sort(warm_.begin(), warm_.end(), [](const WarmImpulse& p, const WarmImpulse& q) {
     return key_less(p.a, p.b, p.fa, p.fb, q.a, q.b, q.fa, q.fb);
   });

@@ -1,6 +1,7 @@
 // Narrow phase: vertex-edge gives one point, edge-edge two, vertex-vertex none; pairs
 // holding a live bond are never re-detected; the broad phase offers exactly the pairs whose
-// grown boxes overlap, in (i, j) order, whatever the cells' sizes and spread.
+// grown boxes overlap, in (i, j) order, whatever the cells' sizes and spread; storage reused
+// from an earlier call changes nothing.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -135,6 +136,69 @@ TEST(Detection, BroadPhaseOffersExactlyTheOverlappingBoxes) {
   }
   ASSERT_GT(expected.size(), 400u);
   EXPECT_EQ(offered, expected);
+}
+
+// Squares on a jittered n x n lattice, touching or near, the platens under and above them.
+struct Lattice {
+  std::vector<Vec2> v;
+  std::vector<int> begin{0};
+  DetectionInput input() const {
+    DetectionInput in;
+    in.vertices = v;
+    in.vertex_begin = begin;
+    in.n_cells = static_cast<int>(begin.size()) - 1;
+    in.bottom_body = in.n_cells;
+    in.top_body = in.n_cells + 1;
+    in.bottom_y = -0.25;
+    in.top_y = 0.0;
+    for (const Vec2& p : v) in.top_y = std::max(in.top_y, p.y);
+    in.alert = 0.05;
+    return in;
+  }
+};
+
+Lattice jittered_lattice(int n, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  Lattice l;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) {
+      const auto cell = square(i + jitter(random), j + jitter(random), 0.98);
+      l.v.insert(l.v.end(), cell.begin(), cell.end());
+      l.begin.push_back(static_cast<int>(l.v.size()));
+    }
+  }
+  return l;
+}
+
+// The simulation hands detect_contacts the same storage at every step: a large disk, then a
+// small one, then the large one again (the grid, the boxes and the pair lists all shrink and
+// grow), must give exactly what calls with fresh storage give.
+TEST(Detection, ReusedStorageGivesWhatFreshStorageGives) {
+  const Lattice large = jittered_lattice(16, 3), small = jittered_lattice(5, 4);
+  const auto skip = [](int i, int j) { return (i + j) % 3 == 0; };  // some pairs bonded
+  const auto same = [](const std::vector<ContactPoint>& p, const std::vector<ContactPoint>& q) {
+    if (p.size() != q.size()) return false;
+    for (std::size_t k = 0; k < p.size(); ++k) {
+      if (p[k].a != q[k].a || p[k].b != q[k].b || p[k].feature_a != q[k].feature_a ||
+          p[k].feature_b != q[k].feature_b || p[k].point.x != q[k].point.x ||
+          p[k].point.y != q[k].point.y || p[k].normal.x != q[k].normal.x ||
+          p[k].normal.y != q[k].normal.y || p[k].gap != q[k].gap) {
+        return false;
+      }
+    }
+    return true;
+  };
+  std::vector<ContactPoint> fresh_large, fresh_small, reused;
+  detect_contacts(large.input(), skip, fresh_large);
+  detect_contacts(small.input(), skip, fresh_small);
+  ASSERT_GT(fresh_large.size(), 500u);  // cell pairs and platen vertices
+  ASSERT_GT(fresh_small.size(), 40u);
+  DetectionScratch scratch;
+  for (const Lattice* l : {&large, &small, &large, &small}) {
+    detect_contacts(l->input(), skip, reused, &scratch);
+    EXPECT_TRUE(same(reused, l == &large ? fresh_large : fresh_small));
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 
 #include <functional>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "cellbreak/meshes/sample.hpp"
@@ -49,9 +50,22 @@ struct DetectionInput {
   double parallel_sine = 1e-2;
 };
 
+// Reusable storage of detect_contacts (the broad phase's boxes, grid and pairs), so that a
+// step allocates nothing once warm.
+struct DetectionScratch {
+  struct Box {
+    double x0, x1, y0, y1;
+  };
+  std::vector<Box> boxes, filed_boxes;
+  std::vector<char> finite;
+  std::vector<int> start, filed, next, group, fill;
+  std::vector<std::pair<int, int>> pairs, sorted;
+};
+
 // All contacts; `skip_pair(i, j)` (i < j) says a live bond holds the pair. Platen
-// contacts first (bottom, then top, by cell), then cell pairs in (i, j) order.
+// contacts first (bottom, then top, by cell), then cell pairs in (i, j) order. `scratch`
+// may be null (then the call uses storage of its own).
 void detect_contacts(const DetectionInput& input, const std::function<bool(int, int)>& skip_pair,
-                     std::vector<ContactPoint>& out);
+                     std::vector<ContactPoint>& out, DetectionScratch* scratch = nullptr);
 
 }  // namespace cellbreak::dem

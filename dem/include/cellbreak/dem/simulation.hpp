@@ -193,6 +193,7 @@ class Simulation {
   std::vector<ExternalLoad> loads_;
   std::vector<Interaction> records_;
   std::vector<ContactPoint> contacts_;
+  DetectionScratch detection_scratch_;
   std::vector<int> slot_;      // sweep slot of each body (cells by centroid x, then platens)
   std::vector<int> part_of_;   // sweep part of each body (sweep_parts for the platens)
   std::vector<int> part_end_;  // of the last step's records
@@ -206,8 +207,9 @@ class Simulation {
   std::unique_ptr<SweepPool> pool_;
   double last_load_size_ = 0.0;  // load_size at t + theta h of the last step
   std::vector<WarmImpulse>
-      warm_;                 // detected contacts of the last step, sorted by key (a, b, fa, fb)
-  double warm_scale_ = 1.0;  // factor applied to this step's warm start
+      warm_;  // detected contacts of the last step, sorted by key (a, b, fa, fb)
+  std::vector<WarmImpulse> next_warm_;  // this step's, gathered by update_points_and_energies
+  double warm_scale_ = 1.0;             // factor applied to this step's warm start
   struct PairBond {
     int i, j, bond;
   };
