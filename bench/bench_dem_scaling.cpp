@@ -4,13 +4,18 @@
 // per local solve, the steps at the iteration cap and the memory the run added (resident
 // set growth). Detection and the sweep are O(N): the NLGS time per local solve and the rest
 // of the step per cell should stay within 1.5x (the iterations per step grow with N: Gauss-
-// Seidel carries the load about one cell per sweep). Optional arguments: the number of steps
-// measured (default 300, after 100 warm-up steps) and the largest N0.
+// Seidel carries the load about one cell per sweep). The sizes take turns block by block,
+// so that a machine whose speed drifts during the run slows all of them alike; each block
+// follows one untimed step of its own simulation, which brings its data back into the caches
+// the other sizes' blocks took. The ratios are of medians over the blocks. Optional
+// arguments: the number of steps measured per size (default 300, after 100 warm-up steps)
+// and the largest N0.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,73 +42,90 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
+// One size of the study: its simulation and what its blocks measured.
+struct Size {
+  int n0 = 0;
+  cellbreak::meshes::Sample sample;
+  std::unique_ptr<cellbreak::dem::Simulation> sim;
+  long added_kb = 0;
+  std::vector<double> step_time, nlgs_per_solve, other_per_cell;  // one entry per block
+  std::int64_t iterations = 0, solves = 0, capped = 0, steps = 0;
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace cellbreak;
   const int measured = argc > 1 ? std::max(10, std::atoi(argv[1])) : 300;
   const int largest = argc > 2 ? std::atoi(argv[2]) : 6400;
-  double first_per_cell = 0.0, first_per_solve = 0.0;
-  double first_sweep_per_solve = 0.0, first_other_per_cell = 0.0;
+  std::vector<Size> sizes;
+  sizes.reserve(3);
   for (const int n0 : {400, 1600, 6400}) {
     if (n0 > largest) continue;
+    Size& z = sizes.emplace_back();
+    z.n0 = n0;
     meshes::GeneratorParameters p;
     p.eta = 1.0;
     p.n_reference = n0;
-    const meshes::Sample sample = meshes::generate_sample(p);
+    z.sample = meshes::generate_sample(p);
     const long rss0 = resident_kb();
     dem::SimulationSettings s;
-    s.time_step = sample.loading.time_step;
+    s.time_step = z.sample.loading.time_step;
     s.law = dem::BondLaw::kPlateau;
-    dem::Simulation sim(sample, s);
-    const double df = 1e-4 * sample.material.cn * sample.diameter;
-    sim.add_load({.body = sim.bodies().top_platen(), .fy1 = -df / s.time_step});
-    for (int k = 0; k < 100; ++k) sim.step();
-    const int block = 10;
-    std::vector<double> per_step;
-    std::int64_t iterations = 0, solves = 0, capped = 0;
-    double total = 0.0, nlgs = 0.0, other = 0.0;
-    for (int b = 0; b < measured / block; ++b) {
+    z.sim = std::make_unique<dem::Simulation>(z.sample, s);
+    const double df = 1e-4 * z.sample.material.cn * z.sample.diameter;
+    z.sim->add_load({.body = z.sim->bodies().top_platen(), .fy1 = -df / s.time_step});
+    for (int k = 0; k < 100; ++k) z.sim->step();
+    z.added_kb = resident_kb() - rss0;
+  }
+  const int block = 10;
+  for (int b = 0; b < measured / block; ++b) {
+    for (Size& z : sizes) {
+      z.sim->step();  // untimed: the caches back to this size
+      const double cells = static_cast<double>(z.sample.cells.size());
+      std::int64_t solves = 0;
+      double nlgs = 0.0, other = 0.0;
       const auto t0 = std::chrono::steady_clock::now();
       for (int k = 0; k < block; ++k) {
-        const dem::StepReport r = sim.step();
-        iterations += r.nlgs.iterations;
+        const dem::StepReport r = z.sim->step();
+        z.iterations += r.nlgs.iterations;
         solves += r.nlgs.local_solves;
-        capped += !r.nlgs.converged;
+        z.capped += !r.nlgs.converged;
         nlgs += r.nlgs_seconds;
         other += r.other_seconds;
       }
       const double dt =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      per_step.push_back(dt / block);
-      total += dt;
+      z.solves += solves;
+      z.steps += block;
+      z.step_time.push_back(dt / block);
+      z.nlgs_per_solve.push_back(solves > 0 ? nlgs / static_cast<double>(solves) : 0.0);
+      z.other_per_cell.push_back(other / block / cells);
     }
-    const int steps = block * (measured / block);
-    const double step_time = median(per_step);
-    const double per_solve = total / static_cast<double>(solves);
-    const double per_cell = step_time / static_cast<double>(sample.cells.size());
-    const double sweep_per_solve = nlgs / static_cast<double>(solves);
-    const double other_per_cell = other / steps / static_cast<double>(sample.cells.size());
-    if (first_per_cell == 0.0) {
-      first_per_cell = per_cell;
-      first_per_solve = per_solve;
-      first_sweep_per_solve = sweep_per_solve;
-      first_other_per_cell = other_per_cell;
-    }
+  }
+  if (sizes.empty() || sizes.front().steps == 0) return 0;
+  const Size& first = sizes.front();
+  const double first_per_cell =
+      median(first.step_time) / static_cast<double>(first.sample.cells.size());
+  const double first_sweep = median(first.nlgs_per_solve);
+  const double first_other = median(first.other_per_cell);
+  for (const Size& z : sizes) {
+    const double step_time = median(z.step_time);
+    const double per_cell = step_time / static_cast<double>(z.sample.cells.size());
+    const double sweep = median(z.nlgs_per_solve);
+    const double other = median(z.other_per_cell);
     std::printf(
-        "N0 = %d (%zu cells, %zu bonds, %zu records): %.3f ms per step (median of %d blocks of "
-        "%d), %.2f us per step per cell (%.2fx N0 = 400), %.1f iterations per step, %.1f ns "
-        "per local solve incl. detection (%.2fx), %lld capped steps, +%ld kB resident\n",
-        n0, sample.cells.size(), sample.bonds.size(), sim.interactions().size(), 1e3 * step_time,
-        static_cast<int>(per_step.size()), block, 1e6 * per_cell, per_cell / first_per_cell,
-        static_cast<double>(iterations) / steps, 1e9 * per_solve, per_solve / first_per_solve,
-        static_cast<long long>(capped), resident_kb() - rss0);
+        "N0 = %d (%zu cells, %zu bonds, %zu records): %.3f ms per step (median of %zu blocks of "
+        "%d), %.2f us per step per cell (%.2fx N0 = 400), %.1f iterations per step, %lld "
+        "capped steps, +%ld kB resident\n",
+        z.n0, z.sample.cells.size(), z.sample.bonds.size(), z.sim->interactions().size(),
+        1e3 * step_time, z.step_time.size(), block, 1e6 * per_cell, per_cell / first_per_cell,
+        static_cast<double>(z.iterations) / static_cast<double>(z.steps),
+        static_cast<long long>(z.capped), z.added_kb);
     std::printf(
         "  of which the NLGS: %.1f ns per local solve (%.2fx N0 = 400); the rest of the step "
         "(detection, records, laws, energies): %.3f us per cell (%.2fx)\n",
-        1e9 * sweep_per_solve, sweep_per_solve / first_sweep_per_solve, 1e6 * other_per_cell,
-        other_per_cell / first_other_per_cell);
-    std::fflush(stdout);
+        1e9 * sweep, sweep / first_sweep, 1e6 * other, other / first_other);
   }
   return 0;
 }
