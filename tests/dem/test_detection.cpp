@@ -54,6 +54,41 @@ TEST(NarrowPhase, VertexVertexIsDiscarded) {
   EXPECT_TRUE(out.empty());
 }
 
+// Polygons in one flat list, as the simulation hands them to detection, with the platens
+// under and above all of them.
+struct Cells {
+  std::vector<Vec2> v;
+  std::vector<int> begin{0};
+  void add(const std::vector<Vec2>& cell) {
+    v.insert(v.end(), cell.begin(), cell.end());
+    begin.push_back(static_cast<int>(v.size()));
+  }
+  DetectionInput input() const {
+    DetectionInput in;
+    in.vertices = v;
+    in.vertex_begin = begin;
+    in.n_cells = static_cast<int>(begin.size()) - 1;
+    in.bottom_body = in.n_cells;
+    in.top_body = in.n_cells + 1;
+    in.bottom_y = -0.25;
+    in.top_y = 0.0;
+    for (const Vec2& p : v) in.top_y = std::max(in.top_y, p.y);
+    in.alert = 0.05;
+    return in;
+  }
+};
+
+// Squares on a jittered n x n lattice, touching or near.
+Cells jittered_lattice(int n, unsigned seed) {
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
+  Cells l;
+  for (int i = 0; i < n; ++i) {
+    for (int j = 0; j < n; ++j) l.add(square(i + jitter(random), j + jitter(random), 0.98));
+  }
+  return l;
+}
+
 TEST(Detection, BondedPairsAreSkippedAndPlatensFound) {
   std::vector<Vec2> v = square(0, 0, 1);
   const auto b = square(1, 0, 1);
@@ -83,27 +118,18 @@ TEST(Detection, BondedPairsAreSkippedAndPlatensFound) {
 TEST(Detection, BroadPhaseOffersExactlyTheOverlappingBoxes) {
   std::mt19937 random(7);
   std::uniform_real_distribution<double> size(0.5, 1.5), jitter(-0.3, 0.3);
-  std::vector<Vec2> v;
-  std::vector<int> begin{0};
-  const auto add = [&](const std::vector<Vec2>& cell) {
-    v.insert(v.end(), cell.begin(), cell.end());
-    begin.push_back(static_cast<int>(v.size()));
-  };
+  Cells cells;
   for (int i = 0; i < 20; ++i) {
     for (int j = 0; j < 20; ++j)
-      add(square(1.2 * i + jitter(random), 1.2 * j + jitter(random), size(random)));
+      cells.add(square(1.2 * i + jitter(random), 1.2 * j + jitter(random), size(random)));
   }
-  add(square(1e7, -3e6, 1.0));
+  cells.add(square(1e7, -3e6, 1.0));
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  add({{nan, nan}, {nan, nan}, {nan, nan}});
-  DetectionInput in;
-  in.vertices = v;
-  in.vertex_begin = begin;
-  in.n_cells = static_cast<int>(begin.size()) - 1;
-  in.bottom_body = in.n_cells;
-  in.top_body = in.n_cells + 1;
+  cells.add({{nan, nan}, {nan, nan}, {nan, nan}});
+  DetectionInput in = cells.input();
   in.bottom_platen = in.top_platen = false;
-  in.alert = 0.05;
+  const std::vector<Vec2>& v = cells.v;
+  const std::vector<int>& begin = cells.begin;
   std::vector<std::pair<int, int>> offered;
   std::vector<ContactPoint> out;
   detect_contacts(
@@ -138,44 +164,11 @@ TEST(Detection, BroadPhaseOffersExactlyTheOverlappingBoxes) {
   EXPECT_EQ(offered, expected);
 }
 
-// Squares on a jittered n x n lattice, touching or near, the platens under and above them.
-struct Lattice {
-  std::vector<Vec2> v;
-  std::vector<int> begin{0};
-  DetectionInput input() const {
-    DetectionInput in;
-    in.vertices = v;
-    in.vertex_begin = begin;
-    in.n_cells = static_cast<int>(begin.size()) - 1;
-    in.bottom_body = in.n_cells;
-    in.top_body = in.n_cells + 1;
-    in.bottom_y = -0.25;
-    in.top_y = 0.0;
-    for (const Vec2& p : v) in.top_y = std::max(in.top_y, p.y);
-    in.alert = 0.05;
-    return in;
-  }
-};
-
-Lattice jittered_lattice(int n, unsigned seed) {
-  std::mt19937 random(seed);
-  std::uniform_real_distribution<double> jitter(-0.05, 0.05);
-  Lattice l;
-  for (int i = 0; i < n; ++i) {
-    for (int j = 0; j < n; ++j) {
-      const auto cell = square(i + jitter(random), j + jitter(random), 0.98);
-      l.v.insert(l.v.end(), cell.begin(), cell.end());
-      l.begin.push_back(static_cast<int>(l.v.size()));
-    }
-  }
-  return l;
-}
-
 // The simulation hands detect_contacts the same storage at every step: a large disk, then a
 // small one, then the large one again (the grid, the boxes and the pair lists all shrink and
 // grow), must give exactly what calls with fresh storage give.
 TEST(Detection, ReusedStorageGivesWhatFreshStorageGives) {
-  const Lattice large = jittered_lattice(16, 3), small = jittered_lattice(5, 4);
+  const Cells large = jittered_lattice(16, 3), small = jittered_lattice(5, 4);
   const auto skip = [](int i, int j) { return (i + j) % 3 == 0; };  // some pairs bonded
   const auto same = [](const std::vector<ContactPoint>& p, const std::vector<ContactPoint>& q) {
     if (p.size() != q.size()) return false;
@@ -195,7 +188,7 @@ TEST(Detection, ReusedStorageGivesWhatFreshStorageGives) {
   ASSERT_GT(fresh_large.size(), 500u);  // cell pairs and platen vertices
   ASSERT_GT(fresh_small.size(), 40u);
   DetectionScratch scratch;
-  for (const Lattice* l : {&large, &small, &large, &small}) {
+  for (const Cells* l : {&large, &small, &large, &small}) {
     detect_contacts(l->input(), skip, reused, &scratch);
     EXPECT_TRUE(same(reused, l == &large ? fresh_large : fresh_small));
   }
