@@ -10,6 +10,7 @@ add_library(cellbreak_dem
   src/local_problem_dump.cpp
   src/nlgs.cpp
   src/simulation.cpp
+  src/simulation_bond_queries.cpp
   src/sweep_order.cpp
   src/sweep_pool.cpp
   src/vtk_frames.cpp

@@ -17,10 +17,6 @@ using meshes::Vec2;
 
 namespace {
 
-Vec2 rotate(double c, double s, Vec2 r) {
-  return {c * r.x - s * r.y, s * r.x + c * r.y};
-}
-
 bool key_less(int a0, int b0, int fa0, int fb0, int a1, int b1, int fa1, int fb1) {
   return std::tie(a0, b0, fa0, fb0) < std::tie(a1, b1, fa1, fb1);
 }
@@ -130,12 +126,6 @@ bool Simulation::pair_has_live_bond(int i, int j) const {
   return false;
 }
 
-int Simulation::broken_bond_count() const {
-  int n = 0;
-  for (std::size_t b = 0; b < sample_.bonds.size(); ++b) n += bond_broken(static_cast<int>(b));
-  return n;
-}
-
 void Simulation::store_record(Interaction& k, std::size_t r) {
   k.sa = slot_[k.a];
   k.sb = slot_[k.b];
@@ -160,7 +150,7 @@ std::size_t Simulation::build_bond_records() {
       const BondPointState& p = points_[2 * b + end];
       const Vec2 pi = to_world(xm_[i], ym_[i], ci, si, p.local_i);
       const Vec2 pj = to_world(xm_[j], ym_[j], cj, sj, p.local_j);
-      const Vec2 n = rotate(ci, si, p.normal_i);
+      const Vec2 n = rotate_to_world(ci, si, p.normal_i);
       Interaction k;
       k.a = i;
       k.b = j;
@@ -445,14 +435,6 @@ StepReport Simulation::step(std::ostream* dump) {
   return report;
 }
 
-int Simulation::bond_points_off_stick() const {
-  int n = 0;
-  for (const Interaction& k : records_) {
-    n += k.active && k.law != PointLaw::kContact && k.regime != LocalRegime::kStick;
-  }
-  return n;
-}
-
 SimulationSnapshot Simulation::snapshot() const {
   return {bodies_, points_, records_, part_end_, warm_, energies_, time_, step_, last_load_size_};
 }
@@ -470,42 +452,6 @@ void Simulation::restore(const SimulationSnapshot& s) {
   time_ = s.time;
   step_ = s.step;
   last_load_size_ = s.last_load_size;
-}
-
-std::vector<Vec2> Simulation::bond_forces() const {
-  std::vector<Vec2> f(sample_.bonds.size());
-  const double h = settings_.time_step;
-  for (const Interaction& k : records_) {
-    if (!k.active) continue;
-    int bond = -1;
-    if (k.bond_point >= 0) {
-      bond = k.bond_point / 2;
-    } else if (k.a < bodies_.n_cells && k.b < bodies_.n_cells) {
-      const int i = std::min(k.a, k.b), j = std::max(k.a, k.b);
-      auto it = std::lower_bound(pair_bonds_.begin(), pair_bonds_.end(), std::make_pair(i, j),
-                                 [](const PairBond& p, const std::pair<int, int>& q) {
-                                   return std::tie(p.i, p.j) < std::tie(q.first, q.second);
-                                 });
-      if (it == pair_bonds_.end() || it->i != i || it->j != j) continue;
-      bond = it->bond;
-    } else {
-      continue;
-    }
-    // Impulse on b is r; the force on cell i = sample.cell_i.
-    const Vec2 r{(k.r_n * k.nx - k.r_t * k.ny) / h, (k.r_n * k.ny + k.r_t * k.nx) / h};
-    const double sign = k.a == sample_.bonds[bond].cell_i ? -1.0 : 1.0;
-    f[bond] = f[bond] + sign * r;
-  }
-  return f;
-}
-
-void Simulation::bond_geometry(int bond, Vec2& p0, Vec2& p1, Vec2& normal) const {
-  const meshes::Bond& b = sample_.bonds[bond];
-  const int i = b.cell_i;
-  const double c = std::cos(bodies_.angle[i]), s = std::sin(bodies_.angle[i]);
-  p0 = to_world(bodies_.x[i], bodies_.y[i], c, s, points_[2 * bond].local_i);
-  p1 = to_world(bodies_.x[i], bodies_.y[i], c, s, points_[2 * bond + 1].local_i);
-  normal = rotate(c, s, points_[2 * bond].normal_i);
 }
 
 }  // namespace cellbreak::dem

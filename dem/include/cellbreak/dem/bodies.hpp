@@ -40,4 +40,9 @@ inline meshes::Vec2 to_world(double x, double y, double cos_a, double sin_a, mes
   return {x + cos_a * r.x - sin_a * r.y, y + sin_a * r.x + cos_a * r.y};
 }
 
+// World direction of a body-frame direction of a body at angle a.
+inline meshes::Vec2 rotate_to_world(double cos_a, double sin_a, meshes::Vec2 r) {
+  return {cos_a * r.x - sin_a * r.y, sin_a * r.x + cos_a * r.y};
+}
+
 }  // namespace cellbreak::dem
