@@ -3,8 +3,6 @@
 // frames (bond forces and geometry).
 #include <algorithm>
 #include <cmath>
-#include <tuple>
-#include <utility>
 
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/geometry.hpp"
@@ -36,13 +34,12 @@ std::vector<Vec2> Simulation::bond_forces() const {
     if (k.bond_point >= 0) {
       bond = k.bond_point / 2;
     } else if (k.a < bodies_.n_cells && k.b < bodies_.n_cells) {
+      // A contact between the cells of a bond that broke at both points: that bond's force.
       const int i = std::min(k.a, k.b), j = std::max(k.a, k.b);
-      auto it = std::lower_bound(pair_bonds_.begin(), pair_bonds_.end(), std::make_pair(i, j),
-                                 [](const PairBond& p, const std::pair<int, int>& q) {
-                                   return std::tie(p.i, p.j) < std::tie(q.first, q.second);
-                                 });
-      if (it == pair_bonds_.end() || it->i != i || it->j != j) continue;
-      bond = it->bond;
+      for (int e = pair_begin_[i]; e < pair_begin_[i + 1] && bond < 0; ++e) {
+        if (pair_bonds_[e].j == j) bond = pair_bonds_[e].bond;
+      }
+      if (bond < 0) continue;
     } else {
       continue;
     }

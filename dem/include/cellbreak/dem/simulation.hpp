@@ -206,14 +206,14 @@ class Simulation {
   std::vector<int> record_position_;  // ... and their place in records_
   std::unique_ptr<SweepPool> pool_;
   double last_load_size_ = 0.0;  // load_size at t + theta h of the last step
-  std::vector<WarmImpulse>
-      warm_;  // detected contacts of the last step, sorted by key (a, b, fa, fb)
-  std::vector<WarmImpulse> next_warm_;  // this step's, gathered by update_points_and_energies
-  double warm_scale_ = 1.0;             // factor applied to this step's warm start
+  // The detected contacts' impulses of the last step, sorted by key (a, b, fa, fb), and this
+  // step's, gathered by update_points_and_energies.
+  std::vector<WarmImpulse> warm_, next_warm_;
+  double warm_scale_ = 1.0;  // factor applied to this step's warm start
   struct PairBond {
     int i, j, bond;
   };
-  std::vector<PairBond> pair_bonds_;  // sorted by (i, j)
+  std::vector<PairBond> pair_bonds_;  // sorted by (i, j, bond)
   std::vector<int> pair_begin_;       // per cell i: where its entries start (a CSR index)
   // scratch, reused every step
   std::vector<double> xm_, ym_, am_, vbx_, vby_, vbw_;
