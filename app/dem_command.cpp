@@ -64,7 +64,8 @@ struct DemOptions {
   std::string output = "dem";
   dem::BrazilianSettings settings;  // the defaults of every solver option
   // Defaults taken from the sample unless given.
-  std::optional<std::string> law;
+  std::optional<std::string> law, acceleration;
+  bool anderson_options = false;  // --anderson-depth or --anderson-start given
   std::optional<double> time_step, load_increment, platen_friction, mu;
   std::optional<std::int64_t> dump_step;
   std::string solve_file;  // --solve-local-problem
@@ -102,12 +103,32 @@ void check_derived(const meshes::Sample& sample, const dem::BrazilianSettings& s
   }
 }
 
+// The mixing's settings act with the Anderson acceleration only: given with another, they
+// would be ignored without a word.
+void check_anderson_options(const DemOptions& o, dem::NlgsAcceleration acceleration) {
+  if (o.anderson_options && acceleration != dem::NlgsAcceleration::kAnderson) {
+    throw InputError(fmt::format(
+        "--anderson-depth, --anderson-start: they apply with --acceleration anderson only (the "
+        "acceleration is {})",
+        dem::to_string(acceleration)));
+  }
+}
+
 // --solve-local-problem FILE: the dump solved again from its warm start; the solution is
 // compared with the dump's own and the NLGS throughput measured on repeated solves.
 void solve_dump(const DemOptions& o, int& status) {
   std::ifstream in(o.solve_file);
   if (!in) throw InputError(o.solve_file + ": cannot be read");
-  const dem::LocalProblem problem = dem::read_local_problem(in, o.solve_file);
+  dem::LocalProblem problem = dem::read_local_problem(in, o.solve_file);
+  if (o.acceleration) {  // the dump solved with another acceleration than its own
+    problem.nlgs.acceleration =
+        dem::nlgs_acceleration_from_string(*o.acceleration, "--acceleration");
+    if (o.anderson_options) {
+      problem.nlgs.anderson_depth = o.settings.simulation.nlgs.anderson_depth;
+      problem.nlgs.anderson_start = o.settings.simulation.nlgs.anderson_start;
+    }
+  }
+  check_anderson_options(o, problem.nlgs.acceleration);
   dem::SweepPool pool(o.settings.simulation.threads);
   dem::LocalProblem solved = problem;
   const dem::NlgsStats stats = dem::solve_local_problem(solved, &pool);
@@ -166,6 +187,11 @@ void run(const DemOptions& o, int& status) {
     sample.material.law = *o.law;
   }
   dem::BrazilianSettings s = o.settings;
+  if (o.acceleration) {
+    s.simulation.nlgs.acceleration =
+        dem::nlgs_acceleration_from_string(*o.acceleration, "--acceleration");
+  }
+  check_anderson_options(o, s.simulation.nlgs.acceleration);
   const dem::BrazilianSettings from_sample = dem::settings_from_sample(sample);
   s.simulation.law = from_sample.simulation.law;
   s.simulation.time_step = o.time_step.value_or(from_sample.simulation.time_step);
@@ -238,14 +264,21 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--max-iterations", s.simulation.nlgs.max_iterations,
                "NLGS iteration cap per step", kIterations)
       ->capture_default_str();
+  cmd->add_option("--acceleration", o->acceleration,
+                  "Between two NLGS sweeps: conjugate (the impulses move on along the last "
+                  "direction; default), anderson (mixing of past iterates) or none");
   add_quantity(cmd, "--anderson-depth", s.simulation.nlgs.anderson_depth,
-               "NLGS iterates (one every fifth sweep) Anderson-mixed in a step that has not "
-               "converged after --anderson-start sweeps (0: plain Gauss-Seidel)",
+               "With --acceleration anderson: NLGS iterates (one every fifth sweep) mixed in a "
+               "step that has not converged after --anderson-start sweeps (0: plain sweeps)",
                kAndersonDepth)
-      ->capture_default_str();
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->anderson_options = true; });
   add_quantity(cmd, "--anderson-start", s.simulation.nlgs.anderson_start,
-               "Plain NLGS sweeps of a step before the Anderson mixing starts", kIterations)
-      ->capture_default_str();
+               "With --acceleration anderson: plain NLGS sweeps of a step before the mixing "
+               "starts",
+               kIterations)
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->anderson_options = true; });
   add_quantity(cmd, "--alert-distance", s.simulation.alert_distance,
                "Contact detection alert distance, m (0: 1e-3 d)", kAlertDistance)
       ->capture_default_str();

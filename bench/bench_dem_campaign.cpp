@@ -4,12 +4,13 @@
 // increment, the build-order sweep, no hold: the settings before 2026-12-16), `first-loss`
 // (the adaptive increment and the law's sweep streams, but the first loss of equilibrium
 // fails: the defaults before the hold), `unmixed` (with the hold, but plain Gauss-Seidel:
-// the defaults before the Anderson mixing) and `default` (today's), each on one thread, as a
+// the defaults before the Anderson mixing), `anderson` (the Anderson mixing: the defaults
+// before the conjugate sweeps) and `default` (today's), each on one thread, as a
 // campaign runs them (`-j 2` runs two at once). The projection weights each eta's mean wall time by
 // its 5 x 19 runs. Prints every run (with its strength) and the projections (one core; a `-j 2`
 // campaign takes about half). Arguments: [N0 (400)] [law (plateau)] [etas (6)] [modes: all | fixed
-// | first-loss |
-//            unmixed | default (all)]. One mode per process lets two run side by side.
+// | first-loss | unmixed | anderson | default (all)]. One mode per process lets two run side by
+// side.
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -25,22 +26,24 @@ int main(int argc, char** argv) {
       dem::bond_law_from_string(argc > 2 ? argv[2] : "plateau", "bench_dem_campaign: law");
   const int etas = argc > 3 ? std::atoi(argv[3]) : 6;
   const std::string only = argc > 4 ? argv[4] : "all";
-  constexpr int kModes = 4;
-  const char* const names[kModes] = {"fixed", "first-loss", "unmixed", "default"};
-  bool run_mode[kModes] = {false, false, false, false};
+  constexpr int kModes = 5;
+  const char* const names[kModes] = {"fixed", "first-loss", "unmixed", "anderson", "default"};
+  bool run_mode[kModes] = {false, false, false, false, false};
   bool any = false;
   for (int mode = 0; mode < kModes; ++mode) {
     run_mode[mode] = only == "all" || only == names[mode];
     any = any || run_mode[mode];
   }
   if (!any) {
-    std::fprintf(stderr, "bench_dem_campaign: modes: all, fixed, first-loss, unmixed or default\n");
+    std::fprintf(
+        stderr,
+        "bench_dem_campaign: modes: all, fixed, first-loss, unmixed, anderson or default\n");
     return 2;
   }
   std::printf("on a shared machine compare the ratios, not the seconds\n");
-  double projected[kModes] = {0.0, 0.0, 0.0, 0.0};
+  double projected[kModes] = {0.0, 0.0, 0.0, 0.0, 0.0};
   for (int eta = 1; eta <= etas; ++eta) {
-    double sum[kModes] = {0.0, 0.0, 0.0, 0.0};
+    double sum[kModes] = {0.0, 0.0, 0.0, 0.0, 0.0};
     int runs = 0;
     for (const double theta : {0.0, 30.0, 60.0, 90.0}) {
       meshes::GeneratorParameters p;
@@ -58,7 +61,8 @@ int main(int argc, char** argv) {
           s.simulation.sweep_streams = 1;
         }
         if (mode < 2) s.hold_steps = 0;
-        if (mode < 3) s.simulation.nlgs.anderson_depth = 0;
+        if (mode < 3) s.simulation.nlgs.acceleration = dem::NlgsAcceleration::kNone;
+        if (mode == 3) s.simulation.nlgs.acceleration = dem::NlgsAcceleration::kAnderson;
         dem::BrazilianRunInfo info;
         const auto t0 = std::chrono::steady_clock::now();
         const meshes::Result r = dem::run_brazilian_test(sample, "generated", s, "", &info);

@@ -1,9 +1,11 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
 // run `repeats` times in the same process: `fixed` (the paper's fixed increment and the
 // build-order sweep, the defaults before 2026-12-16), `adaptive` (the adaptive increment, the
-// build-order sweep: the defaults of 2026-12-16), `unmixed` (today's defaults without the
-// NLGS's Anderson mixing), `default` (today's defaults: the adaptive increment, the law's
-// sweep streams, the Anderson mixing, one thread) and `threads` (the defaults with the sweep
+// build-order sweep: the defaults of 2026-12-16), `unmixed` (today's defaults with plain
+// Gauss-Seidel sweeps), `anderson` (today's defaults with the Anderson mixing instead of the
+// conjugate sweeps: the defaults before 2026-12-21), `default` (today's defaults: the
+// adaptive increment, the law's sweep streams, the conjugate sweeps, one thread) and
+// `threads` (the defaults with the sweep
 // in 2 parts on `threads` threads), and `to-fail` (`threads` stopped at the failure step,
 // without the steps after failure that show the crack: the runs of the baseline
 // ended there). Prints steps, NLGS
@@ -95,7 +97,9 @@ int main(int argc, char** argv) {
         defaults.simulation.law = law;
         defaults.write_files = false;
         dem::BrazilianSettings unmixed = defaults;
-        unmixed.simulation.nlgs.anderson_depth = 0;
+        unmixed.simulation.nlgs.acceleration = dem::NlgsAcceleration::kNone;
+        dem::BrazilianSettings anderson = defaults;
+        anderson.simulation.nlgs.acceleration = dem::NlgsAcceleration::kAnderson;
         dem::BrazilianSettings adaptive = unmixed;
         adaptive.simulation.sweep_streams = 1;
         dem::BrazilianSettings fixed = adaptive;
@@ -113,6 +117,8 @@ int main(int argc, char** argv) {
         print("adaptive", d, &a);
         const Timed u = run(sample, unmixed, repeats);
         print("unmixed", u, &a);
+        const Timed m = run(sample, anderson, repeats);
+        print("anderson", m, &a);
         const Timed b = run(sample, defaults, repeats);
         print("default", b, &a);
         const Timed c = run(sample, threaded, repeats);

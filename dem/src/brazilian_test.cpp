@@ -110,6 +110,7 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["quiet_iterations"] = s.quiet_iterations;
   j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
   j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
+  j["nlgs_acceleration"] = to_string(s.simulation.nlgs.acceleration);
   j["nlgs_anderson_depth"] = s.simulation.nlgs.anderson_depth;
   j["nlgs_anderson_start"] = s.simulation.nlgs.anderson_start;
   j["alert_distance"] = s.simulation.alert_distance;
@@ -266,7 +267,7 @@ class EquilibriumWatch {
 
 // NLGS figures over the run.
 struct SolverTally {
-  std::int64_t iterations = 0, unconverged = 0, local_solves = 0, mixes = 0;
+  std::int64_t iterations = 0, unconverged = 0, local_solves = 0, mixes = 0, restarts = 0;
   std::int64_t first_unconverged = -1;
   int max_iterations = 0;
   double max_residual = 0.0;
@@ -275,6 +276,7 @@ struct SolverTally {
     iterations += report.nlgs.iterations;
     local_solves += report.nlgs.local_solves;
     mixes += report.nlgs.mixed_iterations;
+    restarts += report.nlgs.conjugate_restarts;
     max_iterations = std::max(max_iterations, report.nlgs.iterations);
     max_residual = std::max(max_residual, report.nlgs.residual);
     if (!report.nlgs.converged && unconverged++ == 0) first_unconverged = step;
@@ -322,6 +324,7 @@ nlohmann::json statistics_json(std::int64_t steps, const SolverTally& t,
   stats["max_final_residual"] = t.max_residual;
   stats["local_solves"] = t.local_solves;
   stats["anderson_mixes"] = t.mixes;
+  stats["conjugate_restarts"] = t.restarts;
   stats["broken_bonds_at_peak"] = peak.broken_bonds;
   stats["broken_bonds_at_end"] = last.broken_bonds;
   return stats;

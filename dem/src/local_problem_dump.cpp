@@ -44,14 +44,14 @@ const char* regime_name(LocalRegime regime) {
 void write_local_problem(std::ostream& out, int step, const Simulation& sim,
                          std::span<const Interaction> records) {
   const Bodies& b = sim.bodies();
-  out << "# cellbreak-dem-local-problem 3\n";
+  out << "# cellbreak-dem-local-problem 4\n";
   out << fmt::format(
       "step {} time {:.17g} time_step {:.17g} theta {:.17g} law {} tolerance {:.17g} "
-      "max_iterations {} anderson_depth {} anderson_start {}\n",
+      "max_iterations {} acceleration {} anderson_depth {} anderson_start {}\n",
       step, sim.time(), sim.settings().time_step, sim.settings().theta,
       to_string(sim.settings().law), sim.settings().nlgs.tolerance,
-      sim.settings().nlgs.max_iterations, sim.settings().nlgs.anderson_depth,
-      sim.settings().nlgs.anderson_start);
+      sim.settings().nlgs.max_iterations, to_string(sim.settings().nlgs.acceleration),
+      sim.settings().nlgs.anderson_depth, sim.settings().nlgs.anderson_start);
   out << "# u = u_free + W r with W = H M^-1 H^T; row n of H for point k: +(n_x, n_y, kb_n) on\n"
          "# body b, -(n_x, n_y, ka_n) on body a; row t likewise with t = (-n_y, n_x).\n"
          "# Impulses r (N s per m of thickness) act on b (minus on a); r_n > 0 compression.\n";
@@ -213,10 +213,14 @@ void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
 }  // namespace
 
 LocalProblem read_local_problem(std::istream& in, const std::string& source) {
+  // Version 4 (2026-12-21) added the acceleration; a version 3 dump was solved with the
+  // Anderson mixing (plain sweeps at depth 0), and is read so.
   std::string first;
-  if (!std::getline(in, first) || first.rfind("# cellbreak-dem-local-problem 3", 0) != 0) {
+  std::getline(in, first);
+  const bool version_3 = first == "# cellbreak-dem-local-problem 3";
+  if (!version_3 && first != "# cellbreak-dem-local-problem 4") {
     throw InputError(source +
-                     ": line 1: not a cellbreak-dem-local-problem version 3 file (a dump "
+                     ": line 1: not a cellbreak-dem-local-problem version 3 or 4 file (a dump "
                      "written by cellbreak dem --dump-local-problem)");
   }
   DumpReader r(in, source);
@@ -235,6 +239,20 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
   if (!(p.nlgs.tolerance > 0.0)) r.fail("tolerance must be positive");
   r.keyword("max_iterations");
   p.nlgs.max_iterations = static_cast<int>(r.integer(1, 100000000));
+  p.nlgs.acceleration = NlgsAcceleration::kAnderson;
+  if (!version_3) {
+    r.keyword("acceleration");
+    const std::string name = r.word();
+    bool known = false;
+    for (const NlgsAcceleration a :
+         {NlgsAcceleration::kNone, NlgsAcceleration::kAnderson, NlgsAcceleration::kConjugate}) {
+      if (name == to_string(a)) {
+        p.nlgs.acceleration = a;
+        known = true;
+      }
+    }
+    if (!known) r.fail("acceleration: '" + name + "' is not none, anderson or conjugate");
+  }
   r.keyword("anderson_depth");
   p.nlgs.anderson_depth = static_cast<int>(r.integer(0, 16));
   r.keyword("anderson_start");

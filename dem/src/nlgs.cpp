@@ -8,8 +8,30 @@
 
 #include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
+#include "cellbreak/meshes/error.hpp"
 
 namespace cellbreak::dem {
+
+const char* to_string(NlgsAcceleration acceleration) {
+  switch (acceleration) {
+    case NlgsAcceleration::kNone:
+      return "none";
+    case NlgsAcceleration::kAnderson:
+      return "anderson";
+    case NlgsAcceleration::kConjugate:
+      break;
+  }
+  return "conjugate";
+}
+
+NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std::string& source) {
+  for (const NlgsAcceleration a :
+       {NlgsAcceleration::kNone, NlgsAcceleration::kAnderson, NlgsAcceleration::kConjugate}) {
+    if (name == to_string(a)) return a;
+  }
+  throw InputError(source + ": unknown NLGS acceleration '" + std::string(name) +
+                   "' (none, anderson, conjugate)");
+}
 
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
                          std::span<const double> y) {
@@ -43,10 +65,14 @@ struct alignas(64) PartSums {
   std::int64_t solves = 0;
 };
 
-void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums) {
+// One Gauss-Seidel sweep; `steps` (two per record, null: not kept) receives each record's
+// impulse change, the direction of the conjugate sweeps.
+void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
+           double* steps) {
   double change = 0.0, size = 0.0;
   std::int64_t solves = 0;
-  for (Interaction& k : records) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    Interaction& k = records[i];
     if (!k.active) continue;
     double u_n, u_t;
     relative_velocity(k, bodies, u_n, u_t);
@@ -59,6 +85,10 @@ void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums
     k.r_n = r.r_n;
     k.r_t = r.r_t;
     k.regime = r.regime;
+    if (steps != nullptr) {
+      steps[2 * i] = d_n;
+      steps[2 * i + 1] = d_t;
+    }
     change += d_n * d_n + d_t * d_t;
     size += r.r_n * r.r_n + r.r_t * r.r_t;
     ++solves;
@@ -246,6 +276,28 @@ class ImpulseMixing {
   std::function<void(int)> work_, per_thread_;
 };
 
+// The conjugate step after a sweep: the impulses (and so the bodies) move on by beta times the
+// last direction, and the direction becomes that move plus the sweep's own step. beta = 0
+// starts a direction afresh from the sweep's step (the old direction is not read).
+void add_conjugate_step(std::span<Interaction> records, std::span<SweepBody> bodies,
+                        double* direction, const double* steps, double beta) {
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    Interaction& k = records[i];
+    if (!k.active) continue;
+    if (beta == 0.0) {
+      direction[2 * i] = steps[2 * i];
+      direction[2 * i + 1] = steps[2 * i + 1];
+      continue;
+    }
+    const double d_n = beta * direction[2 * i], d_t = beta * direction[2 * i + 1];
+    apply_impulse(k, d_n, d_t, bodies);
+    k.r_n += d_n;
+    k.r_t += d_t;
+    direction[2 * i] = d_n + steps[2 * i];
+    direction[2 * i + 1] = d_t + steps[2 * i + 1];
+  }
+}
+
 }  // namespace
 
 NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
@@ -262,8 +314,29 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
     return interactions.subspan(begin, end - begin);
   };
   const int threads = pool != nullptr ? pool->threads() : 1;
+  const bool conjugate = settings.acceleration == NlgsAcceleration::kConjugate;
+  const bool mix =
+      settings.acceleration == NlgsAcceleration::kAnderson && settings.anderson_depth > 0;
+  if (conjugate) {
+    workspace->steps.resize(2 * interactions.size());
+    workspace->direction.resize(2 * interactions.size());
+  }
+  // Record k of the sweep order keeps its step and direction at 2k, 2k + 1.
+  auto steps_of = [&](int p) {
+    return conjugate ? workspace->steps.data() + 2 * (part(p).data() - interactions.data())
+                     : nullptr;
+  };
+  auto direction_of = [&](int p) {
+    return workspace->direction.data() + 2 * (part(p).data() - interactions.data());
+  };
   const std::function<void(int)> job = [&](int t) {
-    for (int p = t; p < parts; p += threads) sweep(part(p), bodies, sums[p]);
+    for (int p = t; p < parts; p += threads) sweep(part(p), bodies, sums[p], steps_of(p));
+  };
+  double beta = 0.0, last_change = 0.0;
+  const std::function<void(int)> conjugate_job = [&](int t) {
+    for (int p = t; p < parts; p += threads) {
+      add_conjugate_step(part(p), bodies, direction_of(p), steps_of(p), beta);
+    }
   };
   std::optional<ImpulseMixing> mixing;
   double best_mixed_residual = std::numeric_limits<double>::infinity();
@@ -273,7 +346,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
     } else {
       job(0);
     }
-    sweep(part(parts), bodies, sums[parts]);
+    sweep(part(parts), bodies, sums[parts], steps_of(parts));
     double change = 0.0, size = 0.0;
     for (const PartSums& s : sums) {  // fixed order: the same sums for any thread count
       change += s.change;
@@ -288,10 +361,29 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       stats.converged = true;
       break;
     }
+    if (conjugate) {
+      // Never after the last sweep: the step ends on a sweep. A sweep that changed the
+      // impulses more than the one before restarts the direction (beta > 1 would let it grow).
+      if (it == settings.max_iterations) continue;
+      beta = it > 1 ? change / last_change : 0.0;
+      last_change = change;
+      if (beta > 1.0) {
+        std::fill(workspace->direction.begin(), workspace->direction.end(), 0.0);
+        ++stats.conjugate_restarts;
+        continue;
+      }
+      if (pool != nullptr && parts > 1) {
+        pool->run(conjugate_job);
+      } else {
+        conjugate_job(0);
+      }
+      add_conjugate_step(part(parts), bodies, direction_of(parts), steps_of(parts), beta);
+      continue;
+    }
     // Mix every kMixEvery sweeps from anderson_start on, never after the last sweep: the
     // step ends on a sweep, and so its impulses satisfy the laws.
-    if (settings.anderson_depth <= 0 || it < settings.anderson_start ||
-        (it - settings.anderson_start) % kMixEvery != 0 || it == settings.max_iterations) {
+    if (!mix || it < settings.anderson_start || (it - settings.anderson_start) % kMixEvery != 0 ||
+        it == settings.max_iterations) {
       continue;
     }
     if (!mixing) {  // the first pair of the history starts here

@@ -94,6 +94,7 @@ class NumericOptions : public ::testing::Test {
         const fs::path case_dir = dir_ / ("case_" + std::to_string(cases++));
         const fs::path out = case_dir / "out";
         std::vector<std::string> argv = arguments(command, out);
+        for (const std::string& a : needed_with(command, option.name)) argv.push_back(a);
         argv.push_back(option.name + "=" + value);
         const bool inside = option.range.contains(std::strtod(value.c_str(), nullptr));
         if (inside) argv.push_back("--dry-run");
@@ -132,6 +133,15 @@ class NumericOptions : public ::testing::Test {
     if (command == "validate") return {command, "-o", out.string()};
     ADD_FAILURE() << "no arguments known for subcommand " << command;
     return {command};
+  }
+
+  // Options that act only together with another, which refuses them alone (exit 2).
+  static std::vector<std::string> needed_with(const std::string& command,
+                                              const std::string& option) {
+    if (command == "dem" && option.rfind("--anderson-", 0) == 0) {
+      return {"--acceleration", "anderson"};
+    }
+    return {};
   }
 
   fs::path dir_;

@@ -102,7 +102,26 @@ TEST_F(DemCli, AndersonSettingsOutOfRange) {
     EXPECT_EQ(o.status, 2) << bad;
     EXPECT_FALSE(fs::exists(out())) << bad;
   }
-  EXPECT_EQ(run(sample() + " -o " + out() + " --anderson-depth 0 --dry-run").status, 0);
+  EXPECT_EQ(run(sample() + " -o " + out() + " --acceleration anderson --anderson-depth 0 --dry-run")
+                .status,
+            0);
+}
+
+TEST_F(DemCli, AccelerationIsKnownAndAndersonSettingsNeedIt) {
+  const Outcome unknown = run(sample() + " -o " + out() + " --acceleration momentum");
+  expect_one_line_error(unknown, "momentum");
+  EXPECT_EQ(unknown.status, 2);
+  // The mixing's settings would be ignored by the default (conjugate) sweeps.
+  for (const char* alone : {" --anderson-depth 3", " --acceleration none --anderson-start 5"}) {
+    const Outcome o = run(sample() + " -o " + out() + alone);
+    expect_one_line_error(o, "--acceleration anderson");
+    EXPECT_EQ(o.status, 2) << alone;
+    EXPECT_FALSE(fs::exists(out())) << alone;
+  }
+  for (const char* name : {"none", "anderson", "conjugate"}) {
+    EXPECT_EQ(run(sample() + " -o " + out() + " --acceleration " + name + " --dry-run").status, 0)
+        << name;
+  }
 }
 
 TEST_F(DemCli, UnknownOption) {
@@ -140,12 +159,13 @@ TEST_F(DemCli, ShortRunWritesResultCurveAndDump) {
   EXPECT_EQ(r["peak"]["criterion"], "none");
   EXPECT_FALSE(r["peak"]["found"].get<bool>());
   EXPECT_EQ(r["solver_settings"]["nlgs_tolerance"], 1e-6);
+  EXPECT_EQ(r["solver_settings"]["nlgs_acceleration"], "conjugate");
   EXPECT_EQ(r["solver_statistics"]["steps"], 20);
   EXPECT_TRUE(fs::exists(fs::path(out()) / "curve.csv"));
   std::ifstream dump(fs::path(out()) / "local_problem_5.txt");
   std::string first;
   std::getline(dump, first);
-  EXPECT_EQ(first, "# cellbreak-dem-local-problem 3");
+  EXPECT_EQ(first, "# cellbreak-dem-local-problem 4");
 }
 
 }  // namespace

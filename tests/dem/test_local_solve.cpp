@@ -161,6 +161,30 @@ TEST(LocalProblemDump, TruncatedOrForeignFilesAreBadInput) {
   EXPECT_THROW(read_local_problem(unknown, "dump"), InputError);
 }
 
+TEST(LocalProblemDump, AVersion3DumpIsReadAsSolvedWithTheAndersonMixing) {
+  // Version 3 had no acceleration: its dumps were solved with the Anderson mixing.
+  const std::string dump = dump_of_a_loaded_step(1);
+  ASSERT_EQ(dump.rfind("# cellbreak-dem-local-problem 4\n", 0), 0u);
+  std::istringstream v4(dump);
+  EXPECT_EQ(read_local_problem(v4, "dump").nlgs.acceleration, NlgsAcceleration::kConjugate);
+  std::string v3 = dump;
+  v3.replace(0, 32, "# cellbreak-dem-local-problem 3\n");
+  const std::size_t at = v3.find(" acceleration conjugate");
+  ASSERT_NE(at, std::string::npos);
+  v3.erase(at, 23);
+  std::istringstream in3(v3);
+  EXPECT_EQ(read_local_problem(in3, "dump").nlgs.acceleration, NlgsAcceleration::kAnderson);
+  std::string unknown = dump;
+  unknown.replace(unknown.find("acceleration conjugate"), 22, "acceleration momentumxx");
+  std::istringstream bad(unknown);
+  try {
+    read_local_problem(bad, "dump");
+    ADD_FAILURE() << "an unknown acceleration was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("momentumxx"), std::string::npos) << e.what();
+  }
+}
+
 TEST(LocalProblemDump, PartsThatShareABodyAreBadInput) {
   // Part 0 cut down to the first point: the second point of the same bond, now in part 1,
   // has the same two cells.

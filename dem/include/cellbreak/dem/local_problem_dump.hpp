@@ -1,6 +1,6 @@
 // `--dump-local-problem STEP`: the frictional/cohesive local problem of one step as a
 // text file, so that another contact solver can be run on exactly the same problem.
-// Format "cellbreak-dem-local-problem" version 3, documented in docs/dem.md: the bodies
+// Format "cellbreak-dem-local-problem" version 4, documented in docs/dem.md: the bodies
 // (inverse masses, free velocities), then one line per contact point in sweep order
 // (bodies, law, frame, lever arms, diagonal Delassus block, free relative velocity, mu,
 // caps, gap, warm start), the parts of the sweep, then the solution found (impulses and

@@ -3,11 +3,13 @@
 // (solve_local), apply the impulse change to the two bodies in place. Converged when the
 // quadratic-mean relative change of the impulses over one sweep,
 // sqrt(sum |r_new - r_old|^2 / sum |r_new|^2), is below the tolerance; the iteration cap
-// bounds the work and the caller counts the unconverged steps. A step still unconverged after
-// `anderson_start` sweeps has its impulses Anderson-mixed after every fifth further sweep
-// (anderson_mixing.hpp; `anderson_depth` 0: plain Gauss-Seidel); the body velocities follow
-// the mixed impulses, and the step always ends on a sweep, so its impulses satisfy the laws.
-// Allocates only when the mixing starts.
+// bounds the work and the caller counts the unconverged steps. Between two sweeps the
+// acceleration acts: by default the conjugate step (the impulses and bodies move on along the
+// last direction, restarted when a sweep changed more than the one before); or, in a step
+// still unconverged after `anderson_start` sweeps, the Anderson mixing after every fifth
+// further sweep (anderson_mixing.hpp), the body velocities following the mixed impulses; or
+// nothing. The step always ends on a sweep, so its impulses satisfy the laws. Allocates only
+// in a workspace's first solve of its size or when the mixing starts.
 //
 // The sweep works on its own compact body array (SweepBody, one 48-byte record per body,
 // indexed by the records' slots sa, sb), so that the records of one region of the disk
@@ -20,6 +22,8 @@
 
 #include <cstdint>
 #include <span>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "cellbreak/dem/anderson_mixing.hpp"
@@ -30,11 +34,21 @@ namespace cellbreak::dem {
 
 class SweepPool;
 
+// What is done between two sweeps of a step: nothing (plain Gauss-Seidel), the Anderson mixing
+// of the impulses, or the conjugate step (the nonsmooth nonlinear conjugate gradient of
+// Silcowitz, Niebe and Erleben, 2010: the impulses move on along the last direction).
+enum class NlgsAcceleration : std::uint8_t { kNone, kAnderson, kConjugate };
+
+const char* to_string(NlgsAcceleration acceleration);
+// Throws InputError naming `source` on anything but none, anderson, conjugate.
+NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std::string& source);
+
 struct NlgsSettings {
   double tolerance = 1e-5;
   int max_iterations = 2000;
-  int anderson_depth = 5;   // past iterates mixed (0: off)
-  int anderson_start = 20;  // plain sweeps before the mixing starts
+  NlgsAcceleration acceleration = NlgsAcceleration::kConjugate;
+  int anderson_depth = 5;   // with kAnderson: past iterates mixed (0: none, plain sweeps)
+  int anderson_start = 20;  // with kAnderson: plain sweeps before the mixing starts
 };
 
 struct NlgsStats {
@@ -42,7 +56,8 @@ struct NlgsStats {
   double residual = 0.0;
   bool converged = false;
   std::int64_t local_solves = 0;
-  int mixed_iterations = 0;  // sweeps followed by an Anderson step
+  int mixed_iterations = 0;    // sweeps followed by an Anderson step
+  int conjugate_restarts = 0;  // sweeps that changed the impulses more than the one before
 };
 
 // What the sweep reads and writes of a body.
@@ -103,6 +118,7 @@ struct NlgsWorkspace {
   std::vector<int> owner;  // per body slot: the chunk of the records that restores it
   std::vector<SweepBody> base_bodies;
   std::vector<double> base_r, x, g;
+  std::vector<double> steps, direction;
 };
 
 // `part_end`: the ends of the independent parts, increasing; records from

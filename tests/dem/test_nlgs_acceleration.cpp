@@ -1,10 +1,10 @@
-// Anderson mixing of the NLGS (anderson_mixing.hpp, nlgs.hpp). The mixer alone on a linear
-// fixed point, where mixing with a full history is GMRES and so exact in dimension + 1
-// steps; then the NLGS on a bonded chain pulled at one end, the problem on which
-// Gauss-Seidel is slowest (the pull crosses one cell per sweep and comes back reflected):
-// with and without the mixing it must reach the closed-form solution (every cell at rest,
-// every bond carrying the pulled cell's momentum), the mixed one in fewer sweeps, and the
-// same bits on one or two threads.
+// The accelerations of the NLGS (nlgs.hpp): the Anderson mixer alone (anderson_mixing.hpp) on
+// a linear fixed point, where mixing with a full history is GMRES and so exact in dimension + 1
+// steps; then the NLGS on a bonded chain pulled at one end, the problem on which Gauss-Seidel
+// is slowest (the pull crosses one cell per sweep and comes back reflected), and on a bonded
+// grid whose top row is pulled: plain, mixed and conjugate sweeps must reach the closed-form
+// solution (every cell at rest, every cut through the chain or grid carrying the pulled cells'
+// momentum), the accelerated ones in fewer sweeps, and the same bits on one or two threads.
 #include <gtest/gtest.h>
 
 #include <array>
@@ -180,9 +180,10 @@ TEST(AndersonMixing, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
   // after 48 392 sweeps still more than 1e-6 off the closed form: on this chain a small
   // change per sweep is not a small error.
   const int n = 12;
-  NlgsSettings plain{.tolerance = 1e-10, .max_iterations = 200000, .anderson_depth = 0};
+  NlgsSettings plain{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kNone};
   NlgsSettings mixed = plain;
-  mixed.anderson_depth = 5;
+  mixed.acceleration = NlgsAcceleration::kAnderson;
   Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
   const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
   const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, mixed);
@@ -199,7 +200,8 @@ TEST(AndersonMixing, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
 
 TEST(AndersonMixing, MixedNlgsGivesTheSameBitsOnOneOrTwoThreads) {
   const int n = 12;
-  const NlgsSettings mixed{.tolerance = 1e-10, .max_iterations = 200000, .anderson_depth = 5};
+  const NlgsSettings mixed{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kAnderson};
   Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
   SweepPool pool(2);
   const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, mixed, nullptr);
@@ -214,6 +216,138 @@ TEST(AndersonMixing, MixedNlgsGivesTheSameBitsOnOneOrTwoThreads) {
   }
   for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
   expect_closed_form(one, n, "two parts");
+}
+
+TEST(ConjugateSweeps, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
+  const int n = 12;
+  const NlgsSettings plain{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kNone};
+  NlgsSettings conjugate = plain;
+  conjugate.acceleration = NlgsAcceleration::kConjugate;
+  Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
+  const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
+  const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, conjugate);
+  std::printf(
+      "[ figures  ] pulled chain of %d cells: %d sweeps plain, %d conjugate (%d restarts)\n", n,
+      sa.iterations, sb.iterations, sb.conjugate_restarts);
+  ASSERT_TRUE(sa.converged);
+  ASSERT_TRUE(sb.converged);
+  EXPECT_EQ(sa.conjugate_restarts, 0);
+  EXPECT_EQ(sb.mixed_iterations, 0);
+  EXPECT_LT(sb.iterations, sa.iterations / 10);
+  expect_closed_form(b, n, "conjugate");
+}
+
+TEST(ConjugateSweeps, GiveTheSameBitsOnOneOrTwoThreads) {
+  const int n = 12;
+  const NlgsSettings conjugate{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kConjugate};
+  Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
+  SweepPool pool(2);
+  const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, conjugate, nullptr);
+  const NlgsStats s2 = solve_nlgs(two.records, two.bodies, two.part_end, conjugate, &pool);
+  ASSERT_TRUE(s1.converged);
+  EXPECT_EQ(s1.iterations, s2.iterations);
+  EXPECT_EQ(s1.residual, s2.residual);
+  for (std::size_t k = 0; k < one.records.size(); ++k) {
+    EXPECT_EQ(one.records[k].r_n, two.records[k].r_n);
+    EXPECT_EQ(one.records[k].r_t, two.records[k].r_t);
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
+  expect_closed_form(one, n, "two parts");
+}
+
+// A grid of `side` x `side` unit cells (mass 1, inverse inertia 6: a unit square), each bonded
+// to its right and upper neighbours by two points at the ends of the shared edge; the bottom
+// row is held (infinite mass) and every cell of the top row moves up at 1 m/s. Four neighbours
+// and two points per bond make the grid hyperstatic: statics fixes what crosses a cut, not how
+// the bonds of the cut share it.
+Chain pulled_grid(int side) {
+  const int n = side * side;
+  Bodies b;
+  b.n_cells = n;
+  const auto size = static_cast<std::size_t>(n + 2);
+  b.x.assign(size, 0.0);
+  b.y.assign(size, 0.0);
+  b.vx.assign(size, 0.0);
+  b.vy.assign(size, 0.0);
+  b.omega.assign(size, 0.0);
+  b.inv_mass_x.assign(size, 1.0);
+  b.inv_mass_y.assign(size, 1.0);
+  b.inv_inertia.assign(size, 6.0);
+  for (int i = 0; i < n; ++i) {
+    b.x[i] = i % side;
+    b.y[i] = i / side;
+    if (i < side) b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;
+  }
+  for (const std::size_t i : {size - 2, size - 1}) {
+    b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;
+  }
+  Chain c;
+  auto bond = [&](int i, int j, double nx, double ny) {
+    for (const double side_of_edge : {-0.5, 0.5}) {
+      Interaction k;
+      k.a = k.sa = i;
+      k.b = k.sb = j;
+      k.law = PointLaw::kPlateauBond;
+      k.nx = nx;
+      k.ny = ny;
+      k.px = b.x[i] + 0.5 * nx - side_of_edge * ny;
+      k.py = b.y[i] + 0.5 * ny + side_of_edge * nx;
+      k.cap_n = k.cap_t = 1e6;
+      prepare_interaction(k, b, b.x, b.y);
+      c.records.push_back(k);
+    }
+  };
+  for (int i = 0; i < n; ++i) {
+    const int column = i % side, row = i / side;
+    if (column + 1 < side && row > 0) bond(i, i + 1, 1.0, 0.0);  // the held row has no bonds
+    if (row + 1 < side) bond(i, i + side, 0.0, 1.0);
+  }
+  c.bodies = sweep_bodies(b);
+  for (int i = n - side; i < n; ++i) c.bodies[i].vy = 1.0;
+  return c;
+}
+
+void expect_grid_closed_form(const Chain& c, int side, const char* what) {
+  SCOPED_TRACE(what);
+  for (int i = 0; i < side * side; ++i) {
+    EXPECT_NEAR(c.bodies[i].vx, 0.0, 1e-6) << "cell " << i;
+    EXPECT_NEAR(c.bodies[i].vy, 0.0, 1e-6) << "cell " << i;
+    EXPECT_NEAR(c.bodies[i].omega, 0.0, 1e-6) << "cell " << i;
+  }
+  // The cut between rows j and j + 1 carries the top row's momentum, side N s, as a tension.
+  std::vector<double> r_n(side - 1, 0.0), r_t(side - 1, 0.0);
+  for (const Interaction& k : c.records) {
+    EXPECT_EQ(k.regime, LocalRegime::kStick);
+    if (k.ny == 1.0) {
+      r_n[k.a / side] += k.r_n;
+      r_t[k.a / side] += k.r_t;
+    }
+  }
+  for (int j = 0; j + 1 < side; ++j) {
+    EXPECT_NEAR(r_n[j], -side, 1e-6) << "cut above row " << j;
+    EXPECT_NEAR(r_t[j], 0.0, 1e-6) << "cut above row " << j;
+  }
+}
+
+TEST(ConjugateSweeps, NlgsOnAPulledGridReachesTheClosedFormInFewerSweeps) {
+  const int side = 8;
+  NlgsSettings settings{.tolerance = 1e-10, .max_iterations = 200000};
+  int sweeps[3] = {0, 0, 0};
+  const NlgsAcceleration all[3] = {NlgsAcceleration::kNone, NlgsAcceleration::kAnderson,
+                                   NlgsAcceleration::kConjugate};
+  for (int m = 0; m < 3; ++m) {
+    settings.acceleration = all[m];
+    Chain g = pulled_grid(side);
+    const NlgsStats s = solve_nlgs(g.records, g.bodies, g.part_end, settings);
+    ASSERT_TRUE(s.converged) << to_string(all[m]);
+    sweeps[m] = s.iterations;
+    expect_grid_closed_form(g, side, to_string(all[m]));
+  }
+  std::printf("[ figures  ] pulled %d x %d grid: %d sweeps plain, %d mixed, %d conjugate\n", side,
+              side, sweeps[0], sweeps[1], sweeps[2]);
+  EXPECT_LT(sweeps[2], sweeps[0] / 5);
 }
 
 }  // namespace
