@@ -276,6 +276,14 @@ class ImpulseMixing {
   std::function<void(int)> work_, per_thread_;
 };
 
+// A sweep whose squared impulse change exceeds this factor times the last one's restarts the
+// conjugate direction. Silcowitz, Niebe and Erleben restart at 1 (a growing change means the
+// direction no longer helps); in the steps of a run the change also grows a little when a
+// point changes regime. Tolerating 20 % took 0.61x (N0 = 400, eta = 4) and 0.72x (eta = 1)
+// the iterations of the runs; on three dumps 1.2 to 1.3 came within 10 % of the fewest
+// sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
+constexpr double kConjugateRestartRatio = 1.2;
+
 // The conjugate step after a sweep: the impulses (and so the bodies) move on by beta times the
 // last direction, and the direction becomes that move plus the sweep's own step. beta = 0
 // starts a direction afresh from the sweep's step (the old direction is not read).
@@ -363,11 +371,11 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
     }
     if (conjugate) {
       // Never after the last sweep: the step ends on a sweep. A sweep that changed the
-      // impulses more than the one before restarts the direction (beta > 1 would let it grow).
+      // impulses much more than the one before restarts the direction.
       if (it == settings.max_iterations) continue;
       beta = it > 1 ? change / last_change : 0.0;
       last_change = change;
-      if (beta > 1.0) {
+      if (beta > kConjugateRestartRatio) {
         std::fill(workspace->direction.begin(), workspace->direction.end(), 0.0);
         ++stats.conjugate_restarts;
         continue;
