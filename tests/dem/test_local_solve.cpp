@@ -124,6 +124,17 @@ std::string dump_of_a_loaded_step(int sweep_parts) {
   return dump.str();
 }
 
+// Reading `dump` must throw InputError, and its message must contain `what`.
+void expect_refused_naming(const std::string& dump, const std::string& what) {
+  std::istringstream in(dump);
+  try {
+    read_local_problem(in, "dump");
+    ADD_FAILURE() << "accepted a dump that should fail with '" << what << "'";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+  }
+}
+
 TEST(LocalProblemDump, SolvingADumpReproducesItsSolution) {
   SweepPool pool(2);
   for (const int parts : {1, 2, -2}) {  // -2: two parts solved on two threads
@@ -176,13 +187,7 @@ TEST(LocalProblemDump, AVersion3DumpIsReadAsSolvedWithTheAndersonMixing) {
   EXPECT_EQ(read_local_problem(in3, "dump").nlgs.acceleration, NlgsAcceleration::kAnderson);
   std::string unknown = dump;
   unknown.replace(unknown.find("acceleration conjugate"), 22, "acceleration momentumxx");
-  std::istringstream bad(unknown);
-  try {
-    read_local_problem(bad, "dump");
-    ADD_FAILURE() << "an unknown acceleration was accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("momentumxx"), std::string::npos) << e.what();
-  }
+  expect_refused_naming(unknown, "momentumxx");
 }
 
 TEST(LocalProblemDump, PartsThatShareABodyAreBadInput) {
@@ -192,13 +197,7 @@ TEST(LocalProblemDump, PartsThatShareABodyAreBadInput) {
   const std::size_t at = dump.find("\nparts 2 ") + 1;
   const std::size_t first_end = dump.find(' ', at + 8);
   dump.replace(at, first_end - at, "parts 2 1");
-  std::istringstream in(dump);
-  try {
-    read_local_problem(in, "dump");
-    ADD_FAILURE() << "parts sharing a body were accepted";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("share body"), std::string::npos) << e.what();
-  }
+  expect_refused_naming(dump, "share body");
 }
 
 }  // namespace

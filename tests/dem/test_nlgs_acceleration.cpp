@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 #include <vector>
 
 #include "cellbreak/dem/anderson_mixing.hpp"
@@ -100,7 +101,13 @@ struct Chain {
   std::vector<int> part_end;
 };
 
-Chain pulled_chain(int n, bool two_parts) {
+void hold(Bodies& b, std::size_t i) {
+  b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;
+}
+
+// n unit cells (mass 1, inverse inertia 6: a unit square) at rest at the origin, then the two
+// platens, held (infinite mass).
+Bodies unit_cells(int n) {
   Bodies b;
   b.n_cells = n;
   const auto size = static_cast<std::size_t>(n + 2);
@@ -112,10 +119,14 @@ Chain pulled_chain(int n, bool two_parts) {
   b.inv_mass_x.assign(size, 1.0);
   b.inv_mass_y.assign(size, 1.0);
   b.inv_inertia.assign(size, 6.0);
+  for (const std::size_t i : {size - 2, size - 1}) hold(b, i);
+  return b;
+}
+
+Chain pulled_chain(int n, bool two_parts) {
+  Bodies b = unit_cells(n);
   for (int i = 0; i < n; ++i) b.x[i] = i;
-  for (const std::size_t i : {std::size_t{0}, size - 2, size - 1}) {
-    b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;  // cell 0 and the platens
-  }
+  hold(b, 0);
   Chain c;
   for (int i = 0; i + 1 < n; ++i) {
     for (const double side : {-0.5, 0.5}) {
@@ -175,113 +186,92 @@ void expect_closed_form(const Chain& c, int n, const char* what) {
   }
 }
 
+// The pulled chain solved with plain sweeps and with `acceleration` from the same start: both
+// must reach the closed form. Returns the two solves' figures.
+std::pair<NlgsStats, NlgsStats> solve_chain_plain_and(NlgsAcceleration acceleration, int n) {
+  NlgsSettings plain{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kNone};
+  NlgsSettings accelerated = plain;
+  accelerated.acceleration = acceleration;
+  Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
+  const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
+  const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, accelerated);
+  EXPECT_TRUE(sa.converged);
+  EXPECT_TRUE(sb.converged);
+  expect_closed_form(a, n, "plain");
+  expect_closed_form(b, n, to_string(acceleration));
+  return {sa, sb};
+}
+
+// The chain in two parts solved with `acceleration` on one thread and on two: the same
+// iterations, residual, impulses and velocities, and the closed form. Returns the figures.
+NlgsStats expect_the_same_bits_on_one_or_two_threads(NlgsAcceleration acceleration, int n) {
+  const NlgsSettings settings{
+      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = acceleration};
+  Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
+  SweepPool pool(2);
+  const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, settings, nullptr);
+  const NlgsStats s2 = solve_nlgs(two.records, two.bodies, two.part_end, settings, &pool);
+  EXPECT_TRUE(s1.converged);
+  EXPECT_EQ(s1.iterations, s2.iterations);
+  EXPECT_EQ(s1.residual, s2.residual);
+  for (std::size_t k = 0; k < one.records.size(); ++k) {
+    EXPECT_EQ(one.records[k].r_n, two.records[k].r_n);
+    EXPECT_EQ(one.records[k].r_t, two.records[k].r_t);
+  }
+  for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
+  expect_closed_form(one, n, "two parts");
+  return s1;
+}
+
 TEST(AndersonMixing, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
   // Measured: 77 517 sweeps plain, 146 mixed. At a 1e-8 tolerance the plain sweeps stop
   // after 48 392 sweeps still more than 1e-6 off the closed form: on this chain a small
   // change per sweep is not a small error.
   const int n = 12;
-  NlgsSettings plain{
-      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kNone};
-  NlgsSettings mixed = plain;
-  mixed.acceleration = NlgsAcceleration::kAnderson;
-  Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
-  const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
-  const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, mixed);
+  const auto [plain, mixed] = solve_chain_plain_and(NlgsAcceleration::kAnderson, n);
   std::printf("[ figures  ] pulled chain of %d cells: %d sweeps plain (%g), %d mixed (%d mixes)\n",
-              n, sa.iterations, sa.residual, sb.iterations, sb.mixed_iterations);
-  ASSERT_TRUE(sa.converged);
-  ASSERT_TRUE(sb.converged);
-  EXPECT_EQ(sa.mixed_iterations, 0);
-  EXPECT_GT(sb.mixed_iterations, 0);
-  EXPECT_LT(sb.iterations, sa.iterations / 10);
-  expect_closed_form(a, n, "plain");
-  expect_closed_form(b, n, "mixed");
+              n, plain.iterations, plain.residual, mixed.iterations, mixed.mixed_iterations);
+  EXPECT_EQ(plain.mixed_iterations, 0);
+  EXPECT_GT(mixed.mixed_iterations, 0);
+  EXPECT_LT(mixed.iterations, plain.iterations / 10);
 }
 
 TEST(AndersonMixing, MixedNlgsGivesTheSameBitsOnOneOrTwoThreads) {
-  const int n = 12;
-  const NlgsSettings mixed{
-      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kAnderson};
-  Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
-  SweepPool pool(2);
-  const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, mixed, nullptr);
-  const NlgsStats s2 = solve_nlgs(two.records, two.bodies, two.part_end, mixed, &pool);
-  ASSERT_TRUE(s1.converged);
-  EXPECT_GT(s1.mixed_iterations, 0);
-  EXPECT_EQ(s1.iterations, s2.iterations);
-  EXPECT_EQ(s1.residual, s2.residual);
-  for (std::size_t k = 0; k < one.records.size(); ++k) {
-    EXPECT_EQ(one.records[k].r_n, two.records[k].r_n);
-    EXPECT_EQ(one.records[k].r_t, two.records[k].r_t);
-  }
-  for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
-  expect_closed_form(one, n, "two parts");
+  EXPECT_GT(
+      expect_the_same_bits_on_one_or_two_threads(NlgsAcceleration::kAnderson, 12).mixed_iterations,
+      0);
 }
 
 TEST(ConjugateSweeps, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {
   const int n = 12;
-  const NlgsSettings plain{
-      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kNone};
-  NlgsSettings conjugate = plain;
-  conjugate.acceleration = NlgsAcceleration::kConjugate;
-  Chain a = pulled_chain(n, false), b = pulled_chain(n, false);
-  const NlgsStats sa = solve_nlgs(a.records, a.bodies, a.part_end, plain);
-  const NlgsStats sb = solve_nlgs(b.records, b.bodies, b.part_end, conjugate);
+  const auto [plain, conjugate] = solve_chain_plain_and(NlgsAcceleration::kConjugate, n);
   std::printf(
       "[ figures  ] pulled chain of %d cells: %d sweeps plain, %d conjugate (%d restarts)\n", n,
-      sa.iterations, sb.iterations, sb.conjugate_restarts);
-  ASSERT_TRUE(sa.converged);
-  ASSERT_TRUE(sb.converged);
-  EXPECT_EQ(sa.conjugate_restarts, 0);
-  EXPECT_EQ(sb.mixed_iterations, 0);
-  EXPECT_LT(sb.iterations, sa.iterations / 10);
-  expect_closed_form(b, n, "conjugate");
+      plain.iterations, conjugate.iterations, conjugate.conjugate_restarts);
+  EXPECT_EQ(plain.conjugate_restarts, 0);
+  EXPECT_EQ(conjugate.mixed_iterations, 0);
+  EXPECT_LT(conjugate.iterations, plain.iterations / 10);
 }
 
 TEST(ConjugateSweeps, GiveTheSameBitsOnOneOrTwoThreads) {
-  const int n = 12;
-  const NlgsSettings conjugate{
-      .tolerance = 1e-10, .max_iterations = 200000, .acceleration = NlgsAcceleration::kConjugate};
-  Chain one = pulled_chain(n, true), two = pulled_chain(n, true);
-  SweepPool pool(2);
-  const NlgsStats s1 = solve_nlgs(one.records, one.bodies, one.part_end, conjugate, nullptr);
-  const NlgsStats s2 = solve_nlgs(two.records, two.bodies, two.part_end, conjugate, &pool);
-  ASSERT_TRUE(s1.converged);
-  EXPECT_EQ(s1.iterations, s2.iterations);
-  EXPECT_EQ(s1.residual, s2.residual);
-  for (std::size_t k = 0; k < one.records.size(); ++k) {
-    EXPECT_EQ(one.records[k].r_n, two.records[k].r_n);
-    EXPECT_EQ(one.records[k].r_t, two.records[k].r_t);
-  }
-  for (int i = 0; i < n; ++i) EXPECT_EQ(one.bodies[i].vx, two.bodies[i].vx);
-  expect_closed_form(one, n, "two parts");
+  EXPECT_EQ(
+      expect_the_same_bits_on_one_or_two_threads(NlgsAcceleration::kConjugate, 12).mixed_iterations,
+      0);
 }
 
-// A grid of `side` x `side` unit cells (mass 1, inverse inertia 6: a unit square), each bonded
+// A grid of `side` x `side` unit cells, each bonded
 // to its right and upper neighbours by two points at the ends of the shared edge; the bottom
 // row is held (infinite mass) and every cell of the top row moves up at 1 m/s. Four neighbours
 // and two points per bond make the grid hyperstatic: statics fixes what crosses a cut, not how
 // the bonds of the cut share it.
 Chain pulled_grid(int side) {
   const int n = side * side;
-  Bodies b;
-  b.n_cells = n;
-  const auto size = static_cast<std::size_t>(n + 2);
-  b.x.assign(size, 0.0);
-  b.y.assign(size, 0.0);
-  b.vx.assign(size, 0.0);
-  b.vy.assign(size, 0.0);
-  b.omega.assign(size, 0.0);
-  b.inv_mass_x.assign(size, 1.0);
-  b.inv_mass_y.assign(size, 1.0);
-  b.inv_inertia.assign(size, 6.0);
+  Bodies b = unit_cells(n);
   for (int i = 0; i < n; ++i) {
     b.x[i] = i % side;
     b.y[i] = i / side;
-    if (i < side) b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;
-  }
-  for (const std::size_t i : {size - 2, size - 1}) {
-    b.inv_mass_x[i] = b.inv_mass_y[i] = b.inv_inertia[i] = 0.0;
+    if (i < side) hold(b, static_cast<std::size_t>(i));
   }
   Chain c;
   auto bond = [&](int i, int j, double nx, double ny) {
