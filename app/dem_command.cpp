@@ -188,12 +188,12 @@ void run(const DemOptions& o, int& status) {
   }
   dem::BrazilianSettings s = o.settings;
   if (o.acceleration) {
-    s.simulation.nlgs.acceleration =
+    s.simulation.acceleration =
         dem::nlgs_acceleration_from_string(*o.acceleration, "--acceleration");
   }
-  check_anderson_options(o, s.simulation.nlgs.acceleration);
   const dem::BrazilianSettings from_sample = dem::settings_from_sample(sample);
   s.simulation.law = from_sample.simulation.law;
+  check_anderson_options(o, dem::acceleration_for(s.simulation));
   s.simulation.time_step = o.time_step.value_or(from_sample.simulation.time_step);
   s.load_increment = o.load_increment.value_or(from_sample.load_increment);
   s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
@@ -266,7 +266,8 @@ void add_dem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--acceleration", o->acceleration,
                   "Between two NLGS sweeps: conjugate (the impulses move on along the last "
-                  "direction; default), anderson (mixing of past iterates) or none");
+                  "direction), anderson (mixing of past iterates) or none (default: the law's, "
+                  "conjugate for plateau, anderson for mohr-brittle)");
   add_quantity(cmd, "--anderson-depth", s.simulation.nlgs.anderson_depth,
                "With --acceleration anderson: NLGS iterates (one every fifth sweep) mixed in a "
                "step that has not converged after --anderson-start sweeps (0: plain sweeps)",

@@ -61,8 +61,8 @@ int main(int argc, char** argv) {
           s.simulation.sweep_streams = 1;
         }
         if (mode < 2) s.hold_steps = 0;
-        if (mode < 3) s.simulation.nlgs.acceleration = dem::NlgsAcceleration::kNone;
-        if (mode == 3) s.simulation.nlgs.acceleration = dem::NlgsAcceleration::kAnderson;
+        if (mode < 3) s.simulation.acceleration = dem::NlgsAcceleration::kNone;
+        if (mode == 3) s.simulation.acceleration = dem::NlgsAcceleration::kAnderson;
         dem::BrazilianRunInfo info;
         const auto t0 = std::chrono::steady_clock::now();
         const meshes::Result r = dem::run_brazilian_test(sample, "generated", s, "", &info);

@@ -97,9 +97,9 @@ int main(int argc, char** argv) {
         defaults.simulation.law = law;
         defaults.write_files = false;
         dem::BrazilianSettings unmixed = defaults;
-        unmixed.simulation.nlgs.acceleration = dem::NlgsAcceleration::kNone;
+        unmixed.simulation.acceleration = dem::NlgsAcceleration::kNone;
         dem::BrazilianSettings anderson = defaults;
-        anderson.simulation.nlgs.acceleration = dem::NlgsAcceleration::kAnderson;
+        anderson.simulation.acceleration = dem::NlgsAcceleration::kAnderson;
         dem::BrazilianSettings adaptive = unmixed;
         adaptive.simulation.sweep_streams = 1;
         dem::BrazilianSettings fixed = adaptive;

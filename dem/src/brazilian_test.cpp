@@ -110,7 +110,7 @@ nlohmann::json settings_to_json(const BrazilianSettings& s) {
   j["quiet_iterations"] = s.quiet_iterations;
   j["nlgs_tolerance"] = s.simulation.nlgs.tolerance;
   j["nlgs_max_iterations"] = s.simulation.nlgs.max_iterations;
-  j["nlgs_acceleration"] = to_string(s.simulation.nlgs.acceleration);
+  j["nlgs_acceleration"] = to_string(acceleration_for(s.simulation));  // the law's resolved
   j["nlgs_anderson_depth"] = s.simulation.nlgs.anderson_depth;
   j["nlgs_anderson_start"] = s.simulation.nlgs.anderson_start;
   j["alert_distance"] = s.simulation.alert_distance;

@@ -284,27 +284,140 @@ class ImpulseMixing {
 // sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
 constexpr double kConjugateRestartRatio = 1.2;
 
-// The conjugate step after a sweep: the impulses (and so the bodies) move on by beta times the
-// last direction, and the direction becomes that move plus the sweep's own step. beta = 0
-// starts a direction afresh from the sweep's step (the old direction is not read).
-void add_conjugate_step(std::span<Interaction> records, std::span<SweepBody> bodies,
-                        double* direction, const double* steps, double beta) {
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    Interaction& k = records[i];
-    if (!k.active) continue;
-    if (beta == 0.0) {
-      direction[2 * i] = steps[2 * i];
-      direction[2 * i + 1] = steps[2 * i + 1];
-      continue;
+// The conjugate sweeps' state between two sweeps. The move along the direction is made in
+// body space: with p the direction of the impulses, the bodies move by beta * Q, Q = M^-1 H^T p
+// kept per body (Q of the next direction = beta * Q + what the sweep changed the body's
+// velocity by), so that a move costs a few operations per record and per body instead of an
+// impulse applied through the lever arms. Each chunk (a part of the sweep, or the tail) moves
+// its own records and the bodies it owns (those only its records and the tail's touch: a
+// part's, or the tail's for the platens and the cells touched by tail records only) just
+// before its sweep, on the thread that sweeps it, and notes its bodies' velocities; so the
+// threads are handed over once per iteration, and the result does not depend on their number.
+class ConjugateSweeps {
+ public:
+  ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
+                  std::span<const int> part_end, NlgsWorkspace& w)
+      : records_(records), bodies_(bodies), part_end_(part_end), w_(w) {
+    const int chunks = static_cast<int>(part_end.size()) + 1;
+    w.steps.resize(2 * records.size());
+    w.direction.resize(2 * records.size());
+    w.body_direction.resize(3 * bodies.size());
+    w.noted.resize(3 * bodies.size());
+    // The owner of each body slot: the part whose records touch it, else the tail.
+    w.owner.assign(bodies.size(), chunks - 1);
+    for (int c = 0; c + 1 < chunks; ++c) {
+      for (const Interaction& k : chunk(c)) w.owner[k.sa] = w.owner[k.sb] = c;
     }
-    const double d_n = beta * direction[2 * i], d_t = beta * direction[2 * i + 1];
-    apply_impulse(k, d_n, d_t, bodies);
-    k.r_n += d_n;
-    k.r_t += d_t;
-    direction[2 * i] = d_n + steps[2 * i];
-    direction[2 * i + 1] = d_t + steps[2 * i + 1];
+    // The owned slots chunk by chunk (a counting sort on the owner).
+    w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
+    for (const int o : w.owner) ++w.owned_end[o + 1];
+    for (int c = 0; c < chunks; ++c) w.owned_end[c + 1] += w.owned_end[c];
+    w.owned.resize(bodies.size());
+    std::vector<int>& fill = w.fill;
+    fill.assign(w.owned_end.begin(), w.owned_end.end() - 1);
+    for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
+      w.owned[fill[w.owner[slot]]++] = static_cast<int>(slot);
+    }
   }
-}
+
+  double* steps(int c) { return w_.steps.data() + 2 * first(c); }
+
+  // Before chunk c's sweep: the pending move of its records and owned bodies, then note the
+  // owned bodies' velocities (what the sweep changes is measured from them).
+  void before_sweep(int c) {
+    const std::span<Interaction> records = chunk(c);
+    double* p = w_.direction.data() + 2 * first(c);
+    const double* g = w_.steps.data() + 2 * first(c);
+    const int* begin = w_.owned.data() + w_.owned_end[c];
+    const int* end = w_.owned.data() + w_.owned_end[c + 1];
+    switch (action_) {
+      case Action::kNone:
+        break;
+      case Action::kStart:  // the direction is the last sweep's change
+        for (std::size_t i = 0; i < records.size(); ++i) {
+          p[2 * i] = g[2 * i];
+          p[2 * i + 1] = g[2 * i + 1];
+        }
+        for (const int* s = begin; s != end; ++s) {
+          const SweepBody& b = bodies_[*s];
+          double* q = &w_.body_direction[3 * *s];
+          const double* v = &w_.noted[3 * *s];
+          q[0] = b.vx - v[0];
+          q[1] = b.vy - v[1];
+          q[2] = b.omega - v[2];
+        }
+        break;
+      case Action::kMove:
+        for (std::size_t i = 0; i < records.size(); ++i) {
+          Interaction& k = records[i];
+          if (!k.active) continue;
+          const double m_n = beta_ * p[2 * i], m_t = beta_ * p[2 * i + 1];
+          k.r_n += m_n;
+          k.r_t += m_t;
+          p[2 * i] = m_n + g[2 * i];
+          p[2 * i + 1] = m_t + g[2 * i + 1];
+        }
+        for (const int* s = begin; s != end; ++s) {
+          SweepBody& b = bodies_[*s];
+          double* q = &w_.body_direction[3 * *s];
+          const double* v = &w_.noted[3 * *s];
+          const double changed[3] = {b.vx - v[0], b.vy - v[1], b.omega - v[2]};
+          const double m[3] = {beta_ * q[0], beta_ * q[1], beta_ * q[2]};
+          b.vx += m[0];
+          b.vy += m[1];
+          b.omega += m[2];
+          for (int j = 0; j < 3; ++j) q[j] = m[j] + changed[j];
+        }
+        break;
+    }
+    for (const int* s = begin; s != end; ++s) {
+      const SweepBody& b = bodies_[*s];
+      double* v = &w_.noted[3 * *s];
+      v[0] = b.vx;
+      v[1] = b.vy;
+      v[2] = b.omega;
+    }
+  }
+
+  // After a sweep that did not converge, with its sum of squared impulse changes: what the
+  // next sweep's chunks do first. Returns true for a restart.
+  bool decide(int it, double change) {
+    const double ratio = it > 1 ? change / last_change_ : 0.0;
+    last_change_ = change;
+    if (it == 1 || zero_) {
+      action_ = ratio > kConjugateRestartRatio ? Action::kNone : Action::kStart;
+      zero_ = action_ == Action::kNone;
+      return action_ == Action::kNone;
+    }
+    if (ratio > kConjugateRestartRatio) {
+      action_ = Action::kNone;
+      zero_ = true;
+      return true;
+    }
+    action_ = Action::kMove;
+    beta_ = ratio;
+    return false;
+  }
+
+ private:
+  enum class Action { kNone, kStart, kMove };
+
+  std::size_t first(int c) const { return c == 0 ? 0 : static_cast<std::size_t>(part_end_[c - 1]); }
+  std::span<Interaction> chunk(int c) const {
+    const std::size_t end = c < static_cast<int>(part_end_.size())
+                                ? static_cast<std::size_t>(part_end_[c])
+                                : records_.size();
+    return records_.subspan(first(c), end - first(c));
+  }
+
+  std::span<Interaction> records_;
+  std::span<SweepBody> bodies_;
+  std::span<const int> part_end_;
+  NlgsWorkspace& w_;
+  Action action_ = Action::kNone;
+  double beta_ = 0.0, last_change_ = 0.0;
+  bool zero_ = true;  // no direction yet, or restarted
+};
 
 }  // namespace
 
@@ -322,29 +435,18 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
     return interactions.subspan(begin, end - begin);
   };
   const int threads = pool != nullptr ? pool->threads() : 1;
-  const bool conjugate = settings.acceleration == NlgsAcceleration::kConjugate;
   const bool mix =
       settings.acceleration == NlgsAcceleration::kAnderson && settings.anderson_depth > 0;
-  if (conjugate) {
-    workspace->steps.resize(2 * interactions.size());
-    workspace->direction.resize(2 * interactions.size());
+  std::optional<ConjugateSweeps> conjugate;
+  if (settings.acceleration == NlgsAcceleration::kConjugate) {
+    conjugate.emplace(interactions, bodies, part_end, *workspace);
   }
-  // Record k of the sweep order keeps its step and direction at 2k, 2k + 1.
-  auto steps_of = [&](int p) {
-    return conjugate ? workspace->steps.data() + 2 * (part(p).data() - interactions.data())
-                     : nullptr;
-  };
-  auto direction_of = [&](int p) {
-    return workspace->direction.data() + 2 * (part(p).data() - interactions.data());
+  auto sweep_chunk = [&](int p) {
+    if (conjugate) conjugate->before_sweep(p);
+    sweep(part(p), bodies, sums[p], conjugate ? conjugate->steps(p) : nullptr);
   };
   const std::function<void(int)> job = [&](int t) {
-    for (int p = t; p < parts; p += threads) sweep(part(p), bodies, sums[p], steps_of(p));
-  };
-  double beta = 0.0, last_change = 0.0;
-  const std::function<void(int)> conjugate_job = [&](int t) {
-    for (int p = t; p < parts; p += threads) {
-      add_conjugate_step(part(p), bodies, direction_of(p), steps_of(p), beta);
-    }
+    for (int p = t; p < parts; p += threads) sweep_chunk(p);
   };
   std::optional<ImpulseMixing> mixing;
   double best_mixed_residual = std::numeric_limits<double>::infinity();
@@ -354,7 +456,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
     } else {
       job(0);
     }
-    sweep(part(parts), bodies, sums[parts], steps_of(parts));
+    sweep_chunk(parts);
     double change = 0.0, size = 0.0;
     for (const PartSums& s : sums) {  // fixed order: the same sums for any thread count
       change += s.change;
@@ -370,22 +472,8 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       break;
     }
     if (conjugate) {
-      // Never after the last sweep: the step ends on a sweep. A sweep that changed the
-      // impulses much more than the one before restarts the direction.
-      if (it == settings.max_iterations) continue;
-      beta = it > 1 ? change / last_change : 0.0;
-      last_change = change;
-      if (beta > kConjugateRestartRatio) {
-        std::fill(workspace->direction.begin(), workspace->direction.end(), 0.0);
-        ++stats.conjugate_restarts;
-        continue;
-      }
-      if (pool != nullptr && parts > 1) {
-        pool->run(conjugate_job);
-      } else {
-        conjugate_job(0);
-      }
-      add_conjugate_step(part(parts), bodies, direction_of(parts), steps_of(parts), beta);
+      // The step ends on a sweep: the move decided here is made by the next sweep's chunks.
+      if (conjugate->decide(it, change)) ++stats.conjugate_restarts;
       continue;
     }
     // Mix every kMixEvery sweeps from anderson_start on, never after the last sweep: the

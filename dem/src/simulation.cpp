@@ -28,9 +28,16 @@ int sweep_streams_for(const SimulationSettings& settings) {
   return settings.law == BondLaw::kMohrBrittle ? 1 : 4;
 }
 
+NlgsAcceleration acceleration_for(const SimulationSettings& settings) {
+  if (settings.acceleration) return *settings.acceleration;
+  return settings.law == BondLaw::kMohrBrittle ? NlgsAcceleration::kAnderson
+                                               : NlgsAcceleration::kConjugate;
+}
+
 Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& settings)
     : sample_(sample), settings_(settings) {
   settings_.sweep_streams = sweep_streams_for(settings_);
+  settings_.nlgs.acceleration = acceleration_for(settings_);
   if (settings_.sweep_parts < 1 || settings_.sweep_parts > 64 || settings_.sweep_streams < 1 ||
       settings_.sweep_streams > 64 || settings_.threads < 1 || settings_.threads > 64) {
     throw std::invalid_argument(

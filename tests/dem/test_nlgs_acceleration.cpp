@@ -15,6 +15,7 @@
 
 #include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 
 namespace cellbreak::dem {
@@ -241,6 +242,16 @@ TEST(AndersonMixing, MixedNlgsGivesTheSameBitsOnOneOrTwoThreads) {
   EXPECT_GT(
       expect_the_same_bits_on_one_or_two_threads(NlgsAcceleration::kAnderson, 12).mixed_iterations,
       0);
+}
+
+TEST(ConjugateSweeps, AreThePlateauLawsDefaultAndTheMixingTheBrittleLaws) {
+  SimulationSettings s;
+  s.law = BondLaw::kPlateau;
+  EXPECT_EQ(acceleration_for(s), NlgsAcceleration::kConjugate);
+  s.law = BondLaw::kMohrBrittle;
+  EXPECT_EQ(acceleration_for(s), NlgsAcceleration::kAnderson);
+  s.acceleration = NlgsAcceleration::kConjugate;  // given: it wins over the law's
+  EXPECT_EQ(acceleration_for(s), NlgsAcceleration::kConjugate);
 }
 
 TEST(ConjugateSweeps, NlgsOnAPulledChainReachesTheClosedFormInFewerSweeps) {

@@ -46,6 +46,7 @@ NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std:
 struct NlgsSettings {
   double tolerance = 1e-5;
   int max_iterations = 2000;
+  // A Simulation sets it from its settings (SimulationSettings::acceleration, the law's default).
   NlgsAcceleration acceleration = NlgsAcceleration::kConjugate;
   int anderson_depth = 5;   // with kAnderson: past iterates mixed (0: none, plain sweeps)
   int anderson_start = 20;  // with kAnderson: plain sweeps before the mixing starts
@@ -115,10 +116,14 @@ void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const d
 // back to the system: up to half the time of a step (docs/dem.md, "Anderson mixing").
 struct NlgsWorkspace {
   AndersonMixer mixer{1, 0};
-  std::vector<int> owner;  // per body slot: the chunk of the records that restores it
+  std::vector<int> owner;  // per body slot: the chunk of the records that moves or restores it
   std::vector<SweepBody> base_bodies;
   std::vector<double> base_r, x, g;
-  std::vector<double> steps, direction;
+  // The conjugate sweeps': per record the last sweep's change and the direction (two each),
+  // per body slot the direction's velocity change and the velocities noted before the sweep
+  // (three each); the owner above, and the owned slots chunk by chunk.
+  std::vector<double> steps, direction, body_direction, noted;
+  std::vector<int> owned, owned_end, fill;
 };
 
 // `part_end`: the ends of the independent parts, increasing; records from

@@ -18,6 +18,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <ostream>
 #include <vector>
 
@@ -63,10 +64,17 @@ struct SimulationSettings {
   // follows the sweep order (docs/dem.md, "Sweep order").
   int sweep_streams = 0;
   int threads = 1;  // threads sweeping the parts; results do not depend on it
+  // What the NLGS does between sweeps (it sets nlgs.acceleration). Unset: the law's default
+  // (acceleration_for), the conjugate sweeps for the plateau law and the Anderson mixing for
+  // the mohr-brittle law, whose strength follows the solver's path (docs/dem.md, "NLGS").
+  std::optional<NlgsAcceleration> acceleration;
 };
 
 // The sweep streams a simulation uses: settings.sweep_streams, or the law's default when 0.
 int sweep_streams_for(const SimulationSettings& settings);
+
+// The acceleration a simulation uses: settings.acceleration, or the law's default when unset.
+NlgsAcceleration acceleration_for(const SimulationSettings& settings);
 
 // A force on a body growing linearly in time: f(t) = f0 + f1 t (fx, fy, moment).
 struct ExternalLoad {
