@@ -3,6 +3,7 @@ add_library(cellbreak_dem
   src/bodies.cpp
   src/adaptive_load.cpp
   src/anderson_mixing.cpp
+  src/conjugate_sweeps.cpp
   src/bond_law.cpp
   src/brazilian_test.cpp
   src/detection.cpp

@@ -1,0 +1,132 @@
+#include "cellbreak/dem/conjugate_sweeps.hpp"
+
+#include <vector>
+
+namespace cellbreak::dem {
+
+namespace {
+
+// A sweep whose squared impulse change exceeds this factor times the last one's restarts the
+// conjugate direction. Silcowitz, Niebe and Erleben restart at 1 (a growing change means the
+// direction no longer helps); in the steps of a run the change also grows a little when a
+// point changes regime. Tolerating 20 % took 0.61x (N0 = 400, eta = 4) and 0.72x (eta = 1)
+// the iterations of the runs; on three dumps 1.2 to 1.3 came within 10 % of the fewest
+// sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
+constexpr double kConjugateRestartRatio = 1.2;
+
+}  // namespace
+
+ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
+                                 std::span<const int> part_end, NlgsWorkspace& w)
+    : records_(records), bodies_(bodies), part_end_(part_end), w_(w) {
+  const int chunks = static_cast<int>(part_end.size()) + 1;
+  w.steps.resize(2 * records.size());
+  w.direction.resize(2 * records.size());
+  w.body_direction.resize(3 * bodies.size());
+  w.noted.resize(3 * bodies.size());
+  // The owner of each body slot: the part whose records touch it, else the tail.
+  w.owner.assign(bodies.size(), chunks - 1);
+  for (int c = 0; c + 1 < chunks; ++c) {
+    for (const Interaction& k : chunk(c)) w.owner[k.sa] = w.owner[k.sb] = c;
+  }
+  // The owned slots chunk by chunk (a counting sort on the owner).
+  w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
+  for (const int o : w.owner) ++w.owned_end[o + 1];
+  for (int c = 0; c < chunks; ++c) w.owned_end[c + 1] += w.owned_end[c];
+  w.owned.resize(bodies.size());
+  std::vector<int>& fill = w.fill;
+  fill.assign(w.owned_end.begin(), w.owned_end.end() - 1);
+  for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
+    w.owned[fill[w.owner[slot]]++] = static_cast<int>(slot);
+  }
+}
+
+double* ConjugateSweeps::steps(int c) {
+  return w_.steps.data() + 2 * first(c);
+}
+
+void ConjugateSweeps::before_sweep(int c) {
+  const std::span<Interaction> records = chunk(c);
+  double* p = w_.direction.data() + 2 * first(c);
+  const double* g = w_.steps.data() + 2 * first(c);
+  const int* begin = w_.owned.data() + w_.owned_end[c];
+  const int* end = w_.owned.data() + w_.owned_end[c + 1];
+  switch (action_) {
+    case Action::kNone:
+      break;
+    case Action::kStart:  // the direction is the last sweep's change
+      for (std::size_t i = 0; i < records.size(); ++i) {
+        p[2 * i] = g[2 * i];
+        p[2 * i + 1] = g[2 * i + 1];
+      }
+      for (const int* s = begin; s != end; ++s) {
+        const SweepBody& b = bodies_[*s];
+        double* q = &w_.body_direction[3 * *s];
+        const double* v = &w_.noted[3 * *s];
+        q[0] = b.vx - v[0];
+        q[1] = b.vy - v[1];
+        q[2] = b.omega - v[2];
+      }
+      break;
+    case Action::kMove:
+      for (std::size_t i = 0; i < records.size(); ++i) {
+        Interaction& k = records[i];
+        if (!k.active) continue;
+        const double m_n = beta_ * p[2 * i], m_t = beta_ * p[2 * i + 1];
+        k.r_n += m_n;
+        k.r_t += m_t;
+        p[2 * i] = m_n + g[2 * i];
+        p[2 * i + 1] = m_t + g[2 * i + 1];
+      }
+      for (const int* s = begin; s != end; ++s) {
+        SweepBody& b = bodies_[*s];
+        double* q = &w_.body_direction[3 * *s];
+        const double* v = &w_.noted[3 * *s];
+        const double changed[3] = {b.vx - v[0], b.vy - v[1], b.omega - v[2]};
+        const double m[3] = {beta_ * q[0], beta_ * q[1], beta_ * q[2]};
+        b.vx += m[0];
+        b.vy += m[1];
+        b.omega += m[2];
+        for (int j = 0; j < 3; ++j) q[j] = m[j] + changed[j];
+      }
+      break;
+  }
+  for (const int* s = begin; s != end; ++s) {
+    const SweepBody& b = bodies_[*s];
+    double* v = &w_.noted[3 * *s];
+    v[0] = b.vx;
+    v[1] = b.vy;
+    v[2] = b.omega;
+  }
+}
+
+bool ConjugateSweeps::decide(int it, double change) {
+  const double ratio = it > 1 ? change / last_change_ : 0.0;
+  last_change_ = change;
+  if (it == 1 || zero_) {
+    action_ = ratio > kConjugateRestartRatio ? Action::kNone : Action::kStart;
+    zero_ = action_ == Action::kNone;
+    return action_ == Action::kNone;
+  }
+  if (ratio > kConjugateRestartRatio) {
+    action_ = Action::kNone;
+    zero_ = true;
+    return true;
+  }
+  action_ = Action::kMove;
+  beta_ = ratio;
+  return false;
+}
+
+std::size_t ConjugateSweeps::first(int c) const {
+  return c == 0 ? 0 : static_cast<std::size_t>(part_end_[c - 1]);
+}
+
+std::span<Interaction> ConjugateSweeps::chunk(int c) const {
+  const std::size_t end = c < static_cast<int>(part_end_.size())
+                              ? static_cast<std::size_t>(part_end_[c])
+                              : records_.size();
+  return records_.subspan(first(c), end - first(c));
+}
+
+}  // namespace cellbreak::dem
