@@ -24,11 +24,7 @@ ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<Sweep
   w.direction.resize(2 * records.size());
   w.body_direction.resize(3 * bodies.size());
   w.noted.resize(3 * bodies.size());
-  // The owner of each body slot: the part whose records touch it, else the tail.
-  w.owner.assign(bodies.size(), chunks - 1);
-  for (int c = 0; c + 1 < chunks; ++c) {
-    for (const Interaction& k : chunk(c)) w.owner[k.sa] = w.owner[k.sb] = c;
-  }
+  assign_body_owners(records, part_end, bodies.size(), w.owner);
   // The owned slots chunk by chunk (a counting sort on the owner).
   w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
   for (const int o : w.owner) ++w.owned_end[o + 1];

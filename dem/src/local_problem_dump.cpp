@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
@@ -243,15 +244,9 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
   if (!version_3) {
     r.keyword("acceleration");
     const std::string name = r.word();
-    bool known = false;
-    for (const NlgsAcceleration a :
-         {NlgsAcceleration::kNone, NlgsAcceleration::kAnderson, NlgsAcceleration::kConjugate}) {
-      if (name == to_string(a)) {
-        p.nlgs.acceleration = a;
-        known = true;
-      }
-    }
-    if (!known) r.fail("acceleration: '" + name + "' is not none, anderson or conjugate");
+    const std::optional<NlgsAcceleration> a = nlgs_acceleration_named(name);
+    if (!a) r.fail("acceleration: '" + name + "' is not none, anderson or conjugate");
+    p.nlgs.acceleration = *a;
   }
   r.keyword("anderson_depth");
   p.nlgs.anderson_depth = static_cast<int>(r.integer(0, 16));

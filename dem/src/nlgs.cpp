@@ -25,13 +25,29 @@ const char* to_string(NlgsAcceleration acceleration) {
   return "conjugate";
 }
 
-NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std::string& source) {
+std::optional<NlgsAcceleration> nlgs_acceleration_named(std::string_view name) {
   for (const NlgsAcceleration a :
        {NlgsAcceleration::kNone, NlgsAcceleration::kAnderson, NlgsAcceleration::kConjugate}) {
     if (name == to_string(a)) return a;
   }
+  return std::nullopt;
+}
+
+NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std::string& source) {
+  if (const auto a = nlgs_acceleration_named(name)) return *a;
   throw InputError(source + ": unknown NLGS acceleration '" + std::string(name) +
                    "' (none, anderson, conjugate)");
+}
+
+void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
+                        std::size_t bodies, std::vector<int>& owner) {
+  const int parts = static_cast<int>(part_end.size());
+  owner.assign(bodies, parts);
+  int begin = 0;
+  for (int p = 0; p < parts; ++p) {  // parts share no body: each marks its own
+    for (int k = begin; k < part_end[p]; ++k) owner[records[k].sa] = owner[records[k].sb] = p;
+    begin = part_end[p];
+  }
 }
 
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
@@ -177,12 +193,13 @@ class ImpulseMixing {
         work_([this](int c) { work(c); }),
         per_thread_(chunks_.thread_job(work_)) {
     mixer_.reshape(depth, 2 * records.size(), chunks_.count());
-    owner_.assign(bodies.size(), chunks_.count() - 1);
+    // With one part the whole vector is one chunk, and so the tail's.
+    assign_body_owners(records, chunks_.count() > 1 ? part_end : std::span<const int>{},
+                       bodies.size(), owner_);
     base_bodies_.resize(bodies.size());
     base_r_.resize(2 * records.size());
     x_.resize(2 * records.size());
     g_.resize(2 * records.size());
-    run(Phase::own);
     run(Phase::start);
   }
   // The jobs hold `this`: the object stays where it was built.
@@ -205,7 +222,7 @@ class ImpulseMixing {
   }
 
  private:
-  enum class Phase { own, start, accumulate, correct, restart };
+  enum class Phase { start, accumulate, correct, restart };
 
   void run(Phase phase) {
     phase_ = phase;
@@ -217,10 +234,6 @@ class ImpulseMixing {
     const std::size_t first = chunks_.begin(c);
     const std::size_t begin = 2 * first, end = 2 * chunks_.end(c);
     switch (phase_) {
-      case Phase::own:  // parts share no body: each part marks its own
-        if (c + 1 == chunks_.count()) break;
-        for (const Interaction& q : records) owner_[q.sa] = owner_[q.sb] = c;
-        break;
       case Phase::start:
         for_owned(c, records, [&](int s) { base_bodies_[s] = bodies_[s]; });
         gather(records, first, base_r_);
@@ -273,7 +286,7 @@ class ImpulseMixing {
   std::vector<SweepBody>& base_bodies_;
   std::vector<double>& base_r_;
   std::vector<double>&x_, &g_;  // the iterate a sweep started from, where it ended
-  Phase phase_ = Phase::own;
+  Phase phase_ = Phase::start;
   std::function<void(int)> work_, per_thread_;
 };
 

@@ -21,6 +21,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -40,7 +41,9 @@ class SweepPool;
 enum class NlgsAcceleration : std::uint8_t { kNone, kAnderson, kConjugate };
 
 const char* to_string(NlgsAcceleration acceleration);
-// Throws InputError naming `source` on anything but none, anderson, conjugate.
+// The acceleration of that name (none, anderson, conjugate), if any.
+std::optional<NlgsAcceleration> nlgs_acceleration_named(std::string_view name);
+// The same; throws InputError naming `source` on anything else.
 NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std::string& source);
 
 struct NlgsSettings {
@@ -136,6 +139,12 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
 // Serial NLGS on the simulation's Bodies in record order (slots = body indices).
 NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
                      const NlgsSettings& settings);
+
+// owner[slot] for each of `bodies` body slots: the part whose records (in part_end's parts)
+// touch it, or part_end.size(), the tail, for a body no part's record touches (the platens,
+// cells touched by tail records only). Parts share no body, so each body has one owner.
+void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
+                        std::size_t bodies, std::vector<int>& owner);
 
 // Sweep bodies of `bodies` in body order (slot i = body i), and back.
 std::vector<SweepBody> sweep_bodies(const Bodies& bodies);
