@@ -1,9 +1,14 @@
 #include "cellbreak/dem/nlgs.hpp"
 
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
 #include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 
 #include "cellbreak/dem/anderson_mixing.hpp"
@@ -122,6 +127,14 @@ constexpr int kMixEvery = 5;
 // mixing started is undone in effect: the history restarts from the sweep's iterate.
 constexpr double kRestartGrowth = 2.0;
 
+// The part that the j-th job of the sweep's threads works on (thread t takes jobs t, t + T,
+// ...): the calling thread, t = 0, takes the last part and then sweeps the tail; the measured
+// reason is in SweepChunks below. The mixing's phases use the same map, so that a part's records
+// and bodies stay on the core that sweeps them.
+inline int job_part(int j, int parts) {
+  return parts - 1 - j;
+}
+
 // The records as the sweep's parts followed by its tail. The mixing works on chunks of them:
 // with more than one part, chunk p < P is part p (run on the thread that sweeps it, so its
 // records and bodies stay in that core's cache) and chunk P the tail, on the calling thread
@@ -148,7 +161,7 @@ class MixingChunks {
     return records_.subspan(begin(c), end(c) - begin(c));
   }
   // work(c) on every chunk: the parts concurrently, then the tail. `per_thread` is built once
-  // by the caller from `work` (thread t takes parts t, t + T, ...): see thread_job().
+  // by the caller from `work` (thread t takes jobs t, t + T, ...; job_part): see thread_job().
   void run(const std::function<void(int)>& per_thread, const std::function<void(int)>& work) const {
     if (parallel_ > 0) {
       if (pool_ != nullptr) {
@@ -161,7 +174,7 @@ class MixingChunks {
   }
   std::function<void(int)> thread_job(const std::function<void(int)>& work) const {
     return [this, &work](int t) {
-      for (int p = t; p < parallel_; p += threads_) work(p);
+      for (int p = t; p < parallel_; p += threads_) work(job_part(p, parallel_));
     };
   }
 
@@ -290,6 +303,123 @@ class ImpulseMixing {
   std::function<void(int)> work_, per_thread_;
 };
 
+// Warms the cache line of `p` for a write: with PREFETCHW (AMD since the K8, Intel since
+// Broadwell; the CPU says so) the line arrives owned, so the first write does not pay a second
+// trip to the core that wrote it last.
+inline void prefetch_for_write(const void* p) {
+#if defined(__x86_64__)
+  static const bool exclusive = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
+  }();
+  if (exclusive) {
+    asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
+    return;
+  }
+#endif
+  __builtin_prefetch(p, 1, 3);
+}
+
+// One solve's sweep: the records as the parts and the tail, their residual sums, the conjugate
+// sweeps' state and the job each thread runs, on the heap (the job holds `this`).
+//
+// What two threads pay for is the bodies the tail shares with the parts: each sweep moves them
+// from the core that swept a part to the one that sweeps the tail and back, about 20 cache
+// lines per sweep at N0 = 400 (eta = 4), and on this project's 2-core machines one such line
+// took 115 to 470 ns to cross, depending on where the two cores were placed. Three things cut
+// that (docs/measurements.md, 2026-12-23): a body is one cache line (SweepBody is aligned), so
+// that bodies of two chunks never share one; each chunk first fetches, all at once and for
+// writing, the bodies it shares with another chunk, instead of meeting them one by one inside
+// the sweep; and the calling thread sweeps the last part, then the tail (job_part): measured
+// faster than the first part on it, for a reason not pinned down.
+class SweepChunks {
+ public:
+  SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
+              std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
+              NlgsWorkspace& w)
+      : records_(records),
+        bodies_(bodies),
+        part_end_(part_end),
+        parts_(static_cast<int>(part_end.size())),
+        threads_(threads),
+        sums_(static_cast<std::size_t>(parts_) + 1),
+        shared_(w.shared),
+        shared_end_(w.shared_end) {
+    if (acceleration == NlgsAcceleration::kConjugate)
+      conjugate_.emplace(records, bodies, part_end, w);
+    find_shared_bodies(w);
+    job_ = [this](int t) {
+      for (int p = t; p < parts_; p += threads_) sweep_chunk(job_part(p, parts_));
+    };
+  }
+  SweepChunks(const SweepChunks&) = delete;  // the job holds `this`
+  SweepChunks& operator=(const SweepChunks&) = delete;
+
+  // One sweep: the parts (concurrently on the pool's threads), then the tail.
+  void sweep(SweepPool* pool) {
+    if (pool != nullptr && parts_ > 1) {
+      pool->run(job_);
+    } else {
+      job_(0);
+    }
+    sweep_chunk(parts_);
+  }
+  std::span<const PartSums> sums() const { return sums_; }
+  ConjugateSweeps* conjugate() { return conjugate_ ? &*conjugate_ : nullptr; }
+
+ private:
+  void sweep_chunk(int p) {
+    for (int i = shared_end_[p]; i < shared_end_[p + 1]; ++i) {
+      prefetch_for_write(&bodies_[static_cast<std::size_t>(shared_[i])]);
+    }
+    if (conjugate_) conjugate_->before_sweep(p);
+    const int begin = p == 0 ? 0 : part_end_[p - 1];
+    const int end = p < parts_ ? part_end_[p] : static_cast<int>(records_.size());
+    dem::sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
+               conjugate_ ? conjugate_->steps(p) : nullptr);
+  }
+
+  // shared_[shared_end_[c] .. shared_end_[c + 1]): the body slots chunk c shares with another.
+  void find_shared_bodies(NlgsWorkspace& w) {
+    shared_.clear();
+    shared_end_.assign(static_cast<std::size_t>(parts_) + 2, 0);
+    if (parts_ < 2) return;
+    assign_body_owners(records_, part_end_, bodies_.size(), w.shared_owner);
+    std::vector<int>& owner = w.shared_owner;
+    // Count, then place: the tail's list last, the parts' in slot order of first touch.
+    std::vector<int> count(static_cast<std::size_t>(parts_) + 1, 0);
+    const std::size_t tail = static_cast<std::size_t>(part_end_.back());
+    for (std::size_t k = tail; k < records_.size(); ++k) {
+      for (const int s : {records_[k].sa, records_[k].sb}) {
+        if (owner[s] >= parts_) continue;
+        ++count[owner[s]];
+        ++count[parts_];
+        owner[s] += parts_ + 1;  // marked: listed once
+      }
+    }
+    for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + count[c];
+    shared_.resize(static_cast<std::size_t>(shared_end_[parts_ + 1]));
+    std::vector<int> at(shared_end_.begin(), shared_end_.end() - 1);
+    for (std::size_t k = tail; k < records_.size(); ++k) {
+      for (const int s : {records_[k].sa, records_[k].sb}) {
+        if (owner[s] <= parts_) continue;
+        owner[s] -= parts_ + 1;
+        shared_[at[owner[s]]++] = s;
+        shared_[at[parts_]++] = s;
+      }
+    }
+  }
+
+  std::span<Interaction> records_;
+  std::span<SweepBody> bodies_;
+  std::span<const int> part_end_;
+  int parts_, threads_;
+  std::vector<PartSums> sums_;
+  std::vector<int>&shared_, &shared_end_;
+  std::optional<ConjugateSweeps> conjugate_;
+  std::function<void(int)> job_;
+};
+
 }  // namespace
 
 NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> bodies,
@@ -298,38 +428,17 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
   NlgsStats stats;
   std::optional<NlgsWorkspace> own_workspace;
   if (workspace == nullptr) workspace = &own_workspace.emplace();
-  const int parts = static_cast<int>(part_end.size());
-  std::vector<PartSums> sums(static_cast<std::size_t>(parts) + 1);
-  auto part = [&](int p) {
-    const int begin = p == 0 ? 0 : part_end[p - 1];
-    const int end = p < parts ? part_end[p] : static_cast<int>(interactions.size());
-    return interactions.subspan(begin, end - begin);
-  };
   const int threads = pool != nullptr ? pool->threads() : 1;
   const bool mix =
       settings.acceleration == NlgsAcceleration::kAnderson && settings.anderson_depth > 0;
-  std::optional<ConjugateSweeps> conjugate;
-  if (settings.acceleration == NlgsAcceleration::kConjugate) {
-    conjugate.emplace(interactions, bodies, part_end, *workspace);
-  }
-  auto sweep_chunk = [&](int p) {
-    if (conjugate) conjugate->before_sweep(p);
-    sweep(part(p), bodies, sums[p], conjugate ? conjugate->steps(p) : nullptr);
-  };
-  const std::function<void(int)> job = [&](int t) {
-    for (int p = t; p < parts; p += threads) sweep_chunk(p);
-  };
+  const auto chunks = std::make_unique<SweepChunks>(interactions, bodies, part_end, threads,
+                                                    settings.acceleration, *workspace);
   std::optional<ImpulseMixing> mixing;
   double best_mixed_residual = std::numeric_limits<double>::infinity();
   for (int it = 1; it <= settings.max_iterations; ++it) {
-    if (pool != nullptr && parts > 1) {
-      pool->run(job);
-    } else {
-      job(0);
-    }
-    sweep_chunk(parts);
+    chunks->sweep(pool);
     double change = 0.0, size = 0.0;
-    for (const PartSums& s : sums) {  // fixed order: the same sums for any thread count
+    for (const PartSums& s : chunks->sums()) {  // fixed order: the same sums for any thread count
       change += s.change;
       size += s.size;
       stats.local_solves += s.solves;
@@ -342,7 +451,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       stats.converged = true;
       break;
     }
-    if (conjugate) {
+    if (ConjugateSweeps* conjugate = chunks->conjugate()) {
       // The step ends on a sweep: the move decided here is made by the next sweep's chunks.
       if (conjugate->decide(it, change)) ++stats.conjugate_restarts;
       continue;

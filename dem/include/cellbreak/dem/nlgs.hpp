@@ -65,7 +65,7 @@ struct NlgsStats {
 };
 
 // What the sweep reads and writes of a body.
-struct SweepBody {
+struct alignas(64) SweepBody {
   double vx = 0.0, vy = 0.0, omega = 0.0;
   double inv_mass_x = 0.0, inv_mass_y = 0.0, inv_inertia = 0.0;
 };
@@ -127,6 +127,8 @@ struct NlgsWorkspace {
   // (three each); the owner above, and the owned slots chunk by chunk.
   std::vector<double> steps, direction, body_direction, noted;
   std::vector<int> owned, owned_end, fill;
+  // The bodies each chunk of the sweep shares with another, chunk by chunk (solve_nlgs).
+  std::vector<int> shared_owner, shared, shared_end;
 };
 
 // `part_end`: the ends of the independent parts, increasing; records from
