@@ -1,9 +1,5 @@
 #include "cellbreak/dem/nlgs.hpp"
 
-#if defined(__x86_64__)
-#include <cpuid.h>
-#endif
-
 #include <algorithm>
 #include <cmath>
 #include <functional>
@@ -13,6 +9,7 @@
 
 #include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/conjugate_sweeps.hpp"
+#include "cellbreak/dem/sweep_chunks.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
 
@@ -80,44 +77,6 @@ void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const d
 
 namespace {
 
-// Residual sums of one part over one sweep, on its own cache line.
-struct alignas(64) PartSums {
-  double change = 0.0;
-  double size = 0.0;
-  std::int64_t solves = 0;
-};
-
-// One Gauss-Seidel sweep; `steps` (two per record, null: not kept) receives each record's
-// impulse change, the direction of the conjugate sweeps.
-void sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
-           double* steps) {
-  double change = 0.0, size = 0.0;
-  std::int64_t solves = 0;
-  for (std::size_t i = 0; i < records.size(); ++i) {
-    Interaction& k = records[i];
-    if (!k.active) continue;
-    double u_n, u_t;
-    relative_velocity(k, bodies, u_n, u_t);
-    const double uf_n = u_n - (k.w.w00 * k.r_n + k.w.w01 * k.r_t);
-    const double uf_t = u_t - (k.w.w01 * k.r_n + k.w.w11 * k.r_t);
-    const LocalImpulse r = solve_local(k, uf_n, uf_t);
-    const double d_n = r.r_n - k.r_n;
-    const double d_t = r.r_t - k.r_t;
-    apply_impulse(k, d_n, d_t, bodies);
-    k.r_n = r.r_n;
-    k.r_t = r.r_t;
-    k.regime = r.regime;
-    if (steps != nullptr) {
-      steps[2 * i] = d_n;
-      steps[2 * i + 1] = d_t;
-    }
-    change += d_n * d_n + d_t * d_t;
-    size += r.r_n * r.r_n + r.r_t * r.r_t;
-    ++solves;
-  }
-  sums = {change, size, solves};
-}
-
 // Sweeps between two Anderson steps: a mix costs about two sweeps (the history's dot
 // products, the velocities rebuilt from the impulses), and mixing the map of five sweeps
 // took about as many sweeps as mixing after every one on the stalled steps measured, at 1.6x
@@ -126,14 +85,6 @@ constexpr int kMixEvery = 5;
 // A mix after which the residual is more than this factor above the smallest since the
 // mixing started is undone in effect: the history restarts from the sweep's iterate.
 constexpr double kRestartGrowth = 2.0;
-
-// The part that the j-th job of the sweep's threads works on (thread t takes jobs t, t + T,
-// ...): the calling thread, t = 0, takes the last part and then sweeps the tail; the measured
-// reason is in SweepChunks below. The mixing's phases use the same map, so that a part's records
-// and bodies stay on the core that sweeps them.
-inline int job_part(int j, int parts) {
-  return parts - 1 - j;
-}
 
 // The records as the sweep's parts followed by its tail. The mixing works on chunks of them:
 // with more than one part, chunk p < P is part p (run on the thread that sweeps it, so its
@@ -301,123 +252,6 @@ class ImpulseMixing {
   std::vector<double>&x_, &g_;  // the iterate a sweep started from, where it ended
   Phase phase_ = Phase::start;
   std::function<void(int)> work_, per_thread_;
-};
-
-// Warms the cache line of `p` for a write: with PREFETCHW (AMD since the K8, Intel since
-// Broadwell; the CPU says so) the line arrives owned, so the first write does not pay a second
-// trip to the core that wrote it last.
-inline void prefetch_for_write(const void* p) {
-#if defined(__x86_64__)
-  static const bool exclusive = [] {
-    unsigned a = 0, b = 0, c = 0, d = 0;
-    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
-  }();
-  if (exclusive) {
-    asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
-    return;
-  }
-#endif
-  __builtin_prefetch(p, 1, 3);
-}
-
-// One solve's sweep: the records as the parts and the tail, their residual sums, the conjugate
-// sweeps' state and the job each thread runs, on the heap (the job holds `this`).
-//
-// What two threads pay for is the bodies the tail shares with the parts: each sweep moves them
-// from the core that swept a part to the one that sweeps the tail and back, about 20 cache
-// lines per sweep at N0 = 400 (eta = 4), and on this project's 2-core machines one such line
-// took 115 to 470 ns to cross, depending on where the two cores were placed. Three things cut
-// that (docs/measurements.md, 2026-12-23): a body is one cache line (SweepBody is aligned), so
-// that bodies of two chunks never share one; each chunk first fetches, all at once and for
-// writing, the bodies it shares with another chunk, instead of meeting them one by one inside
-// the sweep; and the calling thread sweeps the last part, then the tail (job_part): measured
-// faster than the first part on it, for a reason not pinned down.
-class SweepChunks {
- public:
-  SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
-              std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
-              NlgsWorkspace& w)
-      : records_(records),
-        bodies_(bodies),
-        part_end_(part_end),
-        parts_(static_cast<int>(part_end.size())),
-        threads_(threads),
-        sums_(static_cast<std::size_t>(parts_) + 1),
-        shared_(w.shared),
-        shared_end_(w.shared_end) {
-    if (acceleration == NlgsAcceleration::kConjugate)
-      conjugate_.emplace(records, bodies, part_end, w);
-    find_shared_bodies(w);
-    job_ = [this](int t) {
-      for (int p = t; p < parts_; p += threads_) sweep_chunk(job_part(p, parts_));
-    };
-  }
-  SweepChunks(const SweepChunks&) = delete;  // the job holds `this`
-  SweepChunks& operator=(const SweepChunks&) = delete;
-
-  // One sweep: the parts (concurrently on the pool's threads), then the tail.
-  void sweep(SweepPool* pool) {
-    if (pool != nullptr && parts_ > 1) {
-      pool->run(job_);
-    } else {
-      job_(0);
-    }
-    sweep_chunk(parts_);
-  }
-  std::span<const PartSums> sums() const { return sums_; }
-  ConjugateSweeps* conjugate() { return conjugate_ ? &*conjugate_ : nullptr; }
-
- private:
-  void sweep_chunk(int p) {
-    for (int i = shared_end_[p]; i < shared_end_[p + 1]; ++i) {
-      prefetch_for_write(&bodies_[static_cast<std::size_t>(shared_[i])]);
-    }
-    if (conjugate_) conjugate_->before_sweep(p);
-    const int begin = p == 0 ? 0 : part_end_[p - 1];
-    const int end = p < parts_ ? part_end_[p] : static_cast<int>(records_.size());
-    dem::sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
-               conjugate_ ? conjugate_->steps(p) : nullptr);
-  }
-
-  // shared_[shared_end_[c] .. shared_end_[c + 1]): the body slots chunk c shares with another.
-  void find_shared_bodies(NlgsWorkspace& w) {
-    shared_.clear();
-    shared_end_.assign(static_cast<std::size_t>(parts_) + 2, 0);
-    if (parts_ < 2) return;
-    assign_body_owners(records_, part_end_, bodies_.size(), w.shared_owner);
-    std::vector<int>& owner = w.shared_owner;
-    // Count, then place: the tail's list last, the parts' in slot order of first touch.
-    std::vector<int> count(static_cast<std::size_t>(parts_) + 1, 0);
-    const std::size_t tail = static_cast<std::size_t>(part_end_.back());
-    for (std::size_t k = tail; k < records_.size(); ++k) {
-      for (const int s : {records_[k].sa, records_[k].sb}) {
-        if (owner[s] >= parts_) continue;
-        ++count[owner[s]];
-        ++count[parts_];
-        owner[s] += parts_ + 1;  // marked: listed once
-      }
-    }
-    for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + count[c];
-    shared_.resize(static_cast<std::size_t>(shared_end_[parts_ + 1]));
-    std::vector<int> at(shared_end_.begin(), shared_end_.end() - 1);
-    for (std::size_t k = tail; k < records_.size(); ++k) {
-      for (const int s : {records_[k].sa, records_[k].sb}) {
-        if (owner[s] <= parts_) continue;
-        owner[s] -= parts_ + 1;
-        shared_[at[owner[s]]++] = s;
-        shared_[at[parts_]++] = s;
-      }
-    }
-  }
-
-  std::span<Interaction> records_;
-  std::span<SweepBody> bodies_;
-  std::span<const int> part_end_;
-  int parts_, threads_;
-  std::vector<PartSums> sums_;
-  std::vector<int>&shared_, &shared_end_;
-  std::optional<ConjugateSweeps> conjugate_;
-  std::function<void(int)> job_;
 };
 
 }  // namespace

@@ -1,0 +1,83 @@
+// One NLGS solve's Gauss-Seidel sweep over the records as the sweep's independent parts and its
+// serial tail: each chunk's residual sums on a cache line of its own, the conjugate sweeps'
+// state, and the job each thread of a SweepPool runs (the parts concurrently, then the tail on
+// the calling thread). solve_nlgs (nlgs.hpp) builds one per solve and calls sweep() once per
+// iteration; the Anderson mixing's phases use job_part() to run each part on the thread that
+// sweeps it. What two threads pay for, and how this arrangement keeps it small, is the comment
+// on SweepChunks below (figures: docs/measurements.md, 2026-12-23).
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "cellbreak/dem/conjugate_sweeps.hpp"
+#include "cellbreak/dem/interaction.hpp"
+#include "cellbreak/dem/nlgs.hpp"
+#include "cellbreak/dem/sweep_pool.hpp"
+
+namespace cellbreak::dem {
+
+// Residual sums of one part over one sweep, on its own cache line.
+struct alignas(64) PartSums {
+  double change = 0.0;
+  double size = 0.0;
+  std::int64_t solves = 0;
+};
+
+// One Gauss-Seidel sweep of `records` in order; `steps` (two per record, null: not kept)
+// receives each record's impulse change, the direction of the conjugate sweeps.
+void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
+                        double* steps);
+
+// The part that the j-th job of the sweep's threads works on (thread t takes jobs t, t + T,
+// ...): the calling thread, t = 0, takes the last part and then sweeps the tail; the measured
+// reason is in SweepChunks below. The mixing's phases use the same map, so that a part's records
+// and bodies stay on the core that sweeps them.
+inline int job_part(int j, int parts) {
+  return parts - 1 - j;
+}
+
+// One solve's sweep: the records as the parts and the tail, their residual sums, the conjugate
+// sweeps' state and the job each thread runs. Kept where it was built (the job holds `this`).
+//
+// What two threads pay for is the bodies the tail shares with the parts: each sweep moves them
+// from the core that swept a part to the one that sweeps the tail and back (19 bodies at
+// N0 = 400, eta = 4), and on this project's 2-core machines one cache line took 115 to 470 ns
+// to cross, depending on where the two cores were placed. Three things cut that: a body is one
+// cache line (SweepBody is aligned), so that bodies of two chunks never share one; each chunk
+// first fetches, all at once and for writing, the bodies it shares with another chunk, instead
+// of meeting them one by one inside the sweep; and the calling thread sweeps the last part, then
+// the tail (job_part), measured faster than the first part on it, for a reason not pinned down.
+class SweepChunks {
+ public:
+  SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
+              std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
+              NlgsWorkspace& w);
+  SweepChunks(const SweepChunks&) = delete;
+  SweepChunks& operator=(const SweepChunks&) = delete;
+
+  // One sweep: the parts (concurrently on the pool's threads; null: on this one), then the tail.
+  void sweep(SweepPool* pool);
+  // Per chunk, the parts' then the tail's: add them in this order, for any thread count.
+  std::span<const PartSums> sums() const { return sums_; }
+  ConjugateSweeps* conjugate() { return conjugate_ ? &*conjugate_ : nullptr; }
+
+ private:
+  void sweep_chunk(int p);
+  // shared_[shared_end_[c] .. shared_end_[c + 1]): the body slots chunk c shares with another.
+  void find_shared_bodies(NlgsWorkspace& w);
+
+  std::span<Interaction> records_;
+  std::span<SweepBody> bodies_;
+  std::span<const int> part_end_;
+  int parts_, threads_;
+  std::vector<PartSums> sums_;
+  std::vector<int>&shared_, &shared_end_;  // in the workspace, kept from one solve to the next
+  std::optional<ConjugateSweeps> conjugate_;
+  std::function<void(int)> job_;
+};
+
+}  // namespace cellbreak::dem

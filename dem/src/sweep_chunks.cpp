@@ -1,0 +1,128 @@
+#include "cellbreak/dem/sweep_chunks.hpp"
+
+#if defined(__x86_64__)
+#include <cpuid.h>
+#endif
+
+namespace cellbreak::dem {
+
+namespace {
+
+// Warms the cache line of `p` for a write: with PREFETCHW (AMD since the K8, Intel since
+// Broadwell; the CPU says so) the line arrives owned, so the first write does not pay a second
+// trip to the core that wrote it last.
+inline void prefetch_for_write(const void* p) {
+#if defined(__x86_64__)
+  static const bool exclusive = [] {
+    unsigned a = 0, b = 0, c = 0, d = 0;
+    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
+  }();
+  if (exclusive) {
+    asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
+    return;
+  }
+#endif
+  __builtin_prefetch(p, 1, 3);
+}
+
+}  // namespace
+
+void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
+                        double* steps) {
+  double change = 0.0, size = 0.0;
+  std::int64_t solves = 0;
+  for (std::size_t i = 0; i < records.size(); ++i) {
+    Interaction& k = records[i];
+    if (!k.active) continue;
+    double u_n, u_t;
+    relative_velocity(k, bodies, u_n, u_t);
+    const double uf_n = u_n - (k.w.w00 * k.r_n + k.w.w01 * k.r_t);
+    const double uf_t = u_t - (k.w.w01 * k.r_n + k.w.w11 * k.r_t);
+    const LocalImpulse r = solve_local(k, uf_n, uf_t);
+    const double d_n = r.r_n - k.r_n;
+    const double d_t = r.r_t - k.r_t;
+    apply_impulse(k, d_n, d_t, bodies);
+    k.r_n = r.r_n;
+    k.r_t = r.r_t;
+    k.regime = r.regime;
+    if (steps != nullptr) {
+      steps[2 * i] = d_n;
+      steps[2 * i + 1] = d_t;
+    }
+    change += d_n * d_n + d_t * d_t;
+    size += r.r_n * r.r_n + r.r_t * r.r_t;
+    ++solves;
+  }
+  sums = {change, size, solves};
+}
+
+SweepChunks::SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
+                         std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
+                         NlgsWorkspace& w)
+    : records_(records),
+      bodies_(bodies),
+      part_end_(part_end),
+      parts_(static_cast<int>(part_end.size())),
+      threads_(threads),
+      sums_(static_cast<std::size_t>(parts_) + 1),
+      shared_(w.shared),
+      shared_end_(w.shared_end) {
+  if (acceleration == NlgsAcceleration::kConjugate)
+    conjugate_.emplace(records, bodies, part_end, w);
+  find_shared_bodies(w);
+  job_ = [this](int t) {
+    for (int p = t; p < parts_; p += threads_) sweep_chunk(job_part(p, parts_));
+  };
+}
+
+void SweepChunks::sweep(SweepPool* pool) {
+  if (pool != nullptr && parts_ > 1) {
+    pool->run(job_);
+  } else {
+    job_(0);
+  }
+  sweep_chunk(parts_);
+}
+
+void SweepChunks::sweep_chunk(int p) {
+  for (int i = shared_end_[p]; i < shared_end_[p + 1]; ++i) {
+    prefetch_for_write(&bodies_[static_cast<std::size_t>(shared_[i])]);
+  }
+  if (conjugate_) conjugate_->before_sweep(p);
+  const int begin = p == 0 ? 0 : part_end_[p - 1];
+  const int end = p < parts_ ? part_end_[p] : static_cast<int>(records_.size());
+  gauss_seidel_sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
+                     conjugate_ ? conjugate_->steps(p) : nullptr);
+}
+
+void SweepChunks::find_shared_bodies(NlgsWorkspace& w) {
+  shared_.clear();
+  shared_end_.assign(static_cast<std::size_t>(parts_) + 2, 0);
+  if (parts_ < 2) return;
+  assign_body_owners(records_, part_end_, bodies_.size(), w.shared_owner);
+  std::vector<int>& owner = w.shared_owner;
+  // Count, then place: the tail's list last, the parts' in slot order of first touch.
+  std::vector<int> count(static_cast<std::size_t>(parts_) + 1, 0);
+  const std::size_t tail = static_cast<std::size_t>(part_end_.back());
+  for (std::size_t k = tail; k < records_.size(); ++k) {
+    for (const int s : {records_[k].sa, records_[k].sb}) {
+      if (owner[s] >= parts_) continue;
+      ++count[owner[s]];
+      ++count[parts_];
+      owner[s] += parts_ + 1;  // marked: listed once
+    }
+  }
+  for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + count[c];
+  shared_.resize(static_cast<std::size_t>(shared_end_[parts_ + 1]));
+  std::vector<int> at(shared_end_.begin(), shared_end_.end() - 1);
+  for (std::size_t k = tail; k < records_.size(); ++k) {
+    for (const int s : {records_[k].sa, records_[k].sb}) {
+      if (owner[s] <= parts_) continue;
+      owner[s] -= parts_ + 1;
+      shared_[at[owner[s]]++] = s;
+      shared_[at[parts_]++] = s;
+    }
+  }
+}
+
+}  // namespace cellbreak::dem
