@@ -4,7 +4,6 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <memory>
 #include <optional>
 
 #include "cellbreak/dem/anderson_mixing.hpp"
@@ -265,14 +264,13 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
   const int threads = pool != nullptr ? pool->threads() : 1;
   const bool mix =
       settings.acceleration == NlgsAcceleration::kAnderson && settings.anderson_depth > 0;
-  const auto chunks = std::make_unique<SweepChunks>(interactions, bodies, part_end, threads,
-                                                    settings.acceleration, *workspace);
+  SweepChunks chunks(interactions, bodies, part_end, threads, settings.acceleration, *workspace);
   std::optional<ImpulseMixing> mixing;
   double best_mixed_residual = std::numeric_limits<double>::infinity();
   for (int it = 1; it <= settings.max_iterations; ++it) {
-    chunks->sweep(pool);
+    chunks.sweep(pool);
     double change = 0.0, size = 0.0;
-    for (const PartSums& s : chunks->sums()) {  // fixed order: the same sums for any thread count
+    for (const PartSums& s : chunks.sums()) {  // fixed order: the same sums for any thread count
       change += s.change;
       size += s.size;
       stats.local_solves += s.solves;
@@ -285,7 +283,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       stats.converged = true;
       break;
     }
-    if (ConjugateSweeps* conjugate = chunks->conjugate()) {
+    if (ConjugateSweeps* conjugate = chunks.conjugate()) {
       // The step ends on a sweep: the move decided here is made by the next sweep's chunks.
       if (conjugate->decide(it, change)) ++stats.conjugate_restarts;
       continue;

@@ -101,7 +101,8 @@ void SweepChunks::find_shared_bodies(NlgsWorkspace& w) {
   if (parts_ < 2) return;
   assign_body_owners(records_, part_end_, bodies_.size(), w.shared_owner);
   std::vector<int>& owner = w.shared_owner;
-  // Count, then place: the tail's list last, the parts' in slot order of first touch.
+  // Count, then place, each list in the order the tail's records first touch its bodies; the
+  // tail's list last.
   std::vector<int> count(static_cast<std::size_t>(parts_) + 1, 0);
   const std::size_t tail = static_cast<std::size_t>(part_end_.back());
   for (std::size_t k = tail; k < records_.size(); ++k) {
