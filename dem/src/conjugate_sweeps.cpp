@@ -14,16 +14,20 @@ namespace {
 // sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
 constexpr double kConjugateRestartRatio = 1.2;
 
+// Doubles left unused between two chunks' stretches of the per-record arrays (one cache line):
+// the threads sweeping two parts never write the same line.
+constexpr std::size_t kChunkGap = 8;
+
 }  // namespace
 
 ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
                                  std::span<const int> part_end, NlgsWorkspace& w)
     : records_(records), bodies_(bodies), part_end_(part_end), w_(w) {
   const int chunks = static_cast<int>(part_end.size()) + 1;
-  w.steps.resize(2 * records.size());
-  w.direction.resize(2 * records.size());
-  w.body_direction.resize(3 * bodies.size());
-  w.noted.resize(3 * bodies.size());
+  const std::size_t padded = 2 * records.size() + kChunkGap * (part_end.size() + 1);
+  w.steps.resize(padded);
+  w.direction.resize(padded);
+  w.conjugate_bodies.resize(bodies.size());
   assign_body_owners(records, part_end, bodies.size(), w.owner);
   // The owned slots chunk by chunk (a counting sort on the owner).
   w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
@@ -38,13 +42,13 @@ ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<Sweep
 }
 
 double* ConjugateSweeps::steps(int c) {
-  return w_.steps.data() + 2 * first(c);
+  return w_.steps.data() + offset(c);
 }
 
 void ConjugateSweeps::before_sweep(int c) {
   const std::span<Interaction> records = chunk(c);
-  double* p = w_.direction.data() + 2 * first(c);
-  const double* g = w_.steps.data() + 2 * first(c);
+  double* p = w_.direction.data() + offset(c);
+  const double* g = w_.steps.data() + offset(c);
   const int* begin = w_.owned.data() + w_.owned_end[c];
   const int* end = w_.owned.data() + w_.owned_end[c + 1];
   switch (action_) {
@@ -57,8 +61,8 @@ void ConjugateSweeps::before_sweep(int c) {
       }
       for (const int* s = begin; s != end; ++s) {
         const SweepBody& b = bodies_[*s];
-        double* q = &w_.body_direction[3 * *s];
-        const double* v = &w_.noted[3 * *s];
+        double* q = w_.conjugate_bodies[*s].direction;
+        const double* v = w_.conjugate_bodies[*s].noted;
         q[0] = b.vx - v[0];
         q[1] = b.vy - v[1];
         q[2] = b.omega - v[2];
@@ -76,8 +80,8 @@ void ConjugateSweeps::before_sweep(int c) {
       }
       for (const int* s = begin; s != end; ++s) {
         SweepBody& b = bodies_[*s];
-        double* q = &w_.body_direction[3 * *s];
-        const double* v = &w_.noted[3 * *s];
+        double* q = w_.conjugate_bodies[*s].direction;
+        const double* v = w_.conjugate_bodies[*s].noted;
         const double changed[3] = {b.vx - v[0], b.vy - v[1], b.omega - v[2]};
         const double m[3] = {beta_ * q[0], beta_ * q[1], beta_ * q[2]};
         b.vx += m[0];
@@ -89,7 +93,7 @@ void ConjugateSweeps::before_sweep(int c) {
   }
   for (const int* s = begin; s != end; ++s) {
     const SweepBody& b = bodies_[*s];
-    double* v = &w_.noted[3 * *s];
+    double* v = w_.conjugate_bodies[*s].noted;
     v[0] = b.vx;
     v[1] = b.vy;
     v[2] = b.omega;
@@ -112,6 +116,10 @@ bool ConjugateSweeps::decide(int it, double change) {
   action_ = Action::kMove;
   beta_ = ratio;
   return false;
+}
+
+std::size_t ConjugateSweeps::offset(int c) const {
+  return 2 * first(c) + kChunkGap * static_cast<std::size_t>(c);
 }
 
 std::size_t ConjugateSweeps::first(int c) const {

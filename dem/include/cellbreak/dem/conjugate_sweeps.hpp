@@ -45,13 +45,16 @@ class ConjugateSweeps {
   enum class Action { kNone, kStart, kMove };
 
   std::size_t first(int c) const;
+  std::size_t offset(int c) const;  // of chunk c's stretch in the per-record arrays
   std::span<Interaction> chunk(int c) const;
 
   std::span<Interaction> records_;
   std::span<SweepBody> bodies_;
   std::span<const int> part_end_;
   NlgsWorkspace& w_;
-  Action action_ = Action::kNone;
+  // Written after every sweep by the thread that decides: on a cache line of its own, away from
+  // the spans above, which every thread reads.
+  alignas(64) Action action_ = Action::kNone;
   double beta_ = 0.0, last_change_ = 0.0;
   bool zero_ = true;  // no direction yet, or restarted
 };

@@ -125,7 +125,13 @@ struct NlgsWorkspace {
   // The conjugate sweeps': per record the last sweep's change and the direction (two each),
   // per body slot the direction's velocity change and the velocities noted before the sweep
   // (three each); the owner above, and the owned slots chunk by chunk.
-  std::vector<double> steps, direction, body_direction, noted;
+  std::vector<double> steps, direction;
+  // Per body slot, one cache line: the bodies of two parts never share one (docs/dem.md, Speed).
+  struct alignas(64) ConjugateBody {
+    double direction[3];  // the direction's velocity change
+    double noted[3];      // the velocities noted before the sweep
+  };
+  std::vector<ConjugateBody> conjugate_bodies;
   std::vector<int> owned, owned_end, fill;
   // The bodies each chunk of the sweep shares with another, chunk by chunk (solve_nlgs).
   std::vector<int> shared_owner, shared, shared_end;

@@ -51,7 +51,7 @@ inline int job_part(int j, int parts) {
 // first fetches, all at once and for writing, the bodies it shares with another chunk, instead
 // of meeting them one by one inside the sweep; and the calling thread sweeps the last part, then
 // the tail (job_part), measured faster than the first part on it, for a reason not pinned down.
-class SweepChunks {
+class alignas(64) SweepChunks {
  public:
   SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
               std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
