@@ -99,27 +99,31 @@ void SweepChunks::find_shared_bodies(NlgsWorkspace& w) {
   shared_.clear();
   shared_end_.assign(static_cast<std::size_t>(parts_) + 2, 0);
   if (parts_ < 2) return;
-  assign_body_owners(records_, part_end_, bodies_.size(), w.shared_owner);
-  std::vector<int>& owner = w.shared_owner;
-  // Count, then place, each list in the order the tail's records first touch its bodies; the
-  // tail's list last.
-  std::vector<int> count(static_cast<std::size_t>(parts_) + 1, 0);
+  // The conjugate sweeps have found the owners of these same parts already.
+  if (!conjugate_) assign_body_owners(records_, part_end_, bodies_.size(), w.owner);
+  const std::vector<int>& owner = w.owner;
+  // Each list in the order the tail's records first touch its bodies, the tail's list last:
+  // count, then place.
+  std::vector<char>& listed = w.listed;
+  listed.assign(bodies_.size(), 0);
+  std::vector<int>& at = w.fill;
+  at.assign(static_cast<std::size_t>(parts_) + 1, 0);
   const std::size_t tail = static_cast<std::size_t>(part_end_.back());
   for (std::size_t k = tail; k < records_.size(); ++k) {
     for (const int s : {records_[k].sa, records_[k].sb}) {
-      if (owner[s] >= parts_) continue;
-      ++count[owner[s]];
-      ++count[parts_];
-      owner[s] += parts_ + 1;  // marked: listed once
+      if (owner[s] >= parts_ || listed[s]) continue;
+      listed[s] = 1;
+      ++at[owner[s]];
+      ++at[parts_];
     }
   }
-  for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + count[c];
+  for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + at[c];
   shared_.resize(static_cast<std::size_t>(shared_end_[parts_ + 1]));
-  std::vector<int> at(shared_end_.begin(), shared_end_.end() - 1);
+  at.assign(shared_end_.begin(), shared_end_.end() - 1);
   for (std::size_t k = tail; k < records_.size(); ++k) {
     for (const int s : {records_[k].sa, records_[k].sb}) {
-      if (owner[s] <= parts_) continue;
-      owner[s] -= parts_ + 1;
+      if (!listed[s]) continue;
+      listed[s] = 0;
       shared_[at[owner[s]]++] = s;
       shared_[at[parts_]++] = s;
     }

@@ -122,19 +122,21 @@ struct NlgsWorkspace {
   std::vector<int> owner;  // per body slot: the chunk of the records that moves or restores it
   std::vector<SweepBody> base_bodies;
   std::vector<double> base_r, x, g;
-  // The conjugate sweeps': per record the last sweep's change and the direction (two each),
-  // per body slot the direction's velocity change and the velocities noted before the sweep
-  // (three each); the owner above, and the owned slots chunk by chunk.
+  // The conjugate sweeps': per record the last sweep's change and the direction (two each, a
+  // cache line left unused between two chunks' stretches), per body slot (one cache line each,
+  // so that two parts never share one: docs/dem.md, Speed) the direction's velocity change and
+  // the velocities noted before the sweep; the owner above, and the owned slots chunk by chunk.
   std::vector<double> steps, direction;
-  // Per body slot, one cache line: the bodies of two parts never share one (docs/dem.md, Speed).
   struct alignas(64) ConjugateBody {
     double direction[3];  // the direction's velocity change
     double noted[3];      // the velocities noted before the sweep
   };
   std::vector<ConjugateBody> conjugate_bodies;
   std::vector<int> owned, owned_end, fill;
-  // The bodies each chunk of the sweep shares with another, chunk by chunk (solve_nlgs).
-  std::vector<int> shared_owner, shared, shared_end;
+  // The bodies each chunk of the sweep shares with another, chunk by chunk (SweepChunks), and
+  // the mark of a body already listed.
+  std::vector<int> shared, shared_end;
+  std::vector<char> listed;
 };
 
 // `part_end`: the ends of the independent parts, increasing; records from
