@@ -5,6 +5,7 @@
 // solve_local() is the law as a function of one record: the sweep never looks further.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 
 #include "cellbreak/dem/local_solve.hpp"
@@ -18,29 +19,38 @@ enum class PointLaw : std::uint8_t {
   kContact,      // unilateral contact with Coulomb friction `mu`
 };
 
-struct Interaction {
+// 256 bytes, aligned on a cache line: what the sweep reads is on the first three lines of
+// each record and what the conjugate move reads (active, r_n, r_t) on the first, where with
+// the fields in the order of the build they straddled four and two (one-thread and two-thread
+// runs 2 % faster, bit-identical: docs/measurements.md, 2026-12-23).
+struct alignas(64) Interaction {
+  // What the sweep reads.
+  int sa = 0, sb = 0;  // slots of a and b in the sweep's body array (SweepBody)
+  PointLaw law = PointLaw::kContact;
+  bool active = true;  // Moreau viability: false -> impulse kept at zero
+  LocalRegime regime = LocalRegime::kStick;
+  double r_n = 0.0, r_t = 0.0;    // impulse on b
+  double nx = 0.0, ny = 1.0;      // normal; tangent t = (-ny, nx)
+  double ka_n = 0.0, ka_t = 0.0;  // (point - centroid_a) x n, x t
+  double kb_n = 0.0, kb_t = 0.0;
+  LocalBlock w;
+  double cap_n = 0.0;  // tensile cap impulse of the point (Cn * lc/2 * h)
+  double cap_t = 0.0;  // shear cap impulse (Ct * lc/2 * h)
+  double mu = 0.0;     // Coulomb coefficient, or the cone slope Ct/Cn of a mohr bond
+  // What the step reads before and after the solve.
   int a = 0;            // body index (cells first, then bottom and top platen)
   int b = 0;            // n points from a to b
   int bond_point = -1;  // 2 * bond + end for a bond point, -1 for a detected contact
   int feature_a = 0;    // detected contact: its key is (a, b, feature_a, feature_b)
   int feature_b = 0;
-  int sa = 0, sb = 0;  // slots of a and b in the sweep's body array (SweepBody)
-  int part = 0;        // independent part of the sweep (the number of parts: the tail)
-  PointLaw law = PointLaw::kContact;
-  bool active = true;             // Moreau viability: false -> impulse kept at zero
-  double nx = 0.0, ny = 1.0;      // normal; tangent t = (-ny, nx)
+  int part = 0;                   // independent part of the sweep (the number of parts: the tail)
   double px = 0.0, py = 0.0;      // contact point (world)
-  double ka_n = 0.0, ka_t = 0.0;  // (point - centroid_a) x n, x t
-  double kb_n = 0.0, kb_t = 0.0;
-  LocalBlock w;
-  double cap_n = 0.0;             // tensile cap impulse of the point (Cn * lc/2 * h)
-  double cap_t = 0.0;             // shear cap impulse (Ct * lc/2 * h)
-  double mu = 0.0;                // Coulomb coefficient, or the cone slope Ct/Cn of a mohr bond
   double gap = 0.0;               // normal gap at the predicted configuration (contacts)
-  double r_n = 0.0, r_t = 0.0;    // impulse on b
   double ub_n = 0.0, ub_t = 0.0;  // relative velocity at the beginning of the step
-  LocalRegime regime = LocalRegime::kStick;
 };
+static_assert(sizeof(Interaction) == 256);
+static_assert(offsetof(Interaction, r_t) + sizeof(double) <= 64);
+static_assert(offsetof(Interaction, mu) + sizeof(double) <= 192);
 
 // The law of one point. Branch on a byte, no virtual call, no allocation.
 inline LocalImpulse solve_local(const Interaction& k, double uf_n, double uf_t) {
