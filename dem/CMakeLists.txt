@@ -12,7 +12,6 @@ add_library(cellbreak_dem
   src/nlgs.cpp
   src/simulation.cpp
   src/simulation_bond_queries.cpp
-  src/simulation_records.cpp
   src/sweep_chunks.cpp
   src/sweep_order.cpp
   src/sweep_pool.cpp

@@ -93,15 +93,6 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
     slot_[i] = i;
     part_of_[i] = parts;
   }
-  // Part c's bodies are the slots [part_slot_end_[c - 1], part_slot_end_[c]) (the ranks by x
-  // are cut in order), the platens the slots after the last.
-  body_of_slot_.resize(bodies_.size());
-  for (int i = 0; i < bodies_.size(); ++i) body_of_slot_[slot_[i]] = i;
-  part_slot_end_.assign(static_cast<std::size_t>(parts), 0);
-  for (int rank = 0; rank < n; ++rank) part_slot_end_[part_of_[by_x[rank]]] = rank + 1;
-  for (int c = 1; c < parts; ++c) {
-    part_slot_end_[c] = std::max(part_slot_end_[c], part_slot_end_[c - 1]);
-  }
   bond_part_.resize(sample_.bonds.size());
   for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
     const meshes::Bond& bond = sample_.bonds[b];
@@ -142,6 +133,62 @@ bool Simulation::pair_has_live_bond(int i, int j) const {
   return false;
 }
 
+void Simulation::store_record(Interaction& k, std::size_t r) {
+  k.sa = slot_[k.a];
+  k.sb = slot_[k.b];
+  k.part = record_part(part_of_[k.a], part_of_[k.b], settings_.sweep_parts);
+  prepare_interaction(k, bodies_, xm_, ym_);
+  relative_velocity(k, bodies_, k.ub_n, k.ub_t);  // the velocities at the step's start
+  records_[record_position_[r]] = k;
+}
+
+std::size_t Simulation::build_bond_records() {
+  const double h = settings_.time_step;
+  const meshes::Material& mat = sample_.material;
+  // Bond points, in the sample's bond order.
+  std::size_t r = 0;
+  for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
+    if (!bond_live_[b]) continue;
+    const meshes::Bond& bond = sample_.bonds[b];
+    const int i = bond.cell_i, j = bond.cell_j;
+    const double ci = cos_m_[i], si = sin_m_[i];
+    const double cj = cos_m_[j], sj = sin_m_[j];
+    for (int end = 0; end < 2; ++end) {
+      const BondPointState& p = points_[2 * b + end];
+      const Vec2 pi = to_world(xm_[i], ym_[i], ci, si, p.local_i);
+      const Vec2 pj = to_world(xm_[j], ym_[j], cj, sj, p.local_j);
+      const Vec2 n = rotate_to_world(ci, si, p.normal_i);
+      Interaction k;
+      k.a = i;
+      k.b = j;
+      k.bond_point = static_cast<int>(2 * b + end);
+      k.nx = n.x;
+      k.ny = n.y;
+      k.px = 0.5 * (pi.x + pj.x);
+      k.py = 0.5 * (pi.y + pj.y);
+      k.gap = meshes::dot(pj - pi, n);
+      if (!p.broken) {
+        k.law = point_law(settings_.law);
+        k.cap_n = mat.cn * p.half_length * h;
+        k.cap_t = mat.ct * p.half_length * h;
+        k.mu = settings_.law == BondLaw::kMohrBrittle ? mat.ct / mat.cn : 0.0;
+        k.r_n = warm_scale_ * p.r_n;
+        k.r_t = warm_scale_ * p.r_t;
+      } else {
+        k.law = PointLaw::kContact;
+        k.mu = mat.mu;
+        k.active = k.gap <= settings_.viability_gap;
+        if (k.active) {
+          k.r_n = warm_scale_ * p.r_n;
+          k.r_t = warm_scale_ * p.r_t;
+        }
+      }
+      store_record(k, r++);
+    }
+  }
+  return r;
+}
+
 void Simulation::detect_step_contacts() {
   DetectionInput in;
   in.vertices = world_;
@@ -158,6 +205,51 @@ void Simulation::detect_step_contacts() {
   detect_contacts(
       in, [this](int i, int j) { return pair_has_live_bond(i, j); }, contacts_,
       &detection_scratch_);
+}
+
+void Simulation::place_records() {
+  // Bond points first (two per bond with a live point, in bond order), then the contacts.
+  record_part_.clear();
+  for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
+    if (!bond_live_[b]) continue;
+    record_part_.push_back(bond_part_[b]);
+    record_part_.push_back(bond_part_[b]);
+  }
+  for (const ContactPoint& c : contacts_) {
+    record_part_.push_back(record_part(part_of_[c.a], part_of_[c.b], settings_.sweep_parts));
+  }
+  place_for_sweep(record_part_, settings_.sweep_parts, settings_.sweep_streams, record_position_,
+                  part_end_, order_scratch_);
+  records_.resize(record_part_.size());
+}
+
+void Simulation::build_contact_records(std::size_t first) {
+  const meshes::Material& mat = sample_.material;
+  std::size_t r = first;
+  for (const ContactPoint& c : contacts_) {
+    Interaction k;
+    k.a = c.a;
+    k.b = c.b;
+    k.feature_a = c.feature_a;
+    k.feature_b = c.feature_b;
+    k.law = PointLaw::kContact;
+    const bool platen = c.a >= bodies_.n_cells || c.b >= bodies_.n_cells;
+    k.mu = platen ? sample_.loading.platen_friction : mat.mu;
+    k.nx = c.normal.x;
+    k.ny = c.normal.y;
+    k.px = c.point.x;
+    k.py = c.point.y;
+    k.gap = c.gap;
+    k.active = c.gap <= settings_.viability_gap;
+    if (k.active) {
+      const WarmImpulse* w = find_warm(k);
+      if (w != nullptr) {
+        k.r_n = warm_scale_ * w->r_n;
+        k.r_t = warm_scale_ * w->r_t;
+      }
+    }
+    store_record(k, r++);
+  }
 }
 
 const WarmImpulse* Simulation::find_warm(const Interaction& k) const {
@@ -222,9 +314,27 @@ void Simulation::apply_free_velocities(double t_theta) {
 }
 
 NlgsStats Simulation::solve_records() {
-  start_sweep_bodies();
-  return solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
-                    pool_->threads() > 1 ? pool_.get() : nullptr, &nlgs_workspace_);
+  // The sweep bodies in slot order, the warm start applied to them, NLGS, and back.
+  const int nb = bodies_.size();
+  sweep_bodies_.resize(nb);
+  for (int i = 0; i < nb; ++i) {
+    sweep_bodies_[slot_[i]] = {bodies_.vx[i],         bodies_.vy[i],
+                               bodies_.omega[i],      bodies_.inv_mass_x[i],
+                               bodies_.inv_mass_y[i], bodies_.inv_inertia[i]};
+  }
+  for (const Interaction& k : records_) {
+    if (k.active && (k.r_n != 0.0 || k.r_t != 0.0)) apply_impulse(k, k.r_n, k.r_t, sweep_bodies_);
+  }
+  const NlgsStats stats =
+      solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
+                 pool_->threads() > 1 ? pool_.get() : nullptr, &nlgs_workspace_);
+  for (int i = 0; i < nb; ++i) {
+    const SweepBody& s = sweep_bodies_[slot_[i]];
+    bodies_.vx[i] = s.vx;
+    bodies_.vy[i] = s.vy;
+    bodies_.omega[i] = s.omega;
+  }
+  return stats;
 }
 
 void Simulation::accumulate_external_work(double t_theta) {
@@ -235,6 +345,49 @@ void Simulation::accumulate_external_work(double t_theta) {
     energies_.external_work += 0.5 * h *
                                (fx * (vbx_[i] + bodies_.vx[i]) + fy * (vby_[i] + bodies_.vy[i]) +
                                 m * (vbw_[i] + bodies_.omega[i]));
+  }
+}
+
+void Simulation::update_points_and_energies(StepReport& report) {
+  const double h = settings_.time_step;
+  // The contacts' impulses are gathered in the same pass (the records are read once: at
+  // N0 = 6 400 they are 9 MB, past the L2 cache); the last step's stay readable until the
+  // end, for the regime count.
+  next_warm_.clear();
+  for (const Interaction& k : records_) {
+    if (!k.active) {
+      if (k.bond_point >= 0) points_[k.bond_point].r_n = points_[k.bond_point].r_t = 0.0;
+      continue;
+    }
+    double ue_n, ue_t;
+    relative_velocity(k, bodies_, ue_n, ue_t);
+    const double end_work = k.r_n * ue_n + k.r_t * ue_t;
+    energies_.impact += -0.5 * (k.r_n * (k.ub_n - ue_n) + k.r_t * (k.ub_t - ue_t));
+    if (k.a == bodies_.bottom_platen()) report.bottom_force += k.r_n / h;
+    if (k.b == bodies_.top_platen()) report.top_force += k.r_n / h;
+    if (k.bond_point >= 0) {
+      BondPointState& p = points_[k.bond_point];
+      report.regime_changes += p.regime != k.regime;
+      p.regime = k.regime;
+    } else {
+      const WarmImpulse* w = find_warm(k);
+      report.regime_changes += w == nullptr || w->regime != k.regime;
+      next_warm_.push_back({k.a, k.b, k.feature_a, k.feature_b, k.r_n, k.r_t, k.regime});
+    }
+    if (k.law == PointLaw::kContact) {
+      energies_.friction += -end_work;
+      if (k.bond_point >= 0) {
+        points_[k.bond_point].r_n = k.r_n;
+        points_[k.bond_point].r_t = k.r_t;
+      }
+      continue;
+    }
+    energies_.bond += -end_work;
+    if (end_of_step_update(settings_.law, sample_.material, k, ue_n, ue_t, step_,
+                           points_[k.bond_point])) {
+      ++report.broken_points_now;
+      bond_live_[k.bond_point / 2] = !bond_broken(k.bond_point / 2);
+    }
   }
 }
 
@@ -272,15 +425,15 @@ StepReport Simulation::step(std::ostream* dump) {
   compute_warm_scale(t_theta);
   detect_step_contacts();
   place_records();
-  build_records();
+  build_contact_records(build_bond_records());
   apply_free_velocities(t_theta);
   if (dump != nullptr) write_local_problem(*dump, step_, *this, records_);
   const auto nlgs_start = Clock::now();
   report.nlgs = solve_records();
   report.nlgs_seconds = std::chrono::duration<double>(Clock::now() - nlgs_start).count();
   if (dump != nullptr) write_local_solution(*dump, records_, report.nlgs);
-  finish_records(report);
   accumulate_external_work(t_theta);
+  update_points_and_energies(report);
   cache_contact_impulses();
   last_load_size_ = load_size(t_theta);
   advance_configuration();

@@ -17,7 +17,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <ostream>
@@ -181,29 +180,18 @@ class Simulation {
   void compute_warm_scale(double t_theta);
   void detect_step_contacts();
   void place_records();
-  void build_records();
+  std::size_t build_bond_records();
+  void build_contact_records(std::size_t first);
   void apply_free_velocities(double t_theta);
   NlgsStats solve_records();
-  void finish_records(StepReport& report);
   void accumulate_external_work(double t_theta);
+  void update_points_and_energies(StepReport& report);
   void cache_contact_impulses();
   void advance_configuration();
 
   bool pair_has_live_bond(int i, int j) const;
-  // The stages above chunk by chunk (simulation_records.cpp): each part of the sweep on the
-  // thread that sweeps it, then the tail on this one.
-  void run_on_parts(const std::function<void(int)>& part_job);
-  std::size_t chunk_begin(int c) const;  // of chunk c's records (c = sweep_parts: the tail)
-  std::size_t chunk_end(int c) const;
-  int slot_begin(int c) const;  // of chunk c's bodies in sweep_bodies_ (the tail's: platens)
-  int slot_end(int c) const;
-  // The record of a bond point, or of a detected contact, before its sweep slots and blocks.
-  Interaction bond_record(int bond, int end) const;
-  Interaction contact_record(const ContactPoint& c) const;
-  void build_chunk(int c);
-  void start_sweep_chunk(int c);  // chunk c's sweep bodies, then its warm start applied
-  void start_sweep_bodies();
-  void finish_chunk(int c);  // chunk c's bodies copied back, then its records' laws
+  // Completes record r of the build order and stores it at its place in the sweep order.
+  void store_record(Interaction& k, std::size_t r);
   const WarmImpulse* find_warm(const Interaction& k) const;  // last step's, by key
 
   meshes::Sample sample_;
@@ -224,27 +212,10 @@ class Simulation {
   std::vector<char> bond_live_;       // per bond: a point not broken (of points_, kept in step)
   std::vector<int> record_part_;      // this step's records in build order: their part
   std::vector<int> record_position_;  // ... and their place in records_
-  std::vector<int> record_source_;    // per place in records_: the record's place in build order
-  std::vector<int> live_bonds_;       // the bonds with a live point, in order: two records each
-  std::vector<int> body_of_slot_;
-  std::vector<int> part_slot_end_;  // per part, the end of its bodies' slots
-  // What finish_chunk leaves per record for the step's sums, which add them in record order
-  // on one thread: the same energies and forces for any thread count.
-  struct RecordEnd {
-    double impact = 0.0, work = 0.0, force = 0.0;
-    std::uint8_t flags = 0;
-  };
-  std::vector<RecordEnd> record_end_;
-  // Per chunk: its counts and the warm impulses of its contacts, on lines of their own.
-  struct alignas(64) ChunkTally {
-    int regime_changes = 0, broken_points = 0;
-    std::vector<WarmImpulse> warm;
-  };
-  std::vector<ChunkTally> chunk_tally_;
   std::unique_ptr<SweepPool> pool_;
   double last_load_size_ = 0.0;  // load_size at t + theta h of the last step
   // The detected contacts' impulses of the last step, sorted by key (a, b, fa, fb), and this
-  // step's, gathered by finish_records.
+  // step's, gathered by update_points_and_energies.
   std::vector<WarmImpulse> warm_, next_warm_;
   double warm_scale_ = 1.0;  // factor applied to this step's warm start
   struct PairBond {
