@@ -1,31 +1,8 @@
 #include "cellbreak/dem/sweep_chunks.hpp"
 
-#if defined(__x86_64__)
-#include <cpuid.h>
-#endif
+#include "cellbreak/dem/prefetch.hpp"
 
 namespace cellbreak::dem {
-
-namespace {
-
-// Warms the cache line of `p` for a write: with PREFETCHW (AMD since the K8, Intel since
-// Broadwell; the CPU says so) the line arrives owned, so the first write does not pay a second
-// trip to the core that wrote it last.
-inline void prefetch_for_write(const void* p) {
-#if defined(__x86_64__)
-  static const bool exclusive = [] {
-    unsigned a = 0, b = 0, c = 0, d = 0;
-    return __get_cpuid(0x80000001u, &a, &b, &c, &d) != 0 && (c & (1u << 8)) != 0;
-  }();
-  if (exclusive) {
-    asm volatile("prefetchw %0" : : "m"(*static_cast<const char*>(p)));
-    return;
-  }
-#endif
-  __builtin_prefetch(p, 1, 3);
-}
-
-}  // namespace
 
 void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
                         double* steps) {
