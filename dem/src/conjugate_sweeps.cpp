@@ -2,6 +2,8 @@
 
 #include <vector>
 
+#include "cellbreak/dem/sweep_order.hpp"
+
 namespace cellbreak::dem {
 
 namespace {
@@ -123,14 +125,11 @@ std::size_t ConjugateSweeps::offset(int c) const {
 }
 
 std::size_t ConjugateSweeps::first(int c) const {
-  return c == 0 ? 0 : static_cast<std::size_t>(part_end_[c - 1]);
+  return chunk_begin(part_end_, c);
 }
 
 std::span<Interaction> ConjugateSweeps::chunk(int c) const {
-  const std::size_t end = c < static_cast<int>(part_end_.size())
-                              ? static_cast<std::size_t>(part_end_[c])
-                              : records_.size();
-  return records_.subspan(first(c), end - first(c));
+  return records_.subspan(first(c), chunk_end(part_end_, c, records_.size()) - first(c));
 }
 
 }  // namespace cellbreak::dem

@@ -9,6 +9,7 @@
 #include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/conjugate_sweeps.hpp"
 #include "cellbreak/dem/sweep_chunks.hpp"
+#include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
 
@@ -100,12 +101,9 @@ class MixingChunks {
         threads_(pool_ != nullptr ? pool_->threads() : 1) {}
 
   int count() const { return parallel_ + 1; }
-  std::size_t begin(int c) const {
-    return parallel_ == 0 || c == 0 ? 0 : static_cast<std::size_t>(part_end_[c - 1]);
-  }
+  std::size_t begin(int c) const { return parallel_ == 0 ? 0 : chunk_begin(part_end_, c); }
   std::size_t end(int c) const {
-    return parallel_ == 0 || c == parallel_ ? records_.size()
-                                            : static_cast<std::size_t>(part_end_[c]);
+    return parallel_ == 0 ? records_.size() : chunk_end(part_end_, c, records_.size());
   }
   std::span<Interaction> records(int c) const {
     return records_.subspan(begin(c), end(c) - begin(c));

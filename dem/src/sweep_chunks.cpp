@@ -1,6 +1,7 @@
 #include "cellbreak/dem/sweep_chunks.hpp"
 
 #include "cellbreak/dem/prefetch.hpp"
+#include "cellbreak/dem/sweep_order.hpp"
 
 namespace cellbreak::dem {
 
@@ -66,8 +67,8 @@ void SweepChunks::sweep_chunk(int p) {
     prefetch_for_write(&bodies_[static_cast<std::size_t>(shared_[i])]);
   }
   if (conjugate_) conjugate_->before_sweep(p);
-  const int begin = p == 0 ? 0 : part_end_[p - 1];
-  const int end = p < parts_ ? part_end_[p] : static_cast<int>(records_.size());
+  const std::size_t begin = chunk_begin(part_end_, p);
+  const std::size_t end = chunk_end(part_end_, p, records_.size());
   gauss_seidel_sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
                      conjugate_ ? conjugate_->steps(p) : nullptr);
 }

@@ -9,6 +9,7 @@
 // order"). S = 1 keeps the build order within each part.
 #pragma once
 
+#include <cstddef>
 #include <span>
 #include <vector>
 
@@ -28,6 +29,17 @@ int interleaved_position(int j, int n, int streams);
 // else the tail (`parts`).
 inline int record_part(int pa, int pb, int parts) {
   return pa == pb ? pa : parts;
+}
+
+// Where chunk c of the records in sweep order starts and ends (n records in all): part c for
+// c < P, the tail for c = P, with `part_end` the ends of the P parts (place_for_sweep).
+inline std::size_t chunk_begin(std::span<const int> part_end, int c) {
+  return c == 0 ? 0 : static_cast<std::size_t>(part_end[static_cast<std::size_t>(c) - 1]);
+}
+inline std::size_t chunk_end(std::span<const int> part_end, int c, std::size_t n) {
+  return static_cast<std::size_t>(c) < part_end.size()
+             ? static_cast<std::size_t>(part_end[static_cast<std::size_t>(c)])
+             : n;
 }
 
 // `record_part`: the part of each record in build order. Writes `position`, where each
