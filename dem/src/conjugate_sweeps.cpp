@@ -2,6 +2,7 @@
 
 #include <vector>
 
+#include "avx2_target.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 
 namespace cellbreak::dem {
@@ -23,8 +24,8 @@ constexpr std::size_t kChunkGap = 8;
 }  // namespace
 
 ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
-                                 std::span<const int> part_end, NlgsWorkspace& w)
-    : records_(records), bodies_(bodies), part_end_(part_end), w_(w) {
+                                 std::span<const int> part_end, bool avx2, NlgsWorkspace& w)
+    : records_(records), bodies_(bodies), part_end_(part_end), w_(w), avx2_(avx2) {
   const int chunks = static_cast<int>(part_end.size()) + 1;
   const std::size_t padded = 2 * records.size() + kChunkGap * (part_end.size() + 1);
   w.steps.resize(padded);
@@ -48,6 +49,23 @@ double* ConjugateSweeps::steps(int c) {
 }
 
 void ConjugateSweeps::before_sweep(int c) {
+  if (avx2_) {
+    before_sweep_avx2(c);
+  } else {
+    before_sweep_baseline(c);
+  }
+}
+
+CELLBREAK_TARGET_AVX2 void ConjugateSweeps::before_sweep_avx2(int c) {
+  move_chunk(c);
+}
+
+void ConjugateSweeps::before_sweep_baseline(int c) {
+  move_chunk(c);
+}
+
+// Inlined into each of the two compiled copies above (avx2_target.hpp).
+[[gnu::always_inline]] inline void ConjugateSweeps::move_chunk(int c) {
   const std::span<Interaction> records = chunk(c);
   double* p = w_.direction.data() + offset(c);
   const double* g = w_.steps.data() + offset(c);

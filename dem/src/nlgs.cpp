@@ -6,6 +6,7 @@
 #include <limits>
 #include <optional>
 
+#include "avx2_target.hpp"
 #include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/conjugate_sweeps.hpp"
 #include "cellbreak/dem/sweep_chunks.hpp"
@@ -262,7 +263,9 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
   const int threads = pool != nullptr ? pool->threads() : 1;
   const bool mix =
       settings.acceleration == NlgsAcceleration::kAnderson && settings.anderson_depth > 0;
-  SweepChunks chunks(interactions, bodies, part_end, threads, settings.acceleration, *workspace);
+  const bool avx2 = !settings.baseline_instructions && cpu_has_avx2();
+  SweepChunks chunks(interactions, bodies, part_end, threads, settings.acceleration, avx2,
+                     *workspace);
   std::optional<ImpulseMixing> mixing;
   double best_mixed_residual = std::numeric_limits<double>::infinity();
   for (int it = 1; it <= settings.max_iterations; ++it) {

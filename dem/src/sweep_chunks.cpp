@@ -1,12 +1,17 @@
 #include "cellbreak/dem/sweep_chunks.hpp"
 
+#include "avx2_target.hpp"
 #include "cellbreak/dem/prefetch.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 
 namespace cellbreak::dem {
 
-void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
-                        double* steps) {
+namespace {
+
+// The sweep, inlined into each of the two compiled copies below (avx2_target.hpp).
+[[gnu::always_inline]] inline void sweep_records(std::span<Interaction> records,
+                                                 std::span<SweepBody> bodies, PartSums& sums,
+                                                 double* steps) {
   double change = 0.0, size = 0.0;
   std::int64_t solves = 0;
   for (std::size_t i = 0; i < records.size(); ++i) {
@@ -34,19 +39,42 @@ void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bod
   sums = {change, size, solves};
 }
 
+CELLBREAK_TARGET_AVX2 void sweep_records_avx2(std::span<Interaction> records,
+                                              std::span<SweepBody> bodies, PartSums& sums,
+                                              double* steps) {
+  sweep_records(records, bodies, sums, steps);
+}
+
+void sweep_records_baseline(std::span<Interaction> records, std::span<SweepBody> bodies,
+                            PartSums& sums, double* steps) {
+  sweep_records(records, bodies, sums, steps);
+}
+
+}  // namespace
+
+void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
+                        double* steps, bool avx2) {
+  if (avx2) {
+    sweep_records_avx2(records, bodies, sums, steps);
+  } else {
+    sweep_records_baseline(records, bodies, sums, steps);
+  }
+}
+
 SweepChunks::SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
                          std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
-                         NlgsWorkspace& w)
+                         bool avx2, NlgsWorkspace& w)
     : records_(records),
       bodies_(bodies),
       part_end_(part_end),
       parts_(static_cast<int>(part_end.size())),
       threads_(threads),
+      avx2_(avx2),
       sums_(static_cast<std::size_t>(parts_) + 1),
       shared_(w.shared),
       shared_end_(w.shared_end) {
   if (acceleration == NlgsAcceleration::kConjugate)
-    conjugate_.emplace(records, bodies, part_end, w);
+    conjugate_.emplace(records, bodies, part_end, avx2, w);
   find_shared_bodies(w);
   job_ = [this](int t) {
     for (int p = t; p < parts_; p += threads_) sweep_chunk(job_part(p, parts_));
@@ -70,7 +98,7 @@ void SweepChunks::sweep_chunk(int p) {
   const std::size_t begin = chunk_begin(part_end_, p);
   const std::size_t end = chunk_end(part_end_, p, records_.size());
   gauss_seidel_sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
-                     conjugate_ ? conjugate_->steps(p) : nullptr);
+                     conjugate_ ? conjugate_->steps(p) : nullptr, avx2_);
 }
 
 void SweepChunks::find_shared_bodies(NlgsWorkspace& w) {

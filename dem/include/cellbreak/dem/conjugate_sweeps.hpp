@@ -27,8 +27,9 @@ namespace cellbreak::dem {
 class ConjugateSweeps {
  public:
   // The bodies each chunk owns are found here, once per solve.
+  // `avx2`: the move runs its copy compiled for AVX2 (the same bits; avx2_target.hpp).
   ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
-                  std::span<const int> part_end, NlgsWorkspace& workspace);
+                  std::span<const int> part_end, bool avx2, NlgsWorkspace& workspace);
 
   // Where chunk c's sweep writes its records' impulse changes.
   double* steps(int c);
@@ -44,6 +45,10 @@ class ConjugateSweeps {
  private:
   enum class Action { kNone, kStart, kMove };
 
+  void before_sweep_avx2(int c);
+  void before_sweep_baseline(int c);
+  void move_chunk(int c);  // before_sweep's work, compiled into both
+
   std::size_t first(int c) const;
   std::size_t offset(int c) const;  // of chunk c's stretch in the per-record arrays
   std::span<Interaction> chunk(int c) const;
@@ -52,6 +57,7 @@ class ConjugateSweeps {
   std::span<SweepBody> bodies_;
   std::span<const int> part_end_;
   NlgsWorkspace& w_;
+  bool avx2_;
   // Written after every sweep by the thread that decides: on a cache line of its own, away from
   // the spans above, which every thread reads.
   alignas(64) Action action_ = Action::kNone;

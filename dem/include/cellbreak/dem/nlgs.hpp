@@ -53,6 +53,10 @@ struct NlgsSettings {
   NlgsAcceleration acceleration = NlgsAcceleration::kConjugate;
   int anderson_depth = 5;   // with kAnderson: past iterates mixed (0: none, plain sweeps)
   int anderson_start = 20;  // with kAnderson: plain sweeps before the mixing starts
+  // The sweep and the conjugate move as compiled for the x86-64 baseline even where the CPU has
+  // AVX2, whose copies are otherwise used: the same bits (a test compares the two), so neither
+  // a setting of the run nor recorded.
+  bool baseline_instructions = false;
 };
 
 struct NlgsStats {

@@ -28,9 +28,10 @@ struct alignas(64) PartSums {
 };
 
 // One Gauss-Seidel sweep of `records` in order; `steps` (two per record, null: not kept)
-// receives each record's impulse change, the direction of the conjugate sweeps.
+// receives each record's impulse change, the direction of the conjugate sweeps. `avx2`: run the
+// copy compiled for AVX2 (the caller has checked that the CPU has it; the same bits either way).
 void gauss_seidel_sweep(std::span<Interaction> records, std::span<SweepBody> bodies, PartSums& sums,
-                        double* steps);
+                        double* steps, bool avx2);
 
 // The part that the j-th job of the sweep's threads works on (thread t takes jobs t, t + T,
 // ...): the calling thread, t = 0, takes the last part and then sweeps the tail; the measured
@@ -54,7 +55,7 @@ inline int job_part(int j, int parts) {
 class alignas(64) SweepChunks {
  public:
   SweepChunks(std::span<Interaction> records, std::span<SweepBody> bodies,
-              std::span<const int> part_end, int threads, NlgsAcceleration acceleration,
+              std::span<const int> part_end, int threads, NlgsAcceleration acceleration, bool avx2,
               NlgsWorkspace& w);
   SweepChunks(const SweepChunks&) = delete;
   SweepChunks& operator=(const SweepChunks&) = delete;
@@ -74,6 +75,7 @@ class alignas(64) SweepChunks {
   std::span<SweepBody> bodies_;
   std::span<const int> part_end_;
   int parts_, threads_;
+  bool avx2_;  // the sweep's and the conjugate move's AVX2 copies
   std::vector<PartSums> sums_;
   std::vector<int>&shared_, &shared_end_;  // in the workspace, kept from one solve to the next
   std::optional<ConjugateSweeps> conjugate_;
