@@ -155,9 +155,9 @@ void solve_dump(const DemOptions& o, int& status) {
     ++repeats;
   } while (cpu < 0.2 && repeats < 100000);
   std::printf(
-      "%s (step %d, %zu bodies, %zu points, %zu parts, %d threads): %d iterations, residual "
+      "%s (step %d, %d bodies, %zu points, %zu parts, %d threads): %d iterations, residual "
       "%.3g, %s; %.1f M local solves per CPU second (%.1f M per wall second, %d solves)\n",
-      o.solve_file.c_str(), problem.step, problem.bodies.size(), problem.records.size(),
+      o.solve_file.c_str(), problem.step, problem.n_bodies, problem.records.size(),
       problem.part_end.size(), o.settings.simulation.threads, stats.iterations, stats.residual,
       stats.converged ? "converged" : "iteration cap reached",
       1e-6 * static_cast<double>(solves) / cpu, 1e-6 * static_cast<double>(solves) / wall, repeats);

@@ -17,9 +17,13 @@ namespace {
 // sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
 constexpr double kConjugateRestartRatio = 1.2;
 
-// Doubles left unused between two chunks' stretches of the per-record arrays (one cache line):
-// the threads sweeping two parts never write the same line.
-constexpr std::size_t kChunkGap = 8;
+// Doubles left unused between two chunks' stretches of the per-record arrays: a page. The
+// hardware prefetcher runs several lines ahead of a stream but stops at a page boundary; with
+// one line between the stretches (as before 2026-12-23) the thread that swept part 0 fetched the
+// first lines of part 1's stretch at the end of each sweep, and part 1's thread then waited for
+// each of them to come back (eta = 4, N0 = 400, two threads with the cores far apart: 4.15-4.22
+// -> 3.85-3.88 s, bit-identical; docs/measurements.md, 2026-12-23, evening).
+constexpr std::size_t kChunkGap = 4096 / sizeof(double);
 
 }  // namespace
 
@@ -32,15 +36,18 @@ ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<Sweep
   w.direction.resize(padded);
   w.conjugate_bodies.resize(bodies.size());
   assign_body_owners(records, part_end, bodies.size(), w.owner);
-  // The owned slots chunk by chunk (a counting sort on the owner).
+  // The owned slots chunk by chunk (a counting sort on the owner); a slot no record touches
+  // (owner `chunks`) is in none: it never moves.
   w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
-  for (const int o : w.owner) ++w.owned_end[o + 1];
+  for (const int o : w.owner) {
+    if (o < chunks) ++w.owned_end[o + 1];
+  }
   for (int c = 0; c < chunks; ++c) w.owned_end[c + 1] += w.owned_end[c];
-  w.owned.resize(bodies.size());
+  w.owned.resize(static_cast<std::size_t>(w.owned_end[chunks]));
   std::vector<int>& fill = w.fill;
   fill.assign(w.owned_end.begin(), w.owned_end.end() - 1);
   for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
-    w.owned[fill[w.owner[slot]]++] = static_cast<int>(slot);
+    if (w.owner[slot] < chunks) w.owned[fill[w.owner[slot]]++] = static_cast<int>(slot);
   }
 }
 

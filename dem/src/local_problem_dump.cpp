@@ -178,10 +178,12 @@ namespace {
 // The parts must be independent (no body in two of them), or a threaded solve would race.
 // The sweep array then holds the bodies of part 0, of part 1, ..., then the others (platens,
 // cells touched only by the tail), each group by index: as in a run (Simulation's sweep slots),
-// a thread's bodies are next to each other and share no cache line with another's but at a
-// group's edge, so that a threaded solve of a dump is timed as in the run.
+// a thread's bodies are next to each other, and with two parts or more each part's are followed
+// by kPartSlotGap empty slots (nlgs.hpp), so that a threaded solve of a dump is timed as in the
+// run.
 void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
   const int nb = static_cast<int>(p.bodies.size());
+  p.n_bodies = nb;
   const int parts = static_cast<int>(p.part_end.size());
   std::vector<int> part_of(nb, parts);
   for (int q = 0, begin = 0; q < parts; begin = p.part_end[q], ++q) {
@@ -201,8 +203,9 @@ void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
     for (int i = 0; i < nb; ++i) {
       if (part_of[i] == q) slot[i] = next++;
     }
+    if (q < parts && parts > 1) next += kPartSlotGap;  // empty slots after a part, as in a run
   }
-  std::vector<SweepBody> placed(nb);
+  std::vector<SweepBody> placed(static_cast<std::size_t>(next));
   for (int i = 0; i < nb; ++i) placed[slot[i]] = p.bodies[i];
   p.bodies = std::move(placed);
   for (Interaction& k : p.records) {

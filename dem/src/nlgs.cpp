@@ -45,11 +45,16 @@ NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std:
 void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
                         std::size_t bodies, std::vector<int>& owner) {
   const int parts = static_cast<int>(part_end.size());
-  owner.assign(bodies, parts);
+  owner.assign(bodies, parts + 1);
   int begin = 0;
   for (int p = 0; p < parts; ++p) {  // parts share no body: each marks its own
     for (int k = begin; k < part_end[p]; ++k) owner[records[k].sa] = owner[records[k].sb] = p;
     begin = part_end[p];
+  }
+  for (std::size_t k = static_cast<std::size_t>(begin); k < records.size(); ++k) {
+    for (const int s : {records[k].sa, records[k].sb}) {
+      if (owner[s] > parts) owner[s] = parts;
+    }
   }
 }
 

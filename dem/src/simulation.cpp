@@ -80,7 +80,8 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   for (std::size_t k = 1; k < pair_begin_.size(); ++k) pair_begin_[k] += pair_begin_[k - 1];
 
   // Sweep slots: cells by centroid x (ties by index), then the platens; strips of equal
-  // cell counts are the independent parts of the sweep, the platens belong to none.
+  // cell counts are the independent parts of the sweep, the platens belong to none. With two
+  // parts or more each part's slots are followed by kPartSlotGap empty ones (nlgs.hpp).
   const int n = bodies_.n_cells;
   std::vector<int> by_x(n);
   for (int c = 0; c < n; ++c) by_x[c] = c;
@@ -89,14 +90,17 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   const int parts = settings_.sweep_parts;
   slot_.resize(bodies_.size());
   part_of_.resize(bodies_.size());
+  const int gap = parts > 1 ? kPartSlotGap : 0;
   for (int rank = 0; rank < n; ++rank) {
-    slot_[by_x[rank]] = rank;
-    part_of_[by_x[rank]] = static_cast<int>(static_cast<std::int64_t>(rank) * parts / n);
+    const int part = static_cast<int>(static_cast<std::int64_t>(rank) * parts / n);
+    slot_[by_x[rank]] = rank + gap * part;
+    part_of_[by_x[rank]] = part;
   }
   for (int i = n; i < bodies_.size(); ++i) {
-    slot_[i] = i;
+    slot_[i] = i + gap * parts;
     part_of_[i] = parts;
   }
+  sweep_slots_ = bodies_.size() + gap * parts;
   bond_part_.resize(sample_.bonds.size());
   for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
     const meshes::Bond& bond = sample_.bonds[b];
@@ -330,7 +334,7 @@ void Simulation::apply_free_velocities(double t_theta) {
 NlgsStats Simulation::solve_records() {
   // The sweep bodies in slot order, the warm start applied to them, NLGS, and back.
   const int nb = bodies_.size();
-  sweep_bodies_.resize(nb);
+  sweep_bodies_.resize(sweep_slots_);       // the empty slots stay zero: no record touches them
   const bool ahead = pool_->threads() > 1;  // as in store_record: lines the sweep left elsewhere
   for (int i = 0; i < nb; ++i) {
     if (ahead && i + static_cast<int>(kStoreAhead) < nb) {

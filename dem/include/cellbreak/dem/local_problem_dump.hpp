@@ -39,7 +39,8 @@ void write_local_solution(std::ostream& out, std::span<const Interaction> record
 struct LocalProblem {
   int step = 0;
   NlgsSettings nlgs;
-  std::vector<SweepBody> bodies;
+  int n_bodies = 0;               // the dump's bodies
+  std::vector<SweepBody> bodies;  // in sweep slots: those bodies and the empty slots between parts
   std::vector<Interaction> records;
   std::vector<int> part_end;
   struct Solution {

@@ -207,6 +207,7 @@ class Simulation {
   std::vector<int> part_end_;  // of the last step's records
   SweepOrderScratch order_scratch_;
   std::vector<SweepBody> sweep_bodies_;
+  int sweep_slots_ = 0;  // the bodies and the empty slots between the sweep's parts
   NlgsWorkspace nlgs_workspace_;
   std::vector<int> bond_part_;        // sweep part of each bond's records
   std::vector<char> bond_live_;       // per bond: a point not broken (of points_, kept in step)
