@@ -23,6 +23,7 @@
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/meshes/geometry.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "file_text.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -63,13 +64,6 @@ const CachedRun& run_cached(const std::string& key, const BrazilianSettings& set
     it = cache.emplace(key, std::move(r)).first;
   }
   return it->second;
-}
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
 }
 
 // One run to failure (with files) checked for strength, crack location, energy balance
@@ -133,7 +127,7 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
   EXPECT_NEAR(out / e.platen_work, 1.0, 0.01);
 
   // Every .vtp named by the .pvd exists and has its arrays.
-  const std::string pvd = read_file(base / "a" / "vtk" / "dem.pvd");
+  const std::string pvd = testing::file_text(base / "a" / "vtk" / "dem.pvd");
   ASSERT_NE(pvd.find("Collection"), std::string::npos);
   int files = 0;
   for (const auto& entry : fs::directory_iterator(base / "a" / "vtk")) {
@@ -177,10 +171,11 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
 
   // Determinism: the same input again gives the same bytes.
   run_brazilian_test(sample, "generated", s, base / "b");
-  const std::string a = read_file(base / "a" / "result.json");
+  const std::string a = testing::file_text(base / "a" / "result.json");
   ASSERT_FALSE(a.empty());
-  EXPECT_EQ(a, read_file(base / "b" / "result.json"));
-  EXPECT_EQ(read_file(base / "a" / "curve.csv"), read_file(base / "b" / "curve.csv"));
+  EXPECT_EQ(a, testing::file_text(base / "b" / "result.json"));
+  EXPECT_EQ(testing::file_text(base / "a" / "curve.csv"),
+            testing::file_text(base / "b" / "curve.csv"));
   fs::remove_all(base);
 }
 

@@ -6,24 +6,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "file_text.hpp"
 
 namespace cellbreak::dem {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(InstructionSets, BaselineAndAvx2CopiesGiveTheSameBits) {
 #if defined(__x86_64__) && defined(__GNUC__)
@@ -54,8 +46,8 @@ TEST(InstructionSets, BaselineAndAvx2CopiesGiveTheSameBits) {
         const fs::path dir = base / name;
         const meshes::Result r = run_brazilian_test(sample, "generated", s, dir);
         ASSERT_TRUE(r.peak.found) << name;
-        results[baseline] = read_file(dir / "result.json");
-        curves[baseline] = read_file(dir / "curve.csv");
+        results[baseline] = testing::file_text(dir / "result.json");
+        curves[baseline] = testing::file_text(dir / "curve.csv");
         ASSERT_FALSE(results[baseline].empty()) << name;
         ASSERT_GT(curves[baseline].size(), 1000u) << name;
       }

@@ -4,24 +4,16 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "file_text.hpp"
 
 namespace cellbreak::dem {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(ParallelSweep, ThreadCountDoesNotChangeResultOrCurve) {
   meshes::GeneratorParameters p;
@@ -43,8 +35,8 @@ TEST(ParallelSweep, ThreadCountDoesNotChangeResultOrCurve) {
       const fs::path dir = base / std::to_string(parts) / std::to_string(threads);
       const meshes::Result r = run_brazilian_test(sample, "generated", s, dir);
       ASSERT_TRUE(r.peak.found);
-      const std::string result = read_file(dir / "result.json");
-      const std::string curve = read_file(dir / "curve.csv");
+      const std::string result = testing::file_text(dir / "result.json");
+      const std::string curve = testing::file_text(dir / "curve.csv");
       ASSERT_FALSE(result.empty());
       ASSERT_GT(curve.size(), 1000u);
       if (threads == 1) {
