@@ -1,9 +1,10 @@
 // The NLGS's innermost loops (the Gauss-Seidel sweep, the conjugate move) are compiled twice:
 // for the x86-64 baseline, and for AVX2, whose three-operand (VEX) instructions spare the sweep
 // the register copies that two-operand SSE needs (95 of its 596 instructions); the caller picks
-// at run time from what the CPU has. The AVX2 copy has no fused multiply-add (the "avx2" target does not
-// enable FMA, and the compiler reorders no floating-point operation without -ffast-math), so
-// both copies round every operation alike and give the same bits; a test compares whole runs.
+// at run time from what the CPU has. The AVX2 copy has no fused multiply-add (the "avx2" target
+// does not enable FMA, and the compiler reorders no floating-point operation without
+// -ffast-math), so both copies round every operation alike and give the same bits; a test
+// compares whole runs.
 // Not AVX-512F: it has fused multiply-adds of its own, and GCC 12 fused a multiply-subtract
 // pair of the sweep into one (vfmaddsub) even under -ffp-contract=off, which changed the bits.
 // Figures: docs/measurements.md, 2026-12-23 (evening).
