@@ -31,6 +31,7 @@ set(CELLBREAK_VERSION_STRING "${PROJECT_VERSION}")
 
 add_subdirectory(meshes)
 add_subdirectory(dem)
+add_subdirectory(limit)
 if(CELLBREAK_BUILD_FEM)
   add_subdirectory(fem)
 endif()

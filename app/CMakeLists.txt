@@ -7,7 +7,7 @@ target_link_libraries(cellbreak_cli PUBLIC cellbreak_meshes CLI11::CLI11 PRIVATE
 cellbreak_warnings(cellbreak_cli)
 
 # Subcommands of the solver and analysis modules: <module>_command.cpp links cellbreak_<module>.
-foreach(module dem fem compare)
+foreach(module dem fem compare limit)
   if(module STREQUAL "fem" AND NOT CELLBREAK_BUILD_FEM)
     continue()
   endif()

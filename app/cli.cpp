@@ -18,6 +18,9 @@ void add_all_commands(CLI::App& app, int& status) {
 #ifdef CELLBREAK_HAVE_FEM_COMMAND
   add_fem_command(app, status);
 #endif
+#ifdef CELLBREAK_HAVE_LIMIT_COMMAND
+  add_limit_command(app, status);
+#endif
 #ifdef CELLBREAK_HAVE_COMPARE_COMMAND
   add_compare_commands(app, status);
 #endif

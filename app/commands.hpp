@@ -13,6 +13,7 @@ namespace cellbreak::app {
 void add_sample_command(CLI::App& app, int& status);
 void add_dem_command(CLI::App& app, int& status);
 void add_fem_command(CLI::App& app, int& status);
+void add_limit_command(CLI::App& app, int& status);
 // compare, campaign and validate
 void add_compare_commands(CLI::App& app, int& status);
 

@@ -17,6 +17,7 @@ add_library(cellbreak_compare
   src/campaign_analysis.cpp
   src/campaign_curves.cpp
   src/campaign_verdicts.cpp
+  src/limit_referee.cpp
   src/rigid_limit.cpp
   src/paper_observations.cpp
   src/reproduction_table.cpp

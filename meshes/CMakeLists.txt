@@ -10,6 +10,8 @@ add_library(cellbreak_meshes
   src/quantity_range.cpp
   src/result.cpp
   src/result_io.cpp
+  src/limit_result_io.cpp
+  src/platen_contact_set.cpp
   src/fragments.cpp
   src/failure_monitor.cpp
   src/sample_fingerprint.cpp

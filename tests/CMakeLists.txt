@@ -11,7 +11,7 @@ function(cellbreak_add_test name)
     PROPERTIES ENVIRONMENT "CELLBREAK_EXE=$<TARGET_FILE:cellbreak>" DISCOVERY_TIMEOUT 60)
 endfunction()
 
-foreach(module meshes dem fem compare app)
+foreach(module meshes dem fem limit compare app)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
     if(NOT module STREQUAL "fem" OR CELLBREAK_BUILD_FEM)
       add_subdirectory(${module})

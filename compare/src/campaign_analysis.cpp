@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cellbreak/compare/campaign_runner.hpp"
+#include "cellbreak/compare/limit_referee.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 
 namespace cellbreak::compare {
@@ -47,6 +48,8 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
     r.curve_csv = relative_to_root(dir, result.curve_csv, root);
     r.bond_states.reserve(result.bonds.size());
     for (const auto& bond : result.bonds) r.bond_states.push_back(bond.state);
+    r.limit = load_run_limit(dir, run_directory(root, job.run), r.analysis.sigma_yy_over_cn,
+                             r.analysis.peak_found);
     r.ok = true;
   } catch (const std::exception& e) {
     r.error = e.what();
@@ -76,6 +79,7 @@ CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> 
   s.fem_sweep = fem_sweep(spec, s.runs);
   add_cross_method_metrics(s);
   add_verdicts(s);
+  add_limit_referee(s);
   s.observations = paper_observations(s);
   s.reproduction = reproduction_rows(s);
   return s;

@@ -100,6 +100,7 @@ class CampaignExecution {
     const auto start = std::chrono::steady_clock::now();
 
     StepError outcome = ensure_sample(job.run, run_dir);
+    double limit_timeout = 0.0;  // > 0: the run recorded platen contacts
     fs::path input = run_dir / "sample.json";
     if (outcome.ok && job.method == "fem" && job.young_over_cn > 0) {
       input = run_dir / fmt::format("sample_ecn_{}.json", job.young_over_cn);
@@ -116,19 +117,31 @@ class CampaignExecution {
       argv.insert(argv.end(), step.args.begin(), step.args.end());
       outcome =
           run_step(argv, partial / "stdout.log", partial / "stderr.log", step.timeout_seconds);
+      bool has_contacts = false;
       if (outcome.ok) {
         try {
-          (void)meshes::read_result(partial / "result.json");
+          has_contacts = !meshes::read_result(partial / "result.json").platen_contacts.empty();
         } catch (const std::exception& e) {
           outcome = {false, fmt::format("unreadable result.json: {}", e.what()), 0, 0, false};
         }
       }
+      limit_timeout = has_contacts ? step.timeout_seconds : 0.0;
     } else {
       outcome.error = "sample: " + outcome.error;
     }
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     fs::rename(partial, job_dir);
+    // The limit load of the run's own platen contacts (docs/limit.md), in the finished run's
+    // directory before done.json: part of the job, but its failure is the limit's, reported by
+    // the analysis, not the run's.
+    if (outcome.ok && limit_timeout > 0.0) {
+      const fs::path limit_dir = job_dir / kRunLimitDirectory;
+      fs::create_directories(limit_dir);
+      (void)run_step({options_.executable.string(), "limit", input.string(), "--contacts",
+                      job_dir.string(), "-o", limit_dir.string()},
+                     limit_dir / "stdout.log", limit_dir / "stderr.log", limit_timeout);
+    }
     json done{{"status", outcome.ok ? "ok" : "failed"},
               {"method", job.method},
               {"run", run_label(job.run)},
@@ -223,6 +236,7 @@ class CampaignExecution {
       try {
         (void)meshes::read_sample(tmp / "sample.json");
         if (fs::exists(tmp / "sample.vtp")) fs::rename(tmp / "sample.vtp", run_dir / "sample.vtp");
+        initial_limit(tmp, run_dir);
         fs::rename(tmp / "sample.json", target);  // last: its presence marks the sample done
       } catch (const std::exception& x) {
         e = {false, x.what(), 0, 0, false};
@@ -234,6 +248,20 @@ class CampaignExecution {
       sample_failures_[run_label(run)] = e;
     }
     return e;
+  }
+
+  // The limit load of the sample's initial platen contacts, once per sample, made beside it in
+  // the sample's private directory and moved into the run directory before the sample (whose
+  // arrival marks both done). A failure leaves the limit's logs and no result.json.
+  void initial_limit(const fs::path& tmp, const fs::path& run_dir) {
+    const fs::path limit_dir = tmp / kInitialLimitDirectory;
+    fs::create_directories(limit_dir);
+    (void)run_step({options_.executable.string(), "limit", (tmp / "sample.json").string(), "-o",
+                    limit_dir.string()},
+                   limit_dir / "stdout.log", limit_dir / "stderr.log",
+                   spec_.sample.timeout_seconds);
+    fs::remove_all(run_dir / kInitialLimitDirectory);
+    fs::rename(limit_dir, run_dir / kInitialLimitDirectory);
   }
 
   const CampaignSpec& spec_;

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "cellbreak/compare/limit_referee.hpp"
+
 namespace cellbreak::compare {
 
 namespace {
@@ -224,6 +226,39 @@ PlotFigure ratio_limit_figure(const CampaignSummary& s) {
   return f;
 }
 
+// The referee: each method's Fc over the limit load of its own platen contacts against theta
+// (mean +- std over configurations), per eta; 1 and each method's tolerance above it.
+PlotFigure limit_ratio_figure(const CampaignSummary& s) {
+  PlotFigure f{"strength_over_limit_load",
+               "Fc / F_limit (own platen contacts); lines: 1 and 1 + each method's tolerance",
+               "loading angle theta (deg)",
+               "Fc / F_limit",
+               false,
+               {}};
+  for (const std::string& method : s.spec.methods) {
+    for (double eta : s.spec.eta) {
+      PlotSeries series{fmt::format("{} eta {}", method, eta), "yerrorlines", {}, {}, {}, {}, {}};
+      for (const LimitRefereePoint& p : s.limit_referee) {
+        const auto it = p.fc_over_limit.find(method);
+        if (p.eta != eta || it == p.fc_over_limit.end() || !std::isfinite(it->second.mean)) {
+          continue;
+        }
+        series.x.push_back(p.theta_deg);
+        series.y.push_back(it->second.mean);
+        series.err.push_back(std::isfinite(it->second.std) ? it->second.std : 0.0);
+      }
+      if (!series.x.empty()) f.series.push_back(series);
+    }
+  }
+  const double x0 = s.spec.theta_deg.front(), x1 = s.spec.theta_deg.back();
+  f.series.push_back({"1", "lines", {x0, x1}, {1.0, 1.0}, {}, {}, {}});
+  for (const std::string& method : s.spec.methods) {
+    const double t = 1.0 + limit_excess_tolerance(method);
+    f.series.push_back({"1 + " + method + " tolerance", "lines", {x0, x1}, {t, t}, {}, {}, {}});
+  }
+  return f;
+}
+
 // The paper's insets: Pc(Theta') at the first and last angle, configuration 0.
 PlotFigure p_c_figure(const CampaignSummary& s) {
   PlotFigure f{"p_c_distribution",
@@ -333,6 +368,7 @@ std::vector<PlotFigure> report_figures(const CampaignSummary& s) {
   if (!s.spec.fem_young_over_cn.empty() && !s.strength_ratio_limit.empty()) {
     figs.push_back(ratio_limit_figure(s));
   }
+  if (!s.limit_referee.empty()) figs.push_back(limit_ratio_figure(s));
   add_per_theta_figures(s, figs);
   figs.push_back(p_c_figure(s));
   figs.push_back(micro_model_figure(s));

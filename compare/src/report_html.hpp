@@ -43,6 +43,12 @@ std::string sweep_table(const CampaignSummary& summary);
 // the fit's slope, the next pair's limit, the uncertainty, the observed order, the value
 // judged and the verdict.
 std::string ratio_limit_table(const CampaignSummary& summary);
+// The limit-load referee per (eta, theta): each method's Fc / F_limit with its own platen
+// contacts and with the initial ones, the runs above their limit, the method farther from it.
+std::string limit_referee_table(const CampaignSummary& summary);
+// The referee's word on one (eta, theta): the method farther from its limit load, or "".
+const LimitRefereePoint* find_limit_referee(const CampaignSummary& summary, double eta,
+                                            double theta_deg);
 // Thumbnails of configuration 0 at the failure state, DEM and FEM side by side.
 std::string crack_patterns(const CampaignSummary& summary, const std::filesystem::path& root);
 // Every run with its failure criterion, stop reason, numbers and links; a sample's force

@@ -5,6 +5,7 @@
 
 #include "cellbreak/compare/crack_pattern_svg.hpp"
 #include "cellbreak/compare/force_curves.hpp"
+#include "cellbreak/compare/limit_referee.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "report_html.hpp"
 
@@ -158,13 +159,55 @@ std::string sweep_table(const CampaignSummary& s) {
   return h + "</table>\n";
 }
 
+const LimitRefereePoint* find_limit_referee(const CampaignSummary& s, double eta,
+                                            double theta_deg) {
+  for (const LimitRefereePoint& p : s.limit_referee) {
+    if (p.eta == eta && p.theta_deg == theta_deg) return &p;
+  }
+  return nullptr;
+}
+
+std::string limit_referee_table(const CampaignSummary& s) {
+  if (s.limit_referee.empty()) return "<p>no limit loads in this campaign</p>\n";
+  std::string h = "<table class=\"verdicts\"><tr><th>eta</th><th>theta</th>";
+  for (const std::string& m : s.spec.methods) {
+    h += fmt::format(
+        "<th>{0} Fc/F_limit (own contacts)</th><th>{0} Fc/F_limit (initial contacts)</th>"
+        "<th>{0} runs above (tolerance {1:g} %)</th>",
+        m, 100.0 * limit_excess_tolerance(m));
+  }
+  h += "<th>farther from its limit load</th></tr>\n";
+  const auto mean_std = [](const Stats& st) {
+    return st.n > 1 ? fmt::format("{} &plusmn; {}", number(st.mean, 4), number(st.std, 2))
+                    : number(st.mean, 4);
+  };
+  for (const LimitRefereePoint& p : s.limit_referee) {
+    int above = 0;
+    for (const auto& [m, n] : p.above) above += n;
+    h += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td>", above == 0 ? "pass" : "fail", p.eta,
+                     p.theta_deg);
+    for (const std::string& m : s.spec.methods) {
+      const auto own = p.fc_over_limit.find(m);
+      if (own == p.fc_over_limit.end()) {
+        h += "<td>&ndash;</td><td>&ndash;</td><td>&ndash;</td>";
+        continue;
+      }
+      h += fmt::format("<td>{}</td><td>{}</td><td>{}</td>", mean_std(own->second),
+                       mean_std(p.fc_over_initial_limit.at(m)), p.above.at(m));
+    }
+    h += fmt::format("<td>{}</td></tr>\n", p.farther.empty() ? "&ndash;" : p.farther);
+  }
+  return h + "</table>\n";
+}
+
 std::string ratio_limit_table(const CampaignSummary& s) {
   if (s.strength_ratio_limit.empty()) return "<p>one method only: no cross-method ratio</p>\n";
   const double tol = s.spec.tolerances.strength_ratio;
   std::string h = "<table class=\"verdicts\"><tr><th>eta</th><th>theta</th>";
   for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>FEM/DEM at E/Cn = {}</th>", v);
   h += "<th>r&infin; (two stiffest)</th><th>slope a</th><th>r&infin; (next pair)</th>"
-       "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>verdict</th></tr>\n";
+       "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>farther from its limit "
+       "load</th><th>verdict</th></tr>\n";
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
     bool passed = verdict("", "", l.judged, 1.0, tol).passed;
     if (l.fit.has_uncertainty())
@@ -181,11 +224,15 @@ std::string ratio_limit_table(const CampaignSummary& s) {
                                        ? fmt::format("E/Cn = {} (no limit)", l.judged_young_over_cn)
                                        : std::string("sample's E (no limit)"))
                                 : std::string("nothing (no limit)");
+    const LimitRefereePoint* referee = find_limit_referee(s, l.eta, l.theta_deg);
+    const std::string farther =
+        referee != nullptr && !referee->farther.empty() ? referee->farther : std::string("&ndash;");
     h += fmt::format(
-        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}</td>"
+        "<td>{}</td></tr>\n",
         number(l.fit.limit, 4), number(l.fit.slope, 4), number(l.fit.next_pair_limit, 4),
         number(l.fit.uncertainty, 3), number(l.fit.observed_order, 3), judged, number(l.judged, 4),
-        passed ? "pass" : "FAIL");
+        farther, passed ? "pass" : "FAIL");
   }
   return h + "</table>\n";
 }
@@ -225,15 +272,30 @@ std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
   return h + "</table>\n";
 }
 
+namespace {
+
+// Fc / F_limit of a run with its own and its sample's initial contacts, or why there is none.
+std::string limit_cell(const RunLimit& l) {
+  const auto one = [](double ratio, const std::string& status, int contacts) {
+    if (std::isfinite(ratio)) return fmt::format("{} ({} contacts)", number(ratio, 4), contacts);
+    return escape(status);
+  };
+  return one(l.fc_over_limit, l.status, l.contacts) + "; " +
+         one(l.fc_over_initial_limit, l.initial_status, l.initial_contacts);
+}
+
+}  // namespace
+
 std::string runs_table(const CampaignSummary& s, const std::string& force_curve_dir,
                        const fs::path& report_dir) {
   std::string h =
       "<table><tr><th>job</th><th>failure</th><th>sigma_yy/Cn</th><th>sigma_c/Cn</th><th>Z*</th>"
       "<th>a'_c</th><th>a'_l</th><th>a'_fn</th><th>a'_ft</th><th>A</th><th>sigma^th/Cn</th>"
-      "<th>(1/V) sum f l / Cn</th><th>energy/(2 gamma B)</th><th>files</th></tr>\n";
+      "<th>(1/V) sum f l / Cn</th><th>energy/(2 gamma B)</th><th>Fc/F_limit (own; initial "
+      "contacts)</th><th>files</th></tr>\n";
   for (const LoadedRun& r : s.runs) {
     if (!r.ok) {
-      h += fmt::format("<tr class=\"fail\"><td>{}</td><td colspan=\"13\">failed</td></tr>\n",
+      h += fmt::format("<tr class=\"fail\"><td>{}</td><td colspan=\"14\">failed</td></tr>\n",
                        escape(r.label));
       continue;
     }
@@ -247,13 +309,15 @@ std::string runs_table(const CampaignSummary& s, const std::string& force_curve_
     if (!r.pvd.empty()) files += fmt::format(" {}", link(fmt::format("../{}", r.pvd), ".pvd"));
     h += fmt::format(
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "</tr>\n",
         escape(r.label), escape(r.criterion + " (" + r.stop_reason + ")"),
         number(a.sigma_yy_over_cn), number(a.sigma_c_over_cn), number(a.coordination),
         number(a.anisotropies.contacts.a), number(a.anisotropies.length.a),
         number(a.anisotropies.normal_force.a), number(a.anisotropies.tangential_force.a),
         number(a.model.anisotropy_term), number(a.sigma_th_yy_over_cn),
-        number(a.sigma_exact_yy_over_cn), number(a.fragmentation_energy_over_gc_b), files);
+        number(a.sigma_exact_yy_over_cn), number(a.fragmentation_energy_over_gc_b),
+        limit_cell(r.limit), files);
   }
   return h + "</table>\n";
 }

@@ -88,6 +88,11 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
        "(rigid cells, the DEM's problem; first-order Richardson extrapolation in Cn/E from the "
        "two stiffest E/Cn, uncertainty: the next pair's extrapolation)</h2>\n";
   h += html::ratio_limit_table(s);
+  h += "<h2 id=\"limit-loads\">Referee: each run's Fc over its rigid-plastic limit load (the "
+       "largest platen force statically admissible with rigid cells and the law's caps, for the "
+       "platen contacts the run recorded at Fc and for the sample's initial contacts; exact for "
+       "the plateau law, an upper bound for mohr-brittle)</h2>\n";
+  h += html::limit_referee_table(s);
   h += "<h2 id=\"ratio-map\">FEM/DEM strength ratio map at the first E/Cn (information: "
        "finite E/Cn; rows eta, columns theta)</h2>\n";
   h += html::ratio_map(s);

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "cellbreak/compare/campaign_analysis.hpp"
+#include "cellbreak/compare/limit_referee.hpp"
 
 namespace cellbreak::compare {
 
@@ -71,6 +72,48 @@ json to_json(const LoadedRun& r) {
     j["stop_reason"] = r.stop_reason;
     j["failure_step"] = r.failure_step;
     j["analysis"] = run_analysis_to_json(r.analysis, false);  // bins: report/angular/
+    const RunLimit& l = r.limit;
+    j["limit"] = {{"status", l.status},
+                  {"sigma_yy_over_cn", number_or_null(l.sigma_yy_over_cn)},
+                  {"contacts", l.contacts},
+                  {"initial_status", l.initial_status},
+                  {"initial_sigma_yy_over_cn", number_or_null(l.initial_sigma_yy_over_cn)},
+                  {"initial_contacts", l.initial_contacts},
+                  {"fc_over_limit", number_or_null(l.fc_over_limit)},
+                  {"fc_over_initial_limit", number_or_null(l.fc_over_initial_limit)}};
+  }
+  return j;
+}
+
+json to_json(const LimitRefereePoint& p) {
+  json j{{"eta", p.eta}, {"theta_deg", p.theta_deg}, {"farther", p.farther}};
+  for (const auto& [method, stats] : p.fc_over_limit) {
+    j[method] = {{"fc_over_limit", to_json(stats)},
+                 {"fc_over_initial_limit", to_json(p.fc_over_initial_limit.at(method))},
+                 {"above", p.above.at(method)}};
+  }
+  return j;
+}
+
+// Per method: the runs with a failure and a limit load, and those above it (limit_referee.hpp).
+json limit_counts_json(const CampaignSummary& s) {
+  json j = json::object();
+  for (const std::string& method : s.spec.methods) {
+    int with_limit = 0, without_limit = 0, above = 0, unbounded = 0;
+    for (const LoadedRun& r : s.runs) {
+      if (!r.ok || r.job.method != method || !r.job.primary) continue;
+      with_limit += std::isfinite(r.limit.fc_over_limit) ? 1 : 0;
+      without_limit += r.analysis.peak_found && !std::isfinite(r.limit.fc_over_limit) ? 1 : 0;
+      unbounded += r.limit.status == "unbounded" ? 1 : 0;
+    }
+    for (const LimitRefereePoint& p : s.limit_referee) {
+      if (auto it = p.above.find(method); it != p.above.end()) above += it->second;
+    }
+    j[method] = {{"runs_with_limit", with_limit},
+                 {"runs_without_limit", without_limit},
+                 {"unbounded", unbounded},
+                 {"above_limit", above},
+                 {"tolerance", limit_excess_tolerance(method)}};
   }
   return j;
 }
@@ -210,6 +253,9 @@ json summary_to_json(const CampaignSummary& s) {
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits.push_back(to_json(l));
   j["strength_ratio_limit"] = limits;
   j["headline"] = headline_json(s);
+  j["limit_referee"] = json::array();
+  for (const LimitRefereePoint& p : s.limit_referee) j["limit_referee"].push_back(to_json(p));
+  j["counts"]["limit"] = limit_counts_json(s);
   j["verdicts"] = json::array();
   for (const Verdict& v : s.verdicts) j["verdicts"].push_back(to_json(v));
   j["all_passed"] = s.all_passed;

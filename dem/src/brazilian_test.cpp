@@ -465,6 +465,7 @@ meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::strin
   r.energies = to_energies(last.energies);
   r.energies_at_peak = to_energies(peak.energies);
   r.bonds = bond_results(sample, peak, step_carried);
+  r.platen_contacts = peak.platen_contacts;
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/dem.pvd";
   if (settings.write_files) {

@@ -1,8 +1,44 @@
 #include "cellbreak/dem/frame.hpp"
 
+#include <algorithm>
+
 #include "cellbreak/meshes/bond_force.hpp"
 
 namespace cellbreak::dem {
+
+std::vector<meshes::PlatenContact> platen_contacts(const Simulation& sim) {
+  const Bodies& b = sim.bodies();
+  const double h = sim.settings().time_step;
+  std::vector<meshes::PlatenContact> out;
+  for (const meshes::Platen platen : {meshes::Platen::kBottom, meshes::Platen::kTop}) {
+    const bool bottom = platen == meshes::Platen::kBottom;
+    const int platen_body = bottom ? b.bottom_platen() : b.top_platen();
+    for (const Interaction& k : sim.interactions()) {
+      if (k.law != PointLaw::kContact || !k.active) continue;
+      if ((bottom ? k.a : k.b) != platen_body) continue;
+      const int cell = bottom ? k.b : k.a;
+      const int local = bottom ? k.feature_b : k.feature_a;
+      // The impulse acts on b along n and t = (-n_y, n_x); a cell on the top platen is a.
+      const double sign = bottom ? 1.0 : -1.0;
+      meshes::PlatenContact c;
+      c.platen = platen;
+      c.cell = cell;
+      c.vertex = b.vertex_id[static_cast<std::size_t>(b.vertex_begin[cell] + local)];
+      c.position = {k.px, k.py};
+      c.force = {sign * (k.r_n * k.nx - k.r_t * k.ny) / h,
+                 sign * (k.r_n * k.ny + k.r_t * k.nx) / h};
+      out.push_back(c);
+    }
+  }
+  // The records come in sweep order; the file lists them in a fixed order of their own.
+  std::sort(out.begin(), out.end(),
+            [](const meshes::PlatenContact& p, const meshes::PlatenContact& q) {
+              if (p.platen != q.platen) return p.platen == meshes::Platen::kBottom;
+              if (p.cell != q.cell) return p.cell < q.cell;
+              return p.vertex < q.vertex;
+            });
+  return out;
+}
 
 Frame make_frame(const Simulation& sim, const StepReport& report, double load, double displacement,
                  const std::vector<int>& fragment_of_cell) {
@@ -50,6 +86,7 @@ Frame make_frame(const Simulation& sim, const StepReport& report, double load, d
     bf.f_t = c.f_t;
   }
   f.fragment = fragment_of_cell;
+  f.platen_contacts = platen_contacts(sim);
   return f;
 }
 

@@ -302,6 +302,10 @@ class BrazilianRun {
     result.energies_at_peak = peak_energies_;
     // bond_results: force on cell j by cell i and its f_n, f_t (meshes/bond_force.hpp).
     result.bonds = model_.bond_results(sample_.bonds.size());
+    // The peak state's platen contacts at the sample's vertices (a node inside a boundary edge
+    // goes to both ends), for the limit load of this run's contact set (docs/limit.md).
+    result.platen_contacts = meshes::contacts_at_vertices(sample_, model_.platen_touching_points(),
+                                                          1e-9 * sample_.diameter);
     std::vector<meshes::Vec2> centroids;
     for (std::size_t c = 0; c < sample_.cells.size(); ++c)
       centroids.push_back(meshes::centroid(meshes::cell_polygon(sample_, static_cast<int>(c))));

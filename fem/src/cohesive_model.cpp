@@ -357,6 +357,11 @@ double CohesiveModel::lateral_expansion() const {
 std::array<double, 2> CohesiveModel::platen_forces() const {
   return impl_->platen_loading ? impl_->platens->forces() : std::array<double, 2>{0.0, 0.0};
 }
+std::vector<meshes::PlatenPointForce> CohesiveModel::platen_touching_points() const {
+  const Impl& m = *impl_;
+  if (!m.platen_loading) return {};
+  return m.platens->touching_points(m.discretisation, m.u, m.lambda);
+}
 InterfaceTotals CohesiveModel::interface_totals() const {
   return impl_->interfaces->totals();
 }

@@ -14,6 +14,7 @@
 
 #include "cellbreak/fem/fem_parameters.hpp"
 #include "cellbreak/fem/interface_law.hpp"
+#include "cellbreak/meshes/platen_contact_set.hpp"
 #include "cellbreak/meshes/quad_mesh.hpp"
 #include "cellbreak/meshes/result.hpp"
 #include "cellbreak/meshes/sample.hpp"
@@ -128,6 +129,8 @@ class CohesiveModel {
   double lambda() const;
   double lateral_expansion() const;             // u_x(right) - u_x(left) on the horizontal diameter
   std::array<double, 2> platen_forces() const;  // {top, bottom}, N, compression > 0
+  // The boundary points pressed against a platen in the current state (none without platens).
+  std::vector<meshes::PlatenPointForce> platen_touching_points() const;
   InterfaceTotals interface_totals() const;
   // The step being solved (call after a converged solve, before commit or revert).
   InterfaceStepMeasure interface_step_measure() const;

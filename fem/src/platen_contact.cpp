@@ -197,6 +197,40 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
   if (update && any_change) system.note_tangent_change();
 }
 
+std::vector<meshes::PlatenPointForce> PlatenContact::touching_points(const Discretisation& d,
+                                                                     const Vector<double>& u,
+                                                                     double lambda) const {
+  const unsigned int nq = d.face_quadrature.size();
+  const PlatenLaw law{penalty_, friction_, symmetric_tangent_};
+  FEFaceValues<2> boundary(d.mapping, d.fe, d.face_quadrature,
+                           update_values | update_quadrature_points);
+  std::vector<Vector<double>> values(nq, Vector<double>(2));
+  const double top = top_ - lambda;
+  std::vector<meshes::PlatenPointForce> out;
+  for (std::size_t f = 0; f < outer_.size(); ++f) {
+    const auto& face = outer_[f];
+    boundary.reinit(face.cell, face.face);
+    boundary.get_function_values(u, values);
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t k = f * nq + q;
+      const Point<2> x = boundary.quadrature_point(q);
+      const double gap =
+          face.platen > 0 ? top - (x[1] + values[q][1]) : x[1] + values[q][1] - bottom_;
+      if (gap > 0.0) continue;
+      PlatenPoint point;
+      PlatenForce force;
+      platen_point(law, face.platen, gap, values[q][0], committed_[k], previous_[k], 0.0, false,
+                   point, force);
+      const double jxw = weight_[k];
+      out.push_back({face.platen > 0 ? meshes::Platen::kTop : meshes::Platen::kBottom,
+                     static_cast<int>(face.cell->material_id()),
+                     {x[0], x[1]},
+                     {point.shear * jxw, force.fy * jxw}});
+    }
+  }
+  return out;
+}
+
 // Platen friction of the step, backward Euler: the sliding shear mu p times the move of the
 // slip reference (zero when the point sticks; p = 0 when it is open).
 void PlatenContact::commit(double& work) {

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "cellbreak/fem/interface_law.hpp"
+#include "cellbreak/meshes/platen_contact_set.hpp"
 #include "discretisation.hpp"
 #include "face_pairs.hpp"
 #include "linear_system.hpp"
@@ -47,6 +48,11 @@ class PlatenContact {
   // Accepts the trial state; adds the step's frictional work (J) to `work`.
   void commit(double& work);
   std::vector<double> slips() const;  // committed
+  // The points that touch a platen in the state (u, lambda) with the committed slips, and
+  // their forces: the contact set result.json records (docs/fem.md, "Platens and control").
+  std::vector<meshes::PlatenPointForce> touching_points(const Discretisation& d,
+                                                        const dealii::Vector<double>& u,
+                                                        double lambda) const;
   void restore_slips(const std::vector<double>& slips);
 
  private:

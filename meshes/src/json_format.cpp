@@ -144,15 +144,24 @@ bool Object::boolean(const std::string& key) const {
 }
 
 void require_format(const Object& root, const std::string& format, std::int64_t version) {
+  require_format(root, format, version, version);
+}
+
+std::int64_t require_format(const Object& root, const std::string& format, std::int64_t oldest,
+                            std::int64_t newest) {
   const std::string found = root.string("format");
   if (found != format) {
     root.fail("format", "unknown format '" + found + "' (expected '" + format + "')");
   }
   const std::int64_t v = root.integer("version");
-  if (v != version) {
-    root.fail("version", "unsupported version " + std::to_string(v) + " (this build reads " +
-                             std::to_string(version) + ")");
+  if (v < oldest || v > newest) {
+    const std::string reads = oldest == newest
+                                  ? std::to_string(newest)
+                                  : std::to_string(oldest) + " to " + std::to_string(newest);
+    root.fail("version",
+              "unsupported version " + std::to_string(v) + " (this build reads " + reads + ")");
   }
+  return v;
 }
 
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,

@@ -53,6 +53,9 @@ class Object {
 
 // Checks the document's "format" and "version" fields against what this build reads.
 void require_format(const Object& root, const std::string& format, std::int64_t version);
+// The same for a reader of versions oldest..newest; returns the document's version.
+std::int64_t require_format(const Object& root, const std::string& format, std::int64_t oldest,
+                            std::int64_t newest);
 
 // Element access with the path "field[i]" in errors.
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,

@@ -48,6 +48,16 @@ FailureCriterion failure_criterion_from_string(const std::string& text, const st
                    "' (none, split, equilibrium-lost)");
 }
 
+const char* to_string(Platen platen) {
+  return platen == Platen::kTop ? "top" : "bottom";
+}
+
+Platen platen_from_string(const std::string& text, const std::string& source) {
+  if (text == "bottom") return Platen::kBottom;
+  if (text == "top") return Platen::kTop;
+  throw InputError(source + ": unknown platen '" + text + "' (bottom, top)");
+}
+
 const char* to_string(StopReason reason) {
   switch (reason) {
     case StopReason::kFailed:

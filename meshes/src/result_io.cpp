@@ -119,6 +119,17 @@ std::string result_to_json_text(const Result& r) {
     bonds.push_back(std::move(jb));
   }
   doc["bonds"] = std::move(bonds);
+  Ordered contacts = Ordered::array();
+  for (const PlatenContact& c : r.platen_contacts) {
+    Ordered jc;
+    jc["platen"] = to_string(c.platen);
+    jc["vertex"] = c.vertex;
+    jc["cell"] = c.cell;
+    jc["position"] = vec_json(c.position);
+    jc["force"] = vec_json(c.force);
+    contacts.push_back(std::move(jc));
+  }
+  doc["platen_contacts"] = std::move(contacts);
   doc["curve_csv"] = r.curve_csv;
   doc["pvd"] = r.pvd;
   return json_format::dump(doc);
@@ -127,7 +138,8 @@ std::string result_to_json_text(const Result& r) {
 Result result_from_json_text(const std::string& text, const std::string& source) {
   const nlohmann::json doc = json_format::parse(text, source);
   const Object root(doc, source, "");
-  json_format::require_format(root, kResultFormat, kResultVersion);
+  const std::int64_t version =
+      json_format::require_format(root, kResultFormat, kResultOldestVersion, kResultVersion);
   Result r;
   r.method = root.string("method");
   if (r.method != "dem" && r.method != "fem") root.fail("method", "expected 'dem' or 'fem'");
@@ -212,6 +224,21 @@ Result result_from_json_text(const std::string& text, const std::string& source)
     b.broke_at_load = jb.number("broke_at_load");
     b.break_mode = jb.string("break_mode");
     r.bonds.push_back(std::move(b));
+  }
+  if (version >= 3) {
+    const auto& contacts = root.array("platen_contacts");
+    for (std::size_t k = 0; k < contacts.size(); ++k) {
+      const Object jc(contacts[k], source, "platen_contacts[" + std::to_string(k) + "]");
+      PlatenContact c;
+      c.platen = platen_from_string(jc.string("platen"), source + ": " + jc.field("platen"));
+      c.vertex = static_cast<int>(jc.integer("vertex"));
+      c.cell = static_cast<int>(jc.integer("cell"));
+      if (c.cell < 0 || c.cell >= r.sample.n_cells) jc.fail("cell", "not a cell of the sample");
+      if (c.vertex < 0) jc.fail("vertex", "expected a vertex index >= 0");
+      c.position = read_vec(jc, "position");
+      c.force = read_vec(jc, "force");
+      r.platen_contacts.push_back(c);
+    }
   }
   r.curve_csv = root.string("curve_csv");
   r.pvd = root.string("pvd");

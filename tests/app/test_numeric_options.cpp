@@ -119,7 +119,7 @@ class NumericOptions : public ::testing::Test {
   // The command's required arguments, its output under `out`.
   std::vector<std::string> arguments(const std::string& command, const fs::path& out) const {
     if (command == "sample") return {command, "-o", (out / "s.json").string()};
-    if (command == "dem" || command == "fem")
+    if (command == "dem" || command == "fem" || command == "limit")
       return {command, (dir_ / "s.json").string(), "-o", out.string()};
     if (command == "compare")
       return {command,
@@ -154,8 +154,8 @@ TEST(NumericOptionsCoverage, EverySubcommandIsTested) {
   app::add_all_commands(app, status);
   std::set<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.insert(sub->get_name());
-  const std::set<std::string> tested = {"sample",   "dem",      "fem",   "compare",
-                                        "campaign", "validate", "report"};
+  const std::set<std::string> tested = {"sample",  "dem",      "fem",      "limit",
+                                        "compare", "campaign", "validate", "report"};
   for (const std::string& name : names) EXPECT_TRUE(tested.contains(name)) << name;
 }
 
@@ -170,6 +170,9 @@ TEST_F(NumericOptions, Fem) {
   check_command("fem");
 }
 #endif
+TEST_F(NumericOptions, Limit) {
+  check_command("limit");
+}
 TEST_F(NumericOptions, Compare) {
   check_command("compare");
 }

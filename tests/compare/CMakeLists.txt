@@ -2,6 +2,7 @@ cellbreak_add_test(compare_analysis_tests
   SOURCES anisotropy_tensors_test.cpp micro_stress_model_test.cpp weibull_fit_test.cpp
           critical_angle_test.cpp rigid_limit_test.cpp strength_ratio_limit_test.cpp
           fem_subset_test.cpp reproduction_table_test.cpp results_paper_test.cpp
+          limit_referee_test.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_analysis_tests PRIVATE
   CELLBREAK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

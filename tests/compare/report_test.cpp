@@ -140,7 +140,8 @@ TEST_F(Report, SummaryNumbersFollowTheSyntheticRuns) {
     if (v["check"].get<std::string>().find("Hiramatsu") != std::string::npos) ++hiramatsu_checks;
   }
   EXPECT_EQ(hiramatsu_checks, 2);
-  EXPECT_EQ(s["verdicts"].size(), 14u + 1u + 2u);  // ratios, theta_c (eta 2), Hiramatsu
+  // ratios, theta_c (eta 2), Hiramatsu, and the limit referee's check per method
+  EXPECT_EQ(s["verdicts"].size(), 14u + 1u + 2u + 2u);
   // No E/Cn sweep: each ratio verdict is on the one FEM run at the sample's E, "no limit".
   for (const auto& l : s["strength_ratio_limit"]) {
     EXPECT_EQ(l["basis"], "one E/Cn");

@@ -39,6 +39,8 @@ Result example_result() {
     br.length = b.length;
     r.bonds.push_back(br);
   }
+  r.platen_contacts = {{Platen::kBottom, 0, 0, {-0.0125, -0.0125}, {0.1, 7.0e5}},
+                       {Platen::kTop, 8, 3, {0.0125, 0.0125}, {-0.1, -7.0e5}}};
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/dem.pvd";
   return r;
@@ -59,6 +61,22 @@ TEST(ResultIo, RoundTripIsByteIdentical) {
   EXPECT_EQ(back.bonds[0].state, BondStateKind::kBroken);
   EXPECT_EQ(back.bonds[0].force.x, 1.0 / 7.0);
   EXPECT_EQ(back.solver_statistics.at("steps").get<int>(), 1234);
+  ASSERT_EQ(back.platen_contacts.size(), 2u);
+  EXPECT_EQ(back.platen_contacts[1].platen, Platen::kTop);
+  EXPECT_EQ(back.platen_contacts[1].vertex, 8);
+  EXPECT_EQ(back.platen_contacts[1].cell, 3);
+  EXPECT_EQ(back.platen_contacts[0].force.y, 7.0e5);
+}
+
+TEST(ResultIo, VersionTwoIsReadWithoutPlatenContacts) {
+  std::string text = result_to_json_text(example_result());
+  text.replace(text.find("\"version\": 3"), 12, "\"version\": 2");
+  const auto at = text.find("\"platen_contacts\"");
+  ASSERT_NE(at, std::string::npos);
+  const Result back = result_from_json_text(text, "r.json");  // the field is ignored
+  EXPECT_TRUE(back.platen_contacts.empty());
+  text.replace(text.find("\"version\": 2"), 12, "\"version\": 4");
+  EXPECT_THROW(result_from_json_text(text, "r.json"), InputError);
 }
 
 TEST(ResultIo, RejectsBadFields) {
@@ -84,6 +102,11 @@ TEST(ResultIo, RejectsBadFields) {
   EXPECT_NE(error_of(replaced("\"found\"", "\"lost\"")).find("peak.found: missing field"),
             std::string::npos);
   EXPECT_NE(error_of(text.substr(0, 100)).find("malformed JSON"), std::string::npos);
+  EXPECT_NE(error_of(replaced("\"platen\": \"top\"", "\"platen\": \"side\""))
+                .find("platen_contacts[1].platen"),
+            std::string::npos);
+  EXPECT_NE(error_of(replaced("\"cell\": 3", "\"cell\": 4")).find("platen_contacts[1].cell"),
+            std::string::npos);
 }
 
 }  // namespace

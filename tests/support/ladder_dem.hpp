@@ -13,24 +13,9 @@
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample.hpp"
+#include "ladder_samples.hpp"
 
 namespace cellbreak::testing {
-
-// Three squares [0, L] x [kL, (k+1)L], k = 0, 1, 2, bonded along y = L and y = 2L
-// (bond k joins cells k and k + 1, normal +y).
-inline meshes::Sample dem_column_sample(double side, const meshes::Material& material) {
-  meshes::Sample s;
-  s.diameter = 3 * side;
-  for (int k = 0; k <= 3; ++k) {
-    s.vertices.push_back({0, k * side});
-    s.vertices.push_back({side, k * side});
-  }
-  for (int k = 0; k < 3; ++k) s.cells.push_back({2 * k, 2 * k + 1, 2 * k + 3, 2 * k + 2});
-  // the shared edge runs from (L, (k+1)L) to (0, (k+1)L) counter-clockwise around cell k
-  for (int k = 0; k < 2; ++k) s.bonds.push_back({k, k + 1, 2 * k + 3, 2 * k + 2, side, {0, 1}});
-  s.material = material;
-  return s;
-}
 
 enum class ColumnLoading { kTension, kShear };
 

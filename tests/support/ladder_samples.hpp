@@ -1,7 +1,8 @@
-// The sample of the verification ladder's Brazilian rung (docs/verification-ladder.md): the
-// 4-gon "disk" standing on a vertex, cut in two by an inclined chord through its centre,
-// between frictionless platens; accepted by validate_sample, so both Brazilian drivers take
-// it. Header-only, used by the tests and by bench/bench_ladder.cpp.
+// The samples of the verification ladder (docs/verification-ladder.md): the column of three
+// square cells of rungs 1 and 2, and the Brazilian rung's 4-gon "disk" standing on a vertex,
+// cut in two by an inclined chord through its centre, between frictionless platens (accepted
+// by validate_sample, so both Brazilian drivers take it). Header-only, used by the tests and by
+// bench/bench_ladder.cpp.
 #pragma once
 
 #include <cmath>
@@ -9,6 +10,22 @@
 #include "cellbreak/meshes/sample.hpp"
 
 namespace cellbreak::testing {
+
+// Three squares [0, L] x [kL, (k+1)L], k = 0, 1, 2, bonded along y = L and y = 2L
+// (bond k joins cells k and k + 1, normal +y).
+inline meshes::Sample dem_column_sample(double side, const meshes::Material& material) {
+  meshes::Sample s;
+  s.diameter = 3 * side;
+  for (int k = 0; k <= 3; ++k) {
+    s.vertices.push_back({0, k * side});
+    s.vertices.push_back({side, k * side});
+  }
+  for (int k = 0; k < 3; ++k) s.cells.push_back({2 * k, 2 * k + 1, 2 * k + 3, 2 * k + 2});
+  // the shared edge runs from (L, (k+1)L) to (0, (k+1)L) counter-clockwise around cell k
+  for (int k = 0; k < 2; ++k) s.bonds.push_back({k, k + 1, 2 * k + 3, 2 * k + 2, side, {0, 1}});
+  s.material = material;
+  return s;
+}
 
 // The 4-gon "disk" standing on a vertex (a square with its diagonals along x and y, tips at
 // (0, -R), (R, 0), (0, R), (-R, 0), R = d / 2) cut by the chord through the centre at the

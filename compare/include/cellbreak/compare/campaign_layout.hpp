@@ -1,5 +1,5 @@
-// Where a campaign's runs live: DIR/eta_E/config_C/theta_T/{sample.json, dem/, fem/,
-// fem_ecn_V/} with E, C, T written in shortest decimal form, and the flat, ordered list
+// Where a campaign's runs live: DIR/eta_E/config_C/theta_T/{sample.json, limit_initial/, dem/,
+// fem/, fem_ecn_V/} with E, C, T written in shortest decimal form, and the flat, ordered list
 // of jobs (one per run and method, plus one per extra FEM E/Cn value). The order is fixed
 // (eta, configuration, theta, method), so job k is the same job for every process: ranks
 // partition the list by k mod R.
@@ -37,6 +37,12 @@ std::string run_label(const RunKey& run);  // "eta_3/config_0/theta_30"
 std::string job_label(const Job& job);
 std::vector<RunKey> campaign_runs(const CampaignSpec& spec);
 std::vector<Job> campaign_jobs(const CampaignSpec& spec);
+
+// The limit loads (docs/limit.md): of a run's own platen contacts, in the job's directory
+// (eta_E/config_C/theta_T/dem/limit/), and of the sample's initial contacts, beside the
+// sample (eta_E/config_C/theta_T/limit_initial/).
+inline constexpr const char* kRunLimitDirectory = "limit";
+inline constexpr const char* kInitialLimitDirectory = "limit_initial";
 
 // Marker of a finished job, written atomically as the job's last file.
 inline constexpr const char* kDoneMarker = "done.json";

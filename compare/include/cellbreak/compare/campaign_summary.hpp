@@ -35,6 +35,21 @@ struct Stats {
 // Over the finite values only.
 Stats stats_of(const std::vector<double>& values);
 
+// A run's limit loads (docs/limit.md): of the platen contacts it recorded at Fc, and of its
+// sample's initial contacts.
+struct RunLimit {
+  // "optimal", "unbounded" or "infeasible"; otherwise why there is none ("no platen contacts",
+  // "not computed", the limit's error).
+  std::string status = "not computed";
+  double sigma_yy_over_cn = kMissing;  // F_limit / (Cn d), when optimal
+  int contacts = 0;
+  std::string initial_status = "not computed";
+  double initial_sigma_yy_over_cn = kMissing;
+  int initial_contacts = 0;
+  double fc_over_limit = kMissing;  // the run's Fc over its own limit load (runs with a failure)
+  double fc_over_initial_limit = kMissing;
+};
+
 // One job of the campaign as found on disk.
 struct LoadedRun {
   Job job;
@@ -50,6 +65,7 @@ struct LoadedRun {
   std::string curve_csv;    // likewise
   // Bond states at the onset of failure (result.json's bonds), for the crack patterns.
   std::vector<meshes::BondStateKind> bond_states;
+  RunLimit limit;
 };
 
 // One loading angle of one (eta, method) curve: the spread over configurations of every
@@ -139,6 +155,19 @@ struct StrengthRatioLimit {
   double judged_young_over_cn = kMissing;  // with basis "one E/Cn" (0: the sample's E)
 };
 
+// The limit-load referee at one (eta, theta) (docs/limit.md, limit_referee.hpp): Fc / F_limit of
+// each method's primary runs over configurations, with its own contacts and with the initial
+// ones; the runs above their limit load by more than the method's measured tolerance; the
+// method whose mean is farther from 1.
+struct LimitRefereePoint {
+  double eta = 1;
+  double theta_deg = 0;
+  std::map<std::string, Stats> fc_over_limit;  // by method
+  std::map<std::string, Stats> fc_over_initial_limit;
+  std::map<std::string, int> above;  // runs above their own limit beyond the tolerance
+  std::string farther;               // "dem", "fem", or "" when a method has no ratio
+};
+
 struct ThetaCDifference {
   double eta = 1;
   double dem = kMissing, fem = kMissing, difference = kMissing;  // deg
@@ -177,6 +206,7 @@ struct CampaignSummary {
   std::vector<StrengthRatio> strength_ratio;             // both methods only; information
   std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
   std::vector<ThetaCDifference> theta_c_difference;      // likewise
+  std::vector<LimitRefereePoint> limit_referee;          // every (eta, theta) with a limit
   std::vector<Verdict> verdicts;
   bool all_passed = false;  // every check, those beside the verdict too
   // The headline: every verdict on strength_ratio_limit passed (false when there is none).

@@ -34,7 +34,12 @@ struct Frame {
   std::vector<BondFrame> bonds;
   EnergyTotals energies;
   int broken_bonds = 0;
+  std::vector<meshes::PlatenContact> platen_contacts;  // active in the step, bottom first
 };
+
+// The platen contacts that took part in the last step (Moreau viability), with their forces
+// on the cells; bottom platen first, then top, each by cell and vertex (detection's order).
+std::vector<meshes::PlatenContact> platen_contacts(const Simulation& simulation);
 
 // `report` is the step just done; `load` and `displacement` as the run defines them;
 // `fragment_of_cell` from the run's FragmentFinder at this step.

@@ -73,6 +73,23 @@ struct PeakResult {
   double sigma_c_over_cn = 0;
 };
 
+// A point where a platen touches the disk at the onset of failure (the Fc state). The limit
+// load depends on which boundary vertices touch the platens (limit/), so both methods record
+// theirs. `vertex` is the sample vertex the point sits at; a point inside a boundary edge (a
+// FEM node between two vertices) is recorded at each end vertex of that edge, which is the
+// same set of statically admissible forces for rigid cells.
+enum class Platen { kBottom, kTop };
+const char* to_string(Platen platen);
+Platen platen_from_string(const std::string& text, const std::string& source);
+
+struct PlatenContact {
+  Platen platen = Platen::kBottom;
+  int vertex = -1;  // index in the sample's vertex list (a boundary vertex)
+  int cell = -1;    // the cell the platen pushes
+  Vec2 position;    // current position of the point, m
+  Vec2 force;       // force on the cell by the platen, N (y > 0 at the bottom platen)
+};
+
 struct Energies {
   double platen_work = 0;
   double kinetic = 0;
@@ -112,12 +129,17 @@ struct Result {
   Energies energies;  // at the end of the run
   Energies energies_at_peak;
   std::vector<BondResult> bonds;  // same order as the sample's bond list
-  std::string curve_csv;          // relative to the result file's directory
-  std::string pvd;                // likewise
+  // Platen contacts active at the Fc state, bottom first, then by vertex (version 3; a
+  // version-2 file has none).
+  std::vector<PlatenContact> platen_contacts;
+  std::string curve_csv;  // relative to the result file's directory
+  std::string pvd;        // likewise
 };
 
 inline constexpr const char* kResultFormat = "cellbreak-result";
-inline constexpr int kResultVersion = 2;
+inline constexpr int kResultVersion = 3;
+// The oldest version the reader still accepts (it lacks platen_contacts).
+inline constexpr int kResultOldestVersion = 2;
 
 // Fills peak.sigma_* from peak.force, the diameter and Cn.
 void fill_peak_stresses(PeakResult& peak, double diameter, double cn);
