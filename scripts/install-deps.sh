@@ -11,6 +11,8 @@ packages=(
   # geometry, linear algebra, output, CLI, files, logging
   libcgal-dev libeigen3-dev libvtk9-dev libcli11-dev nlohmann-json3-dev
   libspdlog-dev libfmt-dev
+  # the limit-load LP (limit/)
+  coinor-libclp-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev
   # report figures and the headless rendering check
