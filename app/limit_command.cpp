@@ -108,7 +108,7 @@ void add_limit_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--platen-friction", o->platen_friction,
                "Coulomb friction at the platens (default: the sample's)", kFriction);
   cmd->add_option("--lp", o->lp,
-                  "LP algorithm: barrier (interior point, crossover to a vertex; fast) or "
+                  "LP algorithm: barrier (interior point; fast, exact to 1e-9 Cn d) or "
                   "dual-simplex (the reference path)")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output directory")->required();

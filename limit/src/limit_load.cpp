@@ -46,8 +46,9 @@ struct StaticLp {
 // with p, q >= 0 (bottom; the top platen pushes down), the friction cone's two edges.
 class StaticLpBuilder {
  public:
-  StaticLpBuilder(const meshes::Sample& sample, double force_scale)
-      : sample_(sample), force_scale_(force_scale), length_scale_(sample.diameter) {
+  // `bound`: the largest compression (Cn d) a column may carry, kInfinity for the law's own.
+  StaticLpBuilder(const meshes::Sample& sample, double force_scale, double bound)
+      : sample_(sample), force_scale_(force_scale), length_scale_(sample.diameter), bound_(bound) {
     for (std::size_t c = 0; c < sample.cells.size(); ++c) {
       out_.centroid.push_back(meshes::centroid(meshes::cell_polygon(sample, static_cast<int>(c))));
       // Force x, force y, moment about the centroid over d: three equalities per cell.
@@ -71,9 +72,9 @@ class StaticLpBuilder {
         const double cap_t = m.ct * 0.5 * b.length / force_scale_;
         if (mohr) {
           f.constant = -cap_n * n;
-          add_columns(f, {{n + slope * t, 0.0, kInfinity}, {n - slope * t, 0.0, kInfinity}});
+          add_columns(f, {{n + slope * t, 0.0, bound_}, {n - slope * t, 0.0, bound_}});
         } else {
-          add_columns(f, {{n, -cap_n, kInfinity}, {t, -cap_t, cap_t}});
+          add_columns(f, {{n, -cap_n, bound_}, {t, -cap_t, cap_t}});
         }
         out_.bonds.push_back(f);
       }
@@ -90,9 +91,9 @@ class StaticLpBuilder {
       const bool top = c.platen == meshes::Platen::kTop;
       const double up = top ? -1.0 : 1.0;
       if (mu > 0.0) {
-        add_columns(f, {{Vec2{mu, up}, 0.0, kInfinity}, {Vec2{-mu, up}, 0.0, kInfinity}});
+        add_columns(f, {{Vec2{mu, up}, 0.0, bound_}, {Vec2{-mu, up}, 0.0, bound_}});
       } else {
-        add_columns(f, {{Vec2{0.0, up}, 0.0, kInfinity}});
+        add_columns(f, {{Vec2{0.0, up}, 0.0, bound_}});
       }
       // The top platen's equilibrium: the normal forces of its contacts carry the load.
       if (top && out_.platen_row >= 0) {
@@ -159,12 +160,31 @@ class StaticLpBuilder {
   const meshes::Sample& sample_;
   double force_scale_;
   double length_scale_;
+  double bound_;
   StaticLp out_;
 };
 
 // Forces in units of Cn d and lengths in d keep the LP's coefficients near 1.
-StaticLp build_static_lp(const meshes::Sample& sample, const LimitProblem& problem) {
-  StaticLpBuilder builder(sample, sample.material.cn * sample.diameter);
+//
+// The interior point is given a compression bound on every column: a network of rigid cells has
+// self-stresses (force states in equilibrium without load) that compression, unlimited, may carry
+// at any level, so the optimal forces form an unbounded set, on which an interior point stalls
+// (N0 = 6 400: over 1 000 iterations). Some optimal solution carries no self-stress, with forces of
+// the order of the load (Cn d); 100 Cn d per column is far above it. If a column ends at the
+// bound, the bound was not harmless (or the load is unbounded) and the dual simplex solves the
+// problem without it.
+constexpr double kBarrierCompressionBound = 100.0;
+
+bool at_compression_bound(const StaticLp& s, const std::vector<double>& x) {
+  const auto& upper = s.lp.column_upper();
+  for (std::size_t j = 0; j < x.size(); ++j) {
+    if (upper[j] == kBarrierCompressionBound && x[j] > 0.5 * kBarrierCompressionBound) return true;
+  }
+  return false;
+}
+StaticLp build_static_lp(const meshes::Sample& sample, const LimitProblem& problem,
+                         double compression_bound = kInfinity) {
+  StaticLpBuilder builder(sample, sample.material.cn * sample.diameter, compression_bound);
   builder.add_bond_points();
   builder.add_contacts(problem);
   builder.add_load_factor(problem);
@@ -238,7 +258,7 @@ void read_mechanism(const meshes::Sample& sample, const StaticLp& s, const LpSol
     largest = std::max({largest, std::abs(out.motion[k].opening), std::abs(out.motion[k].sliding)});
   }
   // Complementary slackness: a point moves only at a cap; below this the rate is round-off.
-  const double still = 1e-9 * largest;
+  const double still = 1e-6 * largest;
   for (PointMotion& m : out.motion) {
     m.moves = std::abs(m.opening) > still || std::abs(m.sliding) > still;
   }
@@ -262,14 +282,21 @@ LimitSolution solve_limit_load(const meshes::Sample& sample, const LimitProblem&
                                const std::string& source) {
   check_limit_problem(sample, problem, source);
   const double force_scale = sample.material.cn * sample.diameter;
-  const StaticLp s = build_static_lp(sample, problem);
+  const bool barrier = problem.algorithm == LpAlgorithm::kBarrier;
+  StaticLp s = build_static_lp(sample, problem, barrier ? kBarrierCompressionBound : kInfinity);
 
   LimitSolution out;
   out.rows = s.lp.rows();
   out.columns = s.lp.columns();
   out.nonzeros = s.lp.nonzeros();
   const auto start = std::chrono::steady_clock::now();
-  const LpSolution lp = solve_linear_program(s.lp, problem.algorithm);
+  LpSolution lp = solve_linear_program(s.lp, problem.algorithm);
+  if (barrier && (lp.status != LpStatus::kOptimal || at_compression_bound(s, lp.primal))) {
+    s = build_static_lp(sample, problem);
+    const int before = lp.iterations;
+    lp = solve_linear_program(s.lp, LpAlgorithm::kDualSimplex);
+    lp.iterations += before;
+  }
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   out.iterations = lp.iterations;
   switch (lp.status) {
@@ -302,7 +329,12 @@ LimitSolution solve_limit_load(const meshes::Sample& sample, const LimitProblem&
 void write_limit_lp_mps(const meshes::Sample& sample, const LimitProblem& problem,
                         const std::filesystem::path& path) {
   check_limit_problem(sample, problem, path.string());
-  write_mps(build_static_lp(sample, problem).lp, path.string());
+  // The LP the chosen path solves first (with the barrier's compression bound).
+  write_mps(build_static_lp(
+                sample, problem,
+                problem.algorithm == LpAlgorithm::kBarrier ? kBarrierCompressionBound : kInfinity)
+                .lp,
+            path.string());
 }
 
 std::string lp_solver_name() {

@@ -135,24 +135,20 @@ LpSolution solve_linear_program(const LinearProgram& lp, LpAlgorithm algorithm) 
   ClpSimplex barrier, simplex;
   const ClpSimplex* solved = &barrier;
   if (algorithm == LpAlgorithm::kBarrier) {
+    // Interior point with presolve, without crossover: on the disks CLP's crossover pivots for
+    // far longer than the interior point converges (N0 = 6 400: 66 iterations, then thousands
+    // of pivots), and the interior solution's objective and duals are exact to the
+    // complementarity gap (1e-9 of Cn d): docs/limit.md, "Solver".
     load_model(lp, barrier);
-    // Interior point, then crossover to a vertex (an exact basic solution and its duals, as the
-    // simplex would give), with CLP's presolve: docs/limit.md, "Solver".
     ClpSolve options;
-    options.setSolveType(ClpSolve::useBarrier);
+    options.setSolveType(ClpSolve::useBarrierNoCross);
     options.setPresolveType(ClpSolve::presolveOn);
     barrier.initialSolve(options);
     out.iterations = barrier.numberIterations();
-    // The simplex from the crossover's basis proves the status on the whole problem (the
-    // barrier cannot prove unboundedness) and gives the basis' own duals: no pivot when the
-    // basis is optimal.
-    barrier.dual();
-    out.iterations += barrier.numberIterations();
-    out.status = status_of(barrier);
-    if (barrier.status() == 2) out.status = LpStatus::kUnbounded;
+    out.status = barrier.isProvenOptimal() ? LpStatus::kOptimal : LpStatus::kFailed;
   }
   // The dual simplex from the all-slack basis (the static problem is dual feasible at once): the
-  // reference path, and the one that proves unboundedness when the barrier could not decide.
+  // reference path, and the one that decides when the interior point did not converge.
   if (algorithm == LpAlgorithm::kDualSimplex || out.status == LpStatus::kFailed) {
     load_model(lp, simplex);
     simplex.dual();

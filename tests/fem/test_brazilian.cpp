@@ -96,6 +96,22 @@ TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {
   }
   EXPECT_NEAR(curve.back()[2], result.peak.force, 1e-9 * result.peak.force);
 
+  // The platen contacts of the state described (for its limit load, docs/limit.md): both
+  // platens, at boundary vertices of their cells, pushing the disk in; their forces are the
+  // platen forces of that state (the bottom one against the top one: Newton's tolerance).
+  ASSERT_FALSE(result.platen_contacts.empty());
+  double bottom = 0.0, top = 0.0;
+  for (const meshes::PlatenContact& c : result.platen_contacts) {
+    ASSERT_GE(c.vertex, 0);
+    const auto& cell = sample.cells[static_cast<std::size_t>(c.cell)];
+    EXPECT_NE(std::find(cell.begin(), cell.end(), c.vertex), cell.end());
+    (c.platen == meshes::Platen::kBottom ? bottom : top) += c.force.y;
+  }
+  EXPECT_GT(bottom, 0.0);
+  EXPECT_LT(top, 0.0);
+  EXPECT_NEAR(bottom, result.peak.force, 1e-4 * result.peak.force);
+  EXPECT_NEAR(-top, result.peak.force, 1e-4 * result.peak.force);
+
   // ParaView series: every file named in fem.pvd exists and has its arrays.
   std::ifstream pvd(dir / "vtk" / "fem.pvd");
   std::stringstream text;

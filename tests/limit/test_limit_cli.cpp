@@ -64,7 +64,7 @@ const TestRun& test_run() {
 // The limit load of a contact set is exact (an LP vertex): these figures move only when the
 // contact set or the LP changes. Contacts: the DEM's at Fc (3: one more bottom vertex, 1.7 um
 // above the lowest, has touched) and the initial ones (2).
-// The two LP paths (barrier with crossover, dual simplex) agree to 1e-13 on them; the pins
+// The two LP paths (interior point, dual simplex) agree to 1e-9 on them; the pins
 // allow CLP's feasibility tolerance, 1e-9 of Cn d.
 constexpr double kLimitWithDemContacts = 1.4379779337;  // sigma_c / Cn
 constexpr double kLimitWithInitialContacts = 1.2176265508;
@@ -101,6 +101,15 @@ TEST(LimitCli, DemStrengthSitsAtTheLimitLoadOfItsOwnContacts) {
   EXPECT_EQ(with_initial.contacts.size(), 2u);
   EXPECT_NEAR(own.limit.sigma_c_over_cn, kLimitWithDemContacts, 1e-8);
   EXPECT_NEAR(with_initial.sigma_c_over_cn, kLimitWithInitialContacts, 1e-8);
+  // The mechanism for ParaView: the interfaces file with the methods' arrays, one segment per
+  // bond point, beside a .pvd; some points move at a cap.
+  const fs::path vtk = run.dir / "limit_dem" / "vtk";
+  EXPECT_TRUE(fs::exists(vtk / "limit.pvd"));
+  const std::string vtp = testing::read_whole_file(vtk / "interfaces_0000.vtp");
+  for (const char* name : {"Name=\"state\"", "Name=\"f_n\"", "Name=\"f_t\"", "Name=\"w/Gc\""}) {
+    EXPECT_NE(vtp.find(name), std::string::npos) << name;
+  }
+  EXPECT_GT(own.limit.opening_points + own.limit.sliding_points, 0);
   // The mechanism's dissipation at unit platen speed is the limit load (LP duality).
   EXPECT_NEAR(own.limit.dissipation / own.limit.force, 1.0, 1e-6);
   const double ratio = own.dem.peak.force / own.limit.force;

@@ -16,9 +16,32 @@
 namespace cellbreak::limit {
 namespace {
 
-// The LP's answer is a vertex of the polytope, computed by an LU solve of the basis: it is the
-// hand value to round-off, so the tests ask 1e-9 relative.
+// The reference path's answer (dual simplex) is a vertex of the polytope, computed by an LU solve
+// of the basis: it is the hand value to CLP's feasibility tolerance (1e-9 of Cn d), so the tests
+// ask 1e-9 relative. The fast path (interior point, no crossover) is exact to its
+// complementarity gap: each hand problem holds it to the reference within 1e-8.
 constexpr double kExact = 1e-9;
+constexpr double kInteriorPoint = 1e-8;
+
+// The reference path's solution, after checking the fast path's against it (status, load, and
+// the mechanism's dissipation against the load).
+LimitSolution solve_both(const meshes::Sample& s, LimitProblem p, const std::string& what) {
+  p.algorithm = LpAlgorithm::kBarrier;
+  const LimitSolution fast = solve_limit_load(s, p, what);
+  p.algorithm = LpAlgorithm::kDualSimplex;
+  const LimitSolution reference = solve_limit_load(s, p, what);
+  EXPECT_EQ(fast.status, reference.status) << what;
+  if (reference.status == LimitStatus::kOptimal && fast.status == LimitStatus::kOptimal) {
+    EXPECT_NEAR(fast.load / reference.load, 1.0, kInteriorPoint) << what;
+    double d = 0.0;
+    for (std::size_t k = 0; k < fast.points.size(); ++k) {
+      d -=
+          fast.points[k].f_n * fast.motion[k].opening + fast.points[k].f_t * fast.motion[k].sliding;
+    }
+    EXPECT_NEAR(d / fast.load, 1.0, kInteriorPoint) << what;
+  }
+  return reference;
+}
 
 meshes::Material plateau_material(double ct_over_cn = 1.0) {
   meshes::Material m;
@@ -45,7 +68,7 @@ LimitSolution two_cells(double side, meshes::Vec2 load_point, meshes::Vec2 direc
   p.platen_load = false;
   p.cell_loads = {{1, load_point, direction.x, direction.y, 0.0},
                   {0, load_point, -direction.x, -direction.y, 0.0}};
-  return solve_limit_load(s, p, "two cells");
+  return solve_both(s, p, "two cells");
 }
 
 TEST(LimitLoad, OneBondPulledCarriesCnTimesItsLength) {
@@ -96,7 +119,7 @@ LimitSolution column(double side, const meshes::Material& m, bool shear) {
   } else {
     p.cell_loads = {{2, c2, 0.0, 1.0, 0.0}, {0, c0, 0.0, -1.0, 0.0}};
   }
-  return solve_limit_load(s, p, "column");
+  return solve_both(s, p, "column");
 }
 
 TEST(LimitLoad, LadderColumnInTensionCarriesCnL) {
@@ -126,7 +149,7 @@ TEST(LimitLoad, LadderChordBetweenThePlatensCarriesFiveThirdsCtD) {
   EXPECT_EQ(p.contacts[0].vertex, 0);
   EXPECT_EQ(p.contacts[1].vertex, 2);
   p.platen_friction = 0.0;
-  const LimitSolution sol = solve_limit_load(s, p, "chord");
+  const LimitSolution sol = solve_both(s, p, "chord");
   ASSERT_EQ(sol.status, LimitStatus::kOptimal);
   EXPECT_NEAR(sol.load / testing::diamond_chord_strength(s), 1.0, kExact);
   EXPECT_NEAR(sol.load / (s.material.ct * s.diameter), 5.0 / 3.0, kExact);
@@ -146,13 +169,13 @@ TEST(LimitLoad, MohrBrittleChordSlidesOnItsShiftedCone) {
   s.material.ct = 0.25 * s.material.cn;
   LimitProblem p;
   p.contacts = initial_contacts(s, 1e-6 * s.diameter);
-  const LimitSolution sol = solve_limit_load(s, p, "chord");
+  const LimitSolution sol = solve_both(s, p, "chord");
   ASSERT_EQ(sol.status, LimitStatus::kOptimal);
   EXPECT_NEAR(sol.load / (s.material.ct * s.diameter), 10.0 / 3.0, kExact);
   // With Ct = Cn the cone's slope exceeds tan(alpha): the compression across the chord grows
   // faster than the shear it must carry, and no load breaks it.
   s.material.ct = s.material.cn;
-  EXPECT_EQ(solve_limit_load(s, p, "chord").status, LimitStatus::kUnbounded);
+  EXPECT_EQ(solve_both(s, p, "chord").status, LimitStatus::kUnbounded);
 }
 
 TEST(LimitLoad, ColumnsOfCellsBetweenThePlatensCarryAnyCompression) {
@@ -163,7 +186,7 @@ TEST(LimitLoad, ColumnsOfCellsBetweenThePlatensCarryAnyCompression) {
   p.contacts = initial_contacts(s, 1e-6 * s.diameter);
   EXPECT_EQ(p.contacts.size(), 12u);  // 4 bottom and 4 top corners, inner ones on two cells
   p.platen_friction = 0.4;
-  EXPECT_EQ(solve_limit_load(s, p, "strip").status, LimitStatus::kUnbounded);
+  EXPECT_EQ(solve_both(s, p, "strip").status, LimitStatus::kUnbounded);
 }
 
 TEST(LimitLoad, PlatenFrictionNeverLowersTheLimit) {
@@ -172,9 +195,9 @@ TEST(LimitLoad, PlatenFrictionNeverLowersTheLimit) {
   const meshes::Sample s = testing::diamond_chord_sample();
   LimitProblem p;
   p.contacts = initial_contacts(s, 1e-6 * s.diameter);
-  const double frictionless = solve_limit_load(s, p, "chord").load;
+  const double frictionless = solve_both(s, p, "chord").load;
   p.platen_friction = 0.4;
-  const LimitSolution with = solve_limit_load(s, p, "chord");
+  const LimitSolution with = solve_both(s, p, "chord");
   if (with.status == LimitStatus::kOptimal) {
     EXPECT_GE(with.load, frictionless * (1 - kExact));
   } else {
@@ -200,7 +223,7 @@ TEST(LimitLoad, BadProblemsAreInputErrors) {
   EXPECT_THROW(solve_limit_load(s, p, "chord"), InputError);
 }
 
-// The fast path (interior point with crossover) against the plain one (dual simplex) on a
+// The fast path (interior point) against the plain one (dual simplex) on a
 // generated disk, both laws: the same status and limit load.
 TEST(LimitLoad, BarrierWithCrossoverGivesTheDualSimplexAnswer) {
   meshes::GeneratorParameters g;

@@ -29,7 +29,8 @@ struct CellLoad {
   double m = 0.0;
 };
 
-// How the LP is solved: CLP's interior point with crossover to a vertex (fast on the disks), or
+// How the LP is solved: CLP's interior point on the LP with bounded compression (fast on the disks;
+// the dual simplex without the bound when a column reaches it), or
 // its dual simplex (the plain reference path, which the tests hold the other to).
 enum class LpAlgorithm { kBarrier, kDualSimplex };
 
