@@ -12,6 +12,7 @@ add_library(cellbreak_meshes
   src/result_io.cpp
   src/limit_result_io.cpp
   src/platen_contact_set.cpp
+  src/platen_contact_json.cpp
   src/fragments.cpp
   src/failure_monitor.cpp
   src/sample_fingerprint.cpp

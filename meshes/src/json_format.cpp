@@ -164,6 +164,12 @@ std::int64_t require_format(const Object& root, const std::string& format, std::
   return v;
 }
 
+Vec2 vec2_at(const Object& o, const std::string& key) {
+  const auto& v = o.array(key);
+  if (v.size() != 2) o.fail(key, "expected [x, y]");
+  return {number_at(v, 0, o.source(), o.field(key)), number_at(v, 1, o.source(), o.field(key))};
+}
+
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,
                  const std::string& field) {
   if (i >= array.size() || !array[i].is_number()) {

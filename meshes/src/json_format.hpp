@@ -10,6 +10,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellbreak/meshes/sample.hpp"
+
 namespace cellbreak::meshes::json_format {
 
 using Ordered = nlohmann::ordered_json;
@@ -56,6 +58,9 @@ void require_format(const Object& root, const std::string& format, std::int64_t 
 // The same for a reader of versions oldest..newest; returns the document's version.
 std::int64_t require_format(const Object& root, const std::string& format, std::int64_t oldest,
                             std::int64_t newest);
+
+// The pair [x, y] at o.key, both finite numbers.
+Vec2 vec2_at(const Object& o, const std::string& key);
 
 // Element access with the path "field[i]" in errors.
 double number_at(const nlohmann::json& array, std::size_t i, const std::string& source,

@@ -3,22 +3,12 @@
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "json_format.hpp"
+#include "platen_contact_json.hpp"
 
 namespace cellbreak::meshes {
 
-namespace {
-
 using json_format::Object;
 using json_format::Ordered;
-
-Vec2 read_pair(const Object& o, const std::string& key) {
-  const auto& v = o.array(key);
-  if (v.size() != 2) o.fail(key, "expected [x, y]");
-  return {json_format::number_at(v, 0, o.source(), o.field(key)),
-          json_format::number_at(v, 1, o.source(), o.field(key))};
-}
-
-}  // namespace
 
 std::string limit_result_to_json_text(const LimitResult& r) {
   Ordered doc;
@@ -39,17 +29,7 @@ std::string limit_result_to_json_text(const LimitResult& r) {
   c["source"] = r.contact_source;
   c["gap"] = r.contact_gap;
   c["result"] = r.contact_result;
-  Ordered list = Ordered::array();
-  for (const PlatenContact& p : r.contacts) {
-    Ordered jc;
-    jc["platen"] = to_string(p.platen);
-    jc["vertex"] = p.vertex;
-    jc["cell"] = p.cell;
-    jc["position"] = Ordered::array({p.position.x, p.position.y});
-    jc["force"] = Ordered::array({p.force.x, p.force.y});
-    list.push_back(std::move(jc));
-  }
-  c["points"] = std::move(list);
+  c["points"] = platen_contacts_json(r.contacts);
   doc["contacts"] = std::move(c);
   Ordered peak;
   peak["force"] = r.force;
@@ -100,19 +80,7 @@ LimitResult limit_result_from_json_text(const std::string& text, const std::stri
   }
   r.contact_gap = c.non_negative("gap");
   r.contact_result = c.string("result");
-  const auto& points = c.array("points");
-  for (std::size_t k = 0; k < points.size(); ++k) {
-    const Object jc(points[k], source, c.field("points") + "[" + std::to_string(k) + "]");
-    PlatenContact p;
-    p.platen = platen_from_string(jc.string("platen"), source + ": " + jc.field("platen"));
-    p.vertex = static_cast<int>(jc.integer("vertex"));
-    p.cell = static_cast<int>(jc.integer("cell"));
-    if (p.cell < 0 || p.cell >= r.n_cells) jc.fail("cell", "not a cell of the sample");
-    if (p.vertex < 0) jc.fail("vertex", "expected a vertex index >= 0");
-    p.position = read_pair(jc, "position");
-    p.force = read_pair(jc, "force");
-    r.contacts.push_back(p);
-  }
+  r.contacts = read_platen_contacts(c, "points", r.n_cells);
   const Object peak = root.object("peak");
   r.force = peak.non_negative("force");
   r.sigma_yy_over_cn = peak.non_negative("sigma_yy_over_cn");

@@ -4,6 +4,7 @@
 #include "cellbreak/meshes/error.hpp"
 #include "json_format.hpp"
 #include "material_json.hpp"
+#include "platen_contact_json.hpp"
 
 namespace cellbreak::meshes {
 
@@ -14,13 +15,6 @@ using json_format::Ordered;
 
 Ordered vec_json(Vec2 v) {
   return Ordered::array({v.x, v.y});
-}
-
-Vec2 read_vec(const Object& o, const std::string& key) {
-  const auto& v = o.array(key);
-  if (v.size() != 2) o.fail(key, "expected [x, y]");
-  return {json_format::number_at(v, 0, o.source(), o.field(key)),
-          json_format::number_at(v, 1, o.source(), o.field(key))};
 }
 
 Ordered energies_json(const Energies& e) {
@@ -119,17 +113,7 @@ std::string result_to_json_text(const Result& r) {
     bonds.push_back(std::move(jb));
   }
   doc["bonds"] = std::move(bonds);
-  Ordered contacts = Ordered::array();
-  for (const PlatenContact& c : r.platen_contacts) {
-    Ordered jc;
-    jc["platen"] = to_string(c.platen);
-    jc["vertex"] = c.vertex;
-    jc["cell"] = c.cell;
-    jc["position"] = vec_json(c.position);
-    jc["force"] = vec_json(c.force);
-    contacts.push_back(std::move(jc));
-  }
-  doc["platen_contacts"] = std::move(contacts);
+  doc["platen_contacts"] = platen_contacts_json(r.platen_contacts);
   doc["curve_csv"] = r.curve_csv;
   doc["pvd"] = r.pvd;
   return json_format::dump(doc);
@@ -215,8 +199,8 @@ Result result_from_json_text(const std::string& text, const std::string& source)
       jb.fail("cells", "not a pair of existing cells i < j");
     }
     b.state = bond_state_from_string(jb.string("state"), source + ": " + jb.field("state"));
-    b.force = read_vec(jb, "force");
-    b.branch = read_vec(jb, "branch");
+    b.force = json_format::vec2_at(jb, "force");
+    b.branch = json_format::vec2_at(jb, "branch");
     b.length = jb.positive("length");
     b.w = jb.number("w");
     b.f_n = jb.number("f_n");
@@ -225,21 +209,8 @@ Result result_from_json_text(const std::string& text, const std::string& source)
     b.break_mode = jb.string("break_mode");
     r.bonds.push_back(std::move(b));
   }
-  if (version >= 3) {
-    const auto& contacts = root.array("platen_contacts");
-    for (std::size_t k = 0; k < contacts.size(); ++k) {
-      const Object jc(contacts[k], source, "platen_contacts[" + std::to_string(k) + "]");
-      PlatenContact c;
-      c.platen = platen_from_string(jc.string("platen"), source + ": " + jc.field("platen"));
-      c.vertex = static_cast<int>(jc.integer("vertex"));
-      c.cell = static_cast<int>(jc.integer("cell"));
-      if (c.cell < 0 || c.cell >= r.sample.n_cells) jc.fail("cell", "not a cell of the sample");
-      if (c.vertex < 0) jc.fail("vertex", "expected a vertex index >= 0");
-      c.position = read_vec(jc, "position");
-      c.force = read_vec(jc, "force");
-      r.platen_contacts.push_back(c);
-    }
-  }
+  if (version >= 3)
+    r.platen_contacts = read_platen_contacts(root, "platen_contacts", r.sample.n_cells);
   r.curve_csv = root.string("curve_csv");
   r.pvd = root.string("pvd");
   return r;
