@@ -24,6 +24,7 @@ using meshes::QuantityRange;
 constexpr QuantityRange kRefine{0.0, 6.0, false, false, true};
 constexpr QuantityRange kDegree{1.0, 2.0, false, false, true};
 constexpr QuantityRange kAlpha{1.0, 1e6};
+constexpr QuantityRange kInterfaceStiffness{0.0, 1e30};
 constexpr QuantityRange kDrop{0.0, 1.0};
 constexpr QuantityRange kViscosity{0.0, 100.0};
 constexpr QuantityRange kStepsToPeak{2.0, 1e6, false, false, true};
@@ -72,6 +73,15 @@ void add_fem_command(CLI::App& app, int& status) {
       ->capture_default_str();
   add_quantity(cmd, "--alpha", p.alpha, "Penalty factor: K = alpha E / dcl", kAlpha)
       ->capture_default_str();
+  cmd->add_option("--grains", p.grains,
+                  "Grains: elastic (plane stress, E of the sample) or rigid (a rigid motion each: "
+                  "the limit E/Cn -> infinity)")
+      ->capture_default_str();
+  add_quantity(cmd, "--interface-stiffness", p.interface_stiffness,
+               "Interface penalty K in Pa/m (0: alpha E / dcl with elastic grains, 1e4 Cn^2/Gc "
+               "with rigid grains)",
+               kInterfaceStiffness)
+      ->capture_default_str();
   add_quantity(cmd, "--drop", p.drop_fraction,
                "Dissipation of the law's final linear drop, in units of Gc/2", kDrop)
       ->capture_default_str();
@@ -81,7 +91,7 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_option("--solver", p.solver, "Linear solver: mumps or cg-amg")->capture_default_str();
   cmd->add_option("--integration", p.integration,
                   "Interface law: implex (extrapolated in the step), implex-corrected (IMPL-EX "
-                  "predictor, implicit corrector) or implicit")
+                  "predictor, implicit corrector; the default with --grains rigid) or implicit")
       ->capture_default_str();
   cmd->add_option("--interface-points", p.interface_points,
                   "Interface point weights: lobatto (a cohesive zone along each edge) or "
@@ -137,7 +147,12 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_flag("--dry-run", options->dry_run,
                 "Check the sample, every option and the output directory, then exit (0 or 2) "
                 "without running or writing anything");
-  cmd->callback([options, &status]() {
+  cmd->callback([options, &status, cmd]() {
+    // Rigid grains take the corrected integration unless told otherwise: IMPL-EX's overshoot
+    // is K times a step's jump increment, and with rigid grains every increment is a jump
+    // (the test sample: 0.84 of the corrected strength; docs/fem.md "Rigid grains").
+    if (options->parameters.grains == "rigid" && cmd->count("--integration") == 0)
+      options->parameters.integration = "implex-corrected";
     fem::validate(options->parameters);  // before MPI starts: bad options fail fast
     const meshes::Sample sample = meshes::read_sample(options->sample);
     if (first_rank()) {

@@ -19,6 +19,7 @@ add_library(cellbreak_fem
   src/interface_assembler.cpp
   src/platen_contact.cpp
   src/linear_system.cpp
+  src/rigid_grains.cpp
   src/root_solver.cpp
   src/solution_output.cpp
   src/cohesive_model.cpp

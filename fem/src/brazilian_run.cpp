@@ -185,7 +185,7 @@ class BrazilianRun {
   // hence the control's weight and its nominal increment.
   void probe() {
     const double force_estimate = 0.5 * std::numbers::pi * sample_.diameter * sample_.material.cn;
-    const double probe = 0.02 * force_estimate / sample_.material.young;
+    const double probe = 0.02 * force_estimate / model_.stiffness_modulus();
     model_.set_step_size(0.0);
     const NewtonReport report = model_.solve_displacement(probe);
     if (!report.converged)
@@ -321,7 +321,7 @@ class BrazilianRun {
     result.solver_settings["interface_stiffness"] = model_.interface_stiffness();
     result.solver_settings["cell_size"] = setup_.cell_size;
     result.solver_settings["platen_friction"] = sample_.loading.platen_friction;
-    result.solver_settings["tangent_grounding"] = 1e-9 * sample_.material.young;
+    result.solver_settings["tangent_grounding"] = 1e-9 * model_.stiffness_modulus();
     result.solver_settings["step_targets"] =
         nlohmann::json{{"force", targets_.target.force},
                        {"dissipation", targets_.target.dissipation},

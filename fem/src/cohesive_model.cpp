@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 #include "assembly_grid.hpp"
 #include "bulk_elasticity.hpp"
@@ -20,6 +21,7 @@
 #include "interface_assembler.hpp"
 #include "linear_system.hpp"
 #include "platen_contact.hpp"
+#include "rigid_grains.hpp"
 #include "solution_output.hpp"
 
 namespace cellbreak::fem {
@@ -36,6 +38,14 @@ double seconds_since(Clock::time_point start) {
 
 RootSolver::Method solver_method(const std::string& name) {
   return name == "cg-amg" ? RootSolver::Method::kCgAmg : RootSolver::Method::kMumps;
+}
+
+// The stiffness per unit thickness that sets the scales (assembly grid, grounding, the
+// constrained rows): E for elastic grains (K dcl = alpha E), K dcl for rigid ones.
+double modulus_of(const ModelSetup& setup) {
+  if (setup.parameters.grains != "rigid") return setup.material.young;
+  return interface_law_for(setup.material, setup.parameters, setup.cell_size).stiffness *
+         setup.cell_size;
 }
 
 }  // namespace
@@ -64,9 +74,12 @@ struct CohesiveModel::Impl {
   bool corrected = false;  // implex-corrected: an implicit corrector after the IMPL-EX Newton
   InterfaceStepMeasure predictor_measure;  // the IMPL-EX predictor's, when corrected
   bool measure_from_predictor = false;
-  bool reuse = true;  // keep the tangent and its factorisation while the matrix is unchanged
+  bool reuse = true;     // keep the tangent and its factorisation while the matrix is unchanged
+  bool rigid = false;    // rigid grains: no bulk, the system projected on the rigid motions
+  double modulus = 0.0;  // modulus_of(): E or K dcl
 
   Discretisation discretisation;
+  std::unique_ptr<RigidGrains> rigid_grains;
   BulkElasticity bulk;
   std::unique_ptr<InterfaceTerms> interfaces;
   std::unique_ptr<PlatenContact> platens;  // also holds the outer faces for edge loading
@@ -100,12 +113,20 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
       implex(setup.parameters.integration != "implicit"),
       corrected(setup.parameters.integration == "implex-corrected"),
       reuse(setup.parameters.reuse_factorization == "on"),
+      rigid(setup.parameters.grains == "rigid"),
+      modulus(modulus_of(setup)),
       discretisation(setup.mesh, setup.parameters.degree, setup.single_grain),
       bulk(discretisation, plane_stress_tensor(material.young, material.poisson),
-           grid_quantum(parameters.alpha * material.young)),  // K dcl
+           grid_quantum(rigid ? modulus : parameters.alpha * material.young)),  // K dcl
       system(discretisation.dof_handler, solver_method(setup.parameters.solver), comm) {
-  grid.stiffness = grid_quantum(parameters.alpha * material.young);
-  grounding = 1e-9 * material.young;
+  if (rigid && setup.single_grain)
+    throw std::logic_error("fem: rigid grains need interfaces (not a single grain)");
+  grid.stiffness = grid_quantum(rigid ? modulus : parameters.alpha * material.young);
+  grounding = 1e-9 * modulus;
+  if (rigid) {
+    rigid_grains = std::make_unique<RigidGrains>(discretisation, setup.cell_size);
+    system.use_rigid_grains(rigid_grains.get());
+  }
   strength = setup.force_strength > 0.0 ? setup.force_strength : material.cn;
   force_scale = strength * setup.cell_size;
   setup_system(setup);
@@ -138,7 +159,7 @@ void CohesiveModel::Impl::assemble_system(bool with_matrix) {
   grid.force = grid_quantum(force_scale);
   system.begin_assembly(!with_matrix ? Tangent::kKeep : reuse ? Tangent::kUpdate : Tangent::kFull);
   const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
-  bulk.assemble(discretisation, u, grid, system);
+  if (!rigid) bulk.assemble(discretisation, u, grid, system);
   interfaces->assemble(discretisation, u, ratio, grid, system);
   if (platen_loading) platens->assemble(discretisation, u, lambda, ratio, implex, grid, system);
   system.finish_assembly(on_grid(grounding, grid.stiffness));
@@ -150,7 +171,7 @@ void CohesiveModel::Impl::assemble_system(bool with_matrix) {
 
 void CohesiveModel::Impl::solve(const Vector<double>& rhs, Vector<double>& solution) {
   const auto start = Clock::now();
-  statistics.linear_iterations += system.solve(rhs, solution, material.young);
+  statistics.linear_iterations += system.solve(rhs, solution, modulus);
   ++statistics.linear_solves;
   statistics.factorizations = system.factorizations();
   statistics.solve_seconds += seconds_since(start);
@@ -285,12 +306,17 @@ void CohesiveModel::use_edges(double y_fixed, double y_driven, meshes::Vec2 dire
   const double tolerance = 1e-9 * std::max(std::abs(y_fixed), std::abs(y_driven));
   const auto& fe = m.discretisation.fe;
   std::vector<types::global_dof_index> face_dofs(fe.n_dofs_per_face());
+  std::vector<types::material_id> fixed_grains, driven_grains;
   for (const auto& face : m.platens->faces()) {
     const auto f = face.cell->face(face.face);
     const double y0 = f->vertex(0)[1], y1 = f->vertex(1)[1];
     const bool fixed = std::abs(y0 - y_fixed) < tolerance && std::abs(y1 - y_fixed) < tolerance;
     const bool driven = std::abs(y0 - y_driven) < tolerance && std::abs(y1 - y_driven) < tolerance;
     if (!fixed && !driven) continue;
+    if (m.rigid) {  // the whole grain follows its edge
+      (fixed ? fixed_grains : driven_grains).push_back(face.cell->material_id());
+      continue;
+    }
     f->get_dof_indices(face_dofs);
     for (unsigned int i = 0; i < face_dofs.size(); ++i) {
       const auto d = face_dofs[i];
@@ -300,6 +326,26 @@ void CohesiveModel::use_edges(double y_fixed, double y_driven, meshes::Vec2 dire
         m.fixed_dofs.push_back(d);
       else
         m.driven_dofs.emplace_back(d, fe.face_system_to_component_index(i).first);
+    }
+  }
+  if (m.rigid) {
+    const auto in = [](const std::vector<types::material_id>& list, types::material_id g) {
+      return std::find(list.begin(), list.end(), g) != list.end();
+    };
+    std::vector<types::global_dof_index> cell_dofs(fe.n_dofs_per_cell());
+    for (const auto& cell : m.discretisation.dof_handler.active_cell_iterators()) {
+      const bool fixed = in(fixed_grains, cell->material_id());
+      if (!fixed && !in(driven_grains, cell->material_id())) continue;
+      cell->get_dof_indices(cell_dofs);
+      for (unsigned int i = 0; i < cell_dofs.size(); ++i) {
+        const auto d = cell_dofs[i];
+        if (constraints.is_constrained(d)) continue;
+        constraints.add_line(d);
+        if (fixed)
+          m.fixed_dofs.push_back(d);
+        else
+          m.driven_dofs.emplace_back(d, fe.system_to_component_index(i).first);
+      }
     }
   }
   constraints.close();
@@ -361,6 +407,7 @@ InterfaceTotals CohesiveModel::interface_totals() const {
   return impl_->interfaces->totals();
 }
 double CohesiveModel::bulk_elastic_energy() const {
+  if (impl_->rigid) return 0.0;  // a rigid motion stores nothing
   return impl_->bulk.energy(impl_->discretisation, impl_->u);
 }
 double CohesiveModel::viscous_dissipation() const {
@@ -371,6 +418,9 @@ double CohesiveModel::platen_friction() const {
 }
 double CohesiveModel::interface_stiffness() const {
   return impl_->interfaces->law().stiffness;
+}
+double CohesiveModel::stiffness_modulus() const {
+  return impl_->modulus;
 }
 int CohesiveModel::n_dofs() const {
   return static_cast<int>(impl_->discretisation.dof_handler.n_dofs());

@@ -135,6 +135,9 @@ class CohesiveModel {
   double viscous_dissipation() const;  // committed, J
   double platen_friction() const;      // frictional work at the platens, committed, J
   double interface_stiffness() const;
+  // The stiffness per unit thickness of the grains' network: E (elastic grains) or K dcl
+  // (rigid grains, whose only compliance is the interfaces').
+  double stiffness_modulus() const;
   int n_dofs() const;
   bool is_root() const;
   int n_ranks() const;

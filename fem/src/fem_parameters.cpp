@@ -20,6 +20,11 @@ void validate(const FemParameters& p) {
   require(p.degree == 1 || p.degree == 2,
           "--degree must be 1 or 2, got " + std::to_string(p.degree));
   require(std::isfinite(p.alpha) && p.alpha >= 1.0, "--alpha must be >= 1");
+  require(p.grains == "elastic" || p.grains == "rigid",
+          "--grains must be elastic or rigid, got '" + p.grains + "'");
+  require(std::isfinite(p.interface_stiffness) && p.interface_stiffness >= 0.0 &&
+              p.interface_stiffness <= 1e30,
+          "--interface-stiffness must be in [0, 1e30] Pa/m (0: the default)");
   require(std::isfinite(p.drop_fraction) && p.drop_fraction >= 0.0 && p.drop_fraction <= 1.0,
           "--drop must be in [0, 1]");
   require(std::isfinite(p.viscosity) && p.viscosity >= 0.0, "--viscosity must be >= 0");
@@ -63,6 +68,8 @@ nlohmann::json to_json(const FemParameters& p) {
       {"refine", p.refine},
       {"degree", p.degree},
       {"alpha", p.alpha},
+      {"grains", p.grains},
+      {"interface_stiffness_setting", p.interface_stiffness},
       {"drop_fraction", p.drop_fraction},
       {"viscosity", p.viscosity},
       {"solver", p.solver},
@@ -85,7 +92,8 @@ nlohmann::json to_json(const FemParameters& p) {
       {"control", "lateral expansion of the horizontal diameter"},
       {"interface_quadrature",
        p.interface_points == "lobatto" ? "Gauss-Lobatto" : "the bond's two ends, lc/2 each"},
-      {"bulk", "linear elastic, plane stress"}};
+      {"bulk", p.grains == "rigid" ? "rigid grains (three rigid-motion unknowns per grain)"
+                                   : "linear elastic, plane stress"}};
 }
 
 }  // namespace cellbreak::fem

@@ -59,7 +59,14 @@ InterfaceLaw interface_law_for(const meshes::Material& material, const FemParame
   law.ct = material.ct;
   law.gc = 2.0 * material.gamma;
   law.mu = material.mu;
-  law.stiffness = parameters.alpha * material.young / cell_size;
+  // Rigid grains have no modulus to scale the penalty on: its own default, the opening at
+  // the cap Cn/K 1e-4 of the law's delta_c = Gc/Cn (docs/fem.md "Rigid grains").
+  if (parameters.interface_stiffness > 0.0)
+    law.stiffness = parameters.interface_stiffness;
+  else if (parameters.grains == "rigid")
+    law.stiffness = 1e4 * material.cn * material.cn / law.gc;
+  else
+    law.stiffness = parameters.alpha * material.young / cell_size;
   law.drop_fraction = parameters.drop_fraction;
   law.viscosity = parameters.viscosity;
   return law;

@@ -115,6 +115,10 @@ void LinearSystem::gather(const PETScWrappers::MPI::Vector& v, Vector<double>& f
 
 double LinearSystem::residual_norm() const {
   double sum = 0.0;
+  if (rigid_ != nullptr) {
+    for (const double r : project(*rigid_, residual_full_, dof_order_)) sum += r * r;
+    return std::sqrt(sum);
+  }
   for (const auto d : dof_order_) sum += residual_full_[d] * residual_full_[d];
   return std::sqrt(sum);
 }

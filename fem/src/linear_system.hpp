@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "face_pairs.hpp"
+#include "rigid_grains.hpp"
 #include "root_solver.hpp"
 
 namespace cellbreak::fem {
@@ -35,6 +36,13 @@ struct AssemblyGrid {
 class LinearSystem {
  public:
   LinearSystem(const dealii::DoFHandler<2>& dof_handler, RootSolver::Method method, MPI_Comm comm);
+
+  // Rigid grains (rigid_grains.hpp): the solves are made on the projected system and the
+  // residual norm is that of P^T r. Call before rebuild(); `rigid` outlives the system.
+  void use_rigid_grains(const RigidGrains* rigid) {
+    rigid_ = rigid;
+    solver_.use_rigid_grains(rigid);
+  }
 
   dealii::AffineConstraints<double>& constraints() { return constraints_; }
   const dealii::AffineConstraints<double>& constraints() const { return constraints_; }
@@ -74,6 +82,7 @@ class LinearSystem {
   const dealii::Vector<double>& residual() const { return residual_full_; }
   const dealii::Vector<double>& residual_lambda() const { return residual_lambda_full_; }
   // In the partition-independent order, so that every rank count takes the same decisions.
+  // Rigid grains: the norm of P^T r (the equilibrium of each grain's forces and moment).
   double residual_norm() const;
 
   long full_assemblies() const { return full_assemblies_; }
@@ -101,6 +110,7 @@ class LinearSystem {
   std::vector<dealii::types::global_dof_index> all_dofs_;   // 0 .. n_dofs - 1
   std::vector<dealii::types::global_dof_index> dof_order_;  // partition-independent
   RootSolver solver_;
+  const RigidGrains* rigid_ = nullptr;
   Tangent mode_ = Tangent::kKeep;
   bool changed_ = false;
   bool tangent_valid_ = false;

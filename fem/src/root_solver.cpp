@@ -3,8 +3,10 @@
 #include <deal.II/base/mpi.h>
 #include <petscmat.h>
 
+#include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace cellbreak::fem {
 
@@ -41,6 +43,20 @@ void RootSolver::reinit(const DynamicSparsityPattern& pattern) {
   amg_.reset();
   stale_ = true;
   if (!root_) return;
+  if (rigid_ != nullptr) {
+    const auto& r = *rigid_;
+    DynamicSparsityPattern reduced(r.n_reduced());
+    for (unsigned int i = 0; i < r.n_reduced(); ++i) reduced.add(i, i);
+    for (auto entry = pattern.begin(); entry != pattern.end(); ++entry) {
+      const auto a = entry->row(), b = entry->column();
+      for (const auto i : {r.translation(a), r.rotation(a)})
+        for (const auto j : {r.translation(b), r.rotation(b)}) reduced.add(i, j);
+    }
+    reduced_pattern_.copy_from(reduced);
+    reduced_.reinit(reduced_pattern_);
+    matrix_.reinit(reduced);
+    return;
+  }
   DynamicSparsityPattern renumbered(pattern.n_rows());
   for (auto entry = pattern.begin(); entry != pattern.end(); ++entry)
     renumbered.add(canonical_[entry->row()], canonical_[entry->column()]);
@@ -58,7 +74,8 @@ void RootSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
                                                     MAT_INITIAL_MATRIX, &whole);
   ISDestroy(&rows);
   if (error != 0) throw std::runtime_error("fem: PETSc could not gather the tangent on rank 0");
-  if (root_) {
+  if (root_ && rigid_ != nullptr) project_on_root(whole[0], constraints, constrained_diagonal);
+  if (root_ && rigid_ == nullptr) {
     std::vector<types::global_dof_index> columns;
     std::vector<PetscScalar> values;
     for (PetscInt r = 0; r < n; ++r) {
@@ -84,6 +101,66 @@ void RootSolver::gather(const PETScWrappers::MPI::SparseMatrix& tangent,
   MatDestroySubMatrices(count, &whole);
   amg_.reset();  // one hierarchy per gathered tangent
   stale_ = false;
+}
+
+// P^T K P, each row's entries taken in the canonical order of their columns, so that the sums
+// (whose products with the levers are not on the assembly grid) do not depend on the
+// partition. Entries of constrained dofs are left out; a held grain gets the constrained
+// diagonal on its three unknowns.
+void RootSolver::project_on_root(Mat whole, const AffineConstraints<double>& constraints,
+                                 double constrained_diagonal) {
+  const auto& r = *rigid_;
+  reduced_ = 0.0;
+  held_.assign(r.n_grains, false);
+  std::vector<std::pair<types::global_dof_index, double>> row;
+  for (types::global_dof_index c = 0; c < dof_at_.size(); ++c) {
+    const auto a = dof_at_[c];
+    if (constraints.is_constrained(a)) {
+      held_[r.grain[a]] = true;
+      continue;
+    }
+    PetscInt length = 0;
+    const PetscInt* cols = nullptr;
+    const PetscScalar* vals = nullptr;
+    MatGetRow(whole, static_cast<PetscInt>(a), &length, &cols, &vals);
+    row.clear();
+    for (PetscInt j = 0; j < length; ++j) {
+      const auto b = static_cast<types::global_dof_index>(cols[j]);
+      if (vals[j] != 0.0 && !constraints.is_constrained(b))
+        row.emplace_back(canonical_[b], vals[j]);
+    }
+    MatRestoreRow(whole, static_cast<PetscInt>(a), &length, &cols, &vals);
+    std::sort(row.begin(), row.end());
+    const auto ta = r.translation(a), ra = r.rotation(a);
+    const double la = r.lever[a];
+    for (const auto& [cb, k] : row) {
+      const auto b = dof_at_[cb];
+      const auto tb = r.translation(b), rb = r.rotation(b);
+      const double kb = k * r.lever[b];
+      reduced_.add(ta, tb, k);
+      reduced_.add(ta, rb, kb);
+      reduced_.add(ra, tb, la * k);
+      reduced_.add(ra, rb, la * kb);
+    }
+  }
+  for (unsigned int g = 0; g < r.n_grains; ++g)
+    if (held_[g])
+      for (unsigned int i = 3 * g; i < 3 * g + 3; ++i) {
+        for (auto e = reduced_.begin(i); e != reduced_.end(i); ++e) e->value() = 0.0;
+        reduced_.set(i, i, constrained_diagonal);
+      }
+  std::vector<types::global_dof_index> columns;
+  std::vector<double> values;
+  for (unsigned int i = 0; i < r.n_reduced(); ++i) {
+    columns.clear();
+    values.clear();
+    for (auto e = reduced_.begin(i); e != reduced_.end(i); ++e) {
+      columns.push_back(e->column());
+      values.push_back(e->value());
+    }
+    matrix_.set(i, columns, values, false);
+  }
+  matrix_.compress(VectorOperation::insert);
 }
 
 // MUMPS: PETSc refactors only when the matrix changed (a gather), so every solve between two
@@ -115,7 +192,8 @@ long RootSolver::solve_on_root(const PETScWrappers::MPI::Vector& b, PETScWrapper
   return static_cast<long>(control.last_step());
 }
 
-// A failure on rank 0 is broadcast (with its message) so that no rank waits.
+// A failure on rank 0 is broadcast (with its message) so that no rank waits. Rigid grains:
+// the right-hand side projected (P^T b, a held grain's unknowns zero), the solution expanded.
 long RootSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
                        const AffineConstraints<double>& constraints, double constrained_diagonal,
                        const Vector<double>& rhs, Vector<double>& solution) {
@@ -124,17 +202,26 @@ long RootSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
     ++factorizations_;
   }
   const auto n = static_cast<types::global_dof_index>(dof_at_.size());
-  std::vector<double> x_canonical(n, 0.0);
+  const auto m = rigid_ != nullptr ? static_cast<types::global_dof_index>(rigid_->n_reduced()) : n;
+  std::vector<double> x_values(m, 0.0);
   long status[2] = {0, 0};  // failed, iterations
   std::string message;
   if (root_) {
     try {
-      PETScWrappers::MPI::Vector b(PETSC_COMM_SELF, n, n);
-      PETScWrappers::MPI::Vector x(PETSC_COMM_SELF, n, n);
-      for (types::global_dof_index c = 0; c < n; ++c) b(c) = rhs[dof_at_[c]];
+      std::vector<double> b_values(m, 0.0);
+      if (rigid_ != nullptr) {
+        b_values = project(*rigid_, rhs, dof_at_);
+        for (unsigned int g = 0; g < rigid_->n_grains; ++g)
+          if (held_[g]) std::fill_n(b_values.begin() + 3 * g, 3, 0.0);
+      } else {
+        for (types::global_dof_index c = 0; c < n; ++c) b_values[c] = rhs[dof_at_[c]];
+      }
+      PETScWrappers::MPI::Vector b(PETSC_COMM_SELF, m, m);
+      PETScWrappers::MPI::Vector x(PETSC_COMM_SELF, m, m);
+      for (types::global_dof_index c = 0; c < m; ++c) b(c) = b_values[c];
       b.compress(VectorOperation::insert);
       status[1] = solve_on_root(b, x);
-      for (types::global_dof_index c = 0; c < n; ++c) x_canonical[c] = x(c);
+      for (types::global_dof_index c = 0; c < m; ++c) x_values[c] = x(c);
     } catch (const std::exception& e) {
       status[0] = 1;
       message = e.what();
@@ -152,9 +239,12 @@ long RootSolver::solve(const PETScWrappers::MPI::SparseMatrix& tangent,
                                (message.empty() ? std::string() : ": " + message));
     throw std::runtime_error("fem: " + message);
   }
-  MPI_Bcast(x_canonical.data(), static_cast<int>(n), MPI_DOUBLE, 0, comm_);
+  MPI_Bcast(x_values.data(), static_cast<int>(m), MPI_DOUBLE, 0, comm_);
   solution.reinit(n);
-  for (types::global_dof_index c = 0; c < n; ++c) solution[dof_at_[c]] = x_canonical[c];
+  if (rigid_ != nullptr)
+    expand(*rigid_, x_values, solution);
+  else
+    for (types::global_dof_index c = 0; c < n; ++c) solution[dof_at_[c]] = x_values[c];
   return status[1];
 }
 

@@ -13,10 +13,14 @@
 #include <deal.II/lac/petsc_solver.h>
 #include <deal.II/lac/petsc_sparse_matrix.h>
 #include <deal.II/lac/solver_control.h>
+#include <deal.II/lac/sparse_matrix.h>
+#include <deal.II/lac/sparsity_pattern.h>
 #include <deal.II/lac/vector.h>
 
 #include <memory>
 #include <vector>
+
+#include "rigid_grains.hpp"
 
 namespace cellbreak::fem {
 
@@ -31,6 +35,10 @@ class RootSolver {
   enum class Method { kMumps, kCgAmg };
   RootSolver(Method method, std::vector<dealii::types::global_dof_index> order, MPI_Comm comm);
 
+  // Rigid grains: the solves are made on P^T K P (rigid_grains.hpp), the right-hand side
+  // projected and the solution expanded; a grain with a constrained dof is held (all its dofs
+  // are then constrained, by the model). Call before reinit().
+  void use_rigid_grains(const RigidGrains* rigid) { rigid_ = rigid; }
   // A new matrix layout (the pattern of the distributed tangent, deal.II numbering).
   void reinit(const dealii::DynamicSparsityPattern& pattern);
   // The tangent changed: the next solve gathers it again (and factors it, or builds a new
@@ -50,6 +58,8 @@ class RootSolver {
  private:
   void gather(const dealii::PETScWrappers::MPI::SparseMatrix& tangent,
               const dealii::AffineConstraints<double>& constraints, double constrained_diagonal);
+  void project_on_root(Mat whole, const dealii::AffineConstraints<double>& constraints,
+                       double constrained_diagonal);
   long solve_on_root(const dealii::PETScWrappers::MPI::Vector& b,
                      dealii::PETScWrappers::MPI::Vector& x);
 
@@ -60,7 +70,12 @@ class RootSolver {
   bool root_ = false;
   bool stale_ = true;
   long factorizations_ = 0;
-  dealii::PETScWrappers::SparseMatrix matrix_;  // rank 0: the tangent, canonical numbering
+  // rank 0: the tangent, canonical numbering (rigid grains: P^T K P, by grain)
+  dealii::PETScWrappers::SparseMatrix matrix_;
+  const RigidGrains* rigid_ = nullptr;
+  std::vector<bool> held_;                   // rigid grains: by grain
+  dealii::SparsityPattern reduced_pattern_;  // rigid grains, rank 0
+  dealii::SparseMatrix<double> reduced_;     // rigid grains, rank 0: P^T K P accumulated
   dealii::SolverControl control_{1, 0.0};
   std::unique_ptr<dealii::PETScWrappers::SparseDirectMUMPS> mumps_;    // rank 0
   std::unique_ptr<dealii::PETScWrappers::PreconditionBoomerAMG> amg_;  // rank 0

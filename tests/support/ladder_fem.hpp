@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/fem/interface_law.hpp"
 #include "cellbreak/meshes/sample.hpp"
 
 namespace cellbreak::testing {
@@ -36,10 +37,11 @@ inline FemColumnFigures fem_column_limit(FemColumnLoading loading, double side,
   setup.parameters = parameters;
   const bool tension = loading == FemColumnLoading::kTension;
   const double cap = tension ? material.cn : material.ct;
-  const double stiffness = parameters.alpha * material.young / side;  // K
+  const double stiffness = fem::interface_law_for(material, parameters, side).stiffness;  // K
   const double shear_modulus = material.young / (2 * (1 + material.poisson));
-  const double elastic =
-      cap * (3 * side / (tension ? material.young : shear_modulus) + 2 / stiffness);
+  const double grains =
+      parameters.grains == "rigid" ? 0.0 : 3 * side / (tension ? material.young : shear_modulus);
+  const double elastic = cap * (grains + 2 / stiffness);
   const double end = std::min(reach * elastic, material.gamma / material.cn);
   std::vector<meshes::Vec2> path;
   for (int i = 1; i <= steps; ++i) {

@@ -11,9 +11,15 @@
 namespace cellbreak::fem {
 
 struct FemParameters {
-  int refine = 0;                // global bisections of the quad mesh
-  int degree = 1;                // FE_Q(p), p = 1 or 2
-  double alpha = 50.0;           // K = alpha E / dcl, dcl = sqrt(disk area / cells)
+  int refine = 0;       // global bisections of the quad mesh
+  int degree = 1;       // FE_Q(p), p = 1 or 2
+  double alpha = 50.0;  // K = alpha E / dcl, dcl = sqrt(disk area / cells)
+  // "elastic" (every grain a plane-stress continuum) or "rigid" (every grain's displacement a
+  // rigid motion: the E/Cn -> infinity member of the model; docs/fem.md "Rigid grains").
+  std::string grains = "elastic";
+  // Interface penalty K, Pa/m; 0: the default, alpha E / dcl for elastic grains and
+  // 1e4 Cn^2 / Gc for rigid grains (the opening at the cap Cn/K is 1e-4 delta_c).
+  double interface_stiffness = 0.0;
   double drop_fraction = 0.3;    // dissipation of the linear drop, in units of Gc / 2
   double viscosity = 0.0;        // Gao-Bower viscous traction viscosity * K * (jump increment)
   std::string solver = "mumps";  // "mumps" (direct) or "cg-amg" (CG + BoomerAMG)
