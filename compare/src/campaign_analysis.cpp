@@ -74,6 +74,7 @@ CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> 
   s.per_eta = eta_curves(spec, s.runs);
   s.pooled_weibull = pooled_weibull(spec, s.per_eta);
   s.fem_sweep = fem_sweep(spec, s.runs);
+  s.fem_rigid = fem_rigid_points(spec, s.runs);
   add_cross_method_metrics(s);
   add_verdicts(s);
   s.observations = paper_observations(s);

@@ -218,6 +218,40 @@ std::map<std::string, WeibullSummary> pooled_weibull(const CampaignSpec& spec,
   return out;
 }
 
+namespace {
+
+// One point: the FEM runs of (eta, theta) on configurations 0 .. K-1 that `fem_job` selects,
+// and the DEM over the same configurations.
+template <class FemJob>
+SweepPoint sweep_point(const std::vector<LoadedRun>& runs, double v, double eta, double theta,
+                       int configurations, FemJob fem_job) {
+  SweepPoint p{v, eta, theta, {}, {}, 0, 0, kMissing};
+  std::vector<double> s, dem;
+  for (const LoadedRun& r : runs) {
+    if (r.job.run.eta != eta || r.job.run.theta_deg != theta ||
+        r.job.run.configuration >= configurations) {
+      continue;
+    }
+    if (r.job.method == "dem") {
+      if (r.ok && r.analysis.peak_found) dem.push_back(r.analysis.sigma_yy_over_cn);
+      continue;
+    }
+    if (!fem_job(r.job)) continue;
+    if (!r.ok) {
+      ++p.missing;
+    } else if (!r.analysis.peak_found) {
+      ++p.runs_without_failure;  // a lower bound only: as in the curves, not averaged
+    } else {
+      s.push_back(r.analysis.sigma_yy_over_cn);
+    }
+  }
+  p.sigma_yy_over_cn = stats_of(s);
+  p.dem_sigma_yy_over_cn = stats_of(dem);
+  return p;
+}
+
+}  // namespace
+
 std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs) {
   std::vector<SweepPoint> out;
   // Every E/Cn of the sweep, and the DEM it is divided by, over the same configurations
@@ -227,30 +261,23 @@ std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<Lo
   for (double v : spec.fem_young_over_cn) {
     for (double eta : fem_eta(spec)) {
       for (double theta : fem_theta_deg(spec)) {
-        SweepPoint p{v, eta, theta, {}, {}, 0, 0, kMissing};
-        std::vector<double> s, dem;
-        for (const LoadedRun& r : runs) {
-          if (r.job.run.eta != eta || r.job.run.theta_deg != theta ||
-              r.job.run.configuration >= configurations) {
-            continue;
-          }
-          if (r.job.method == "dem") {
-            if (r.ok && r.analysis.peak_found) dem.push_back(r.analysis.sigma_yy_over_cn);
-            continue;
-          }
-          if (r.job.young_over_cn != v) continue;
-          if (!r.ok) {
-            ++p.missing;
-          } else if (!r.analysis.peak_found) {
-            ++p.runs_without_failure;  // a lower bound only: as in the curves, not averaged
-          } else {
-            s.push_back(r.analysis.sigma_yy_over_cn);
-          }
-        }
-        p.sigma_yy_over_cn = stats_of(s);
-        p.dem_sigma_yy_over_cn = stats_of(dem);
-        out.push_back(p);
+        out.push_back(sweep_point(runs, v, eta, theta, configurations, [v](const Job& job) {
+          return !job.rigid_grains && job.young_over_cn == v;
+        }));
       }
+    }
+  }
+  return out;
+}
+
+std::vector<SweepPoint> fem_rigid_points(const CampaignSpec& spec,
+                                         const std::vector<LoadedRun>& runs) {
+  std::vector<SweepPoint> out;
+  if (!spec.fem_rigid) return out;
+  for (double eta : fem_eta(spec)) {
+    for (double theta : fem_theta_deg(spec)) {
+      out.push_back(sweep_point(runs, 0.0, eta, theta, fem_configurations(spec),
+                                [](const Job& job) { return job.rigid_grains; }));
     }
   }
   return out;

@@ -279,6 +279,12 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
       }
     }
   }
+  if (o.has("fem_rigid")) {
+    if (!o.at("fem_rigid").is_boolean()) o.fail("fem_rigid", "must be true or false");
+    c.fem_rigid = o.at("fem_rigid").get<bool>();
+    if (c.fem_rigid && std::find(c.methods.begin(), c.methods.end(), "fem") == c.methods.end())
+      o.fail("fem_rigid", "the campaign runs no fem");
+  }
   if (o.has("fem_subset")) c.fem_subset = read_fem_subset(o.at("fem_subset"), c, source);
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
@@ -333,6 +339,7 @@ json campaign_to_json(const CampaignSpec& c) {
                    {"dem", step_to_json(c.dem)},
                    {"fem", step_to_json(c.fem)}};
   j["fem_young_over_cn"] = c.fem_young_over_cn;
+  if (c.fem_rigid) j["fem_rigid"] = true;  // written only when set, like fem_subset
   // Written only when given: the record of a campaign without it stays as it was.
   if (c.fem_subset) {
     j["fem_subset"] = {{"eta", c.fem_subset->eta},
@@ -386,16 +393,15 @@ CampaignSpec campaign_preset(const std::string& name) {
     // Rigid cells can carry a load in pure compression columns (eta > 1, theta near 90):
     // a budget of 1e5 steps (sigma_yy up to 10 Cn at the default increment) bounds them.
     c.dem.args = {"--max-steps", "100000"};
-    // The headline verdict is the FEM/DEM ratio as E/Cn -> inf (docs/compare.md): three
-    // decades of stiffness give the limit and a check of its first-order extrapolation.
-    // At 5e5 the default IMPL-EX integration is not converged in the load step (its rupture
-    // cascades overshoot: 0.57-0.66 of the DEM where the corrected FEM gives 0.90-0.99), so
-    // the quick preset runs the FEM with the implicit corrector, at 160 steps to the
-    // estimated peak (within 0.3 % of 640 at 5e5 on the N0 = 100 test sample, docs/fem.md).
-    // Its FEM runs take 10-220 s here; the campaign about 7.5 min on 2 cores.
+    // The headline verdict is the FEM with rigid grains against the DEM (docs/compare.md),
+    // with the implicit corrector at 160 steps to the estimated peak (rigid grains: the
+    // same strength as at 320 on the N0 = 100 test sample, docs/fem.md "Rigid grains"). The
+    // FEM at E/Cn 5e3 is the one the report's curves, theta_c and Hiramatsu are taken from
+    // (elastic grains, information); the sweep to 5e5 is the paper preset's.
     c.fem.args = {"--integration", "implex-corrected", "--steps-to-peak", "160"};
     c.fem.timeout_seconds = 600;
-    c.fem_young_over_cn = {5e3, 5e4, 5e5};
+    c.fem_young_over_cn = {5e3};
+    c.fem_rigid = true;
   } else if (name == "paper") {
     c.name = "paper";
     c.eta = {1, 2, 3, 4, 5, 6};

@@ -43,13 +43,15 @@ std::vector<Job> campaign_jobs(const CampaignSpec& spec) {
       if (run.configuration >= fem_configurations(spec)) continue;
       if (spec.fem_young_over_cn.empty()) {
         jobs.push_back({static_cast<int>(jobs.size()), run, "fem", 0.0, true, "fem"});
-        continue;
       }
       for (std::size_t k = 0; k < spec.fem_young_over_cn.size(); ++k) {
         const double v = spec.fem_young_over_cn[k];
         if (k > 0 && run.configuration >= sweep_configurations(spec)) continue;
         jobs.push_back({static_cast<int>(jobs.size()), run, "fem", v, k == 0,
                         k == 0 ? std::string("fem") : fmt::format("fem_ecn_{}", v)});
+      }
+      if (spec.fem_rigid) {
+        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", 0.0, false, "fem_rigid", true});
       }
     }
   }

@@ -114,6 +114,10 @@ class CampaignExecution {
       std::vector<std::string> argv{executable_for(step, options_), job.method, input.string(),
                                     "-o", partial.string()};
       argv.insert(argv.end(), step.args.begin(), step.args.end());
+      if (job.rigid_grains) {
+        argv.push_back("--grains");
+        argv.push_back("rigid");
+      }
       outcome =
           run_step(argv, partial / "stdout.log", partial / "stderr.log", step.timeout_seconds);
       if (outcome.ok) {

@@ -40,7 +40,13 @@ StrengthRatioLimit ratio_limit(const CampaignSummary& s, const StrengthRatio& pr
     }
   }
   l.fit = extrapolate_to_rigid(samples);
-  if (l.fit.has_limit()) {
+  if (s.spec.fem_rigid) {
+    // The E/Cn = inf member of the model itself: the fit stays as information.
+    l.basis = "rigid grains";
+    for (const SweepPoint& p : s.fem_rigid) {
+      if (p.eta == l.eta && p.theta_deg == l.theta_deg) l.judged = p.ratio;
+    }
+  } else if (l.fit.has_limit()) {
     l.basis = "limit";
     l.judged = l.fit.limit;
   } else if (l.fit.points == 1) {
@@ -58,6 +64,7 @@ StrengthRatioLimit ratio_limit(const CampaignSummary& s, const StrengthRatio& pr
 }
 
 std::string limit_check(const StrengthRatioLimit& l) {
+  if (l.basis == "rigid grains") return "FEM/DEM strength ratio, rigid grains (E/Cn = inf)";
   if (l.basis == "limit") return "FEM/DEM strength ratio, E/Cn -> inf";
   if (l.basis == "one E/Cn") {
     return l.judged_young_over_cn > 0
@@ -104,6 +111,9 @@ void add_cross_method_metrics(CampaignSummary& s) {
   for (SweepPoint& p : s.fem_sweep) {
     p.ratio = ratio_of(p.sigma_yy_over_cn.mean, p.dem_sigma_yy_over_cn.mean);
   }
+  for (SweepPoint& p : s.fem_rigid) {
+    p.ratio = ratio_of(p.sigma_yy_over_cn.mean, p.dem_sigma_yy_over_cn.mean);
+  }
   for (const StrengthRatio& r : s.strength_ratio)
     s.strength_ratio_limit.push_back(ratio_limit(s, r));
   for (const EtaCurves& e : s.per_eta) {
@@ -116,14 +126,15 @@ void add_cross_method_metrics(CampaignSummary& s) {
 
 void add_verdicts(CampaignSummary& s) {
   const Tolerances& tol = s.spec.tolerances;
-  // The headline: the ratio as E/Cn -> inf (the finite-E ratios are information only), and
-  // with three or more E/Cn points the extrapolation's uncertainty within the same tolerance.
+  // The headline: the ratio of the rigid-grain FEM (fem_rigid), else the ratio extrapolated
+  // to E/Cn -> inf (the finite-E ratios are information only), and then with three or more
+  // E/Cn points the extrapolation's uncertainty within the same tolerance.
   s.headline_passed = !s.strength_ratio_limit.empty();
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
     const std::string where = fmt::format("eta {} theta {}", l.eta, l.theta_deg);
     s.verdicts.push_back(verdict(limit_check(l), where, l.judged, 1.0, tol.strength_ratio));
     s.headline_passed = s.headline_passed && s.verdicts.back().passed;
-    if (l.fit.has_uncertainty()) {
+    if (l.basis == "limit" && l.fit.has_uncertainty()) {
       s.verdicts.push_back(verdict("E/Cn -> inf limit uncertainty", where, l.fit.uncertainty, 0.0,
                                    tol.strength_ratio));
       s.headline_passed = s.headline_passed && s.verdicts.back().passed;
@@ -157,6 +168,7 @@ void add_verdicts(CampaignSummary& s) {
       for (const SweepPoint& p : s.fem_sweep) {
         if (p.young_over_cn != s.spec.fem_young_over_cn.front()) count += p.runs_without_failure;
       }
+      for (const SweepPoint& p : s.fem_rigid) count += p.runs_without_failure;
     }
     if (count > 0) {
       s.verdicts.push_back(verdict("every run failed within its budget", method, count, 0, 0));

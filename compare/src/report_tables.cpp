@@ -163,11 +163,12 @@ std::string ratio_limit_table(const CampaignSummary& s) {
   const double tol = s.spec.tolerances.strength_ratio;
   std::string h = "<table class=\"verdicts\"><tr><th>eta</th><th>theta</th>";
   for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>FEM/DEM at E/Cn = {}</th>", v);
+  if (s.spec.fem_rigid) h += "<th>FEM/DEM, rigid grains</th>";
   h += "<th>r&infin; (two stiffest)</th><th>slope a</th><th>r&infin; (next pair)</th>"
        "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>verdict</th></tr>\n";
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
     bool passed = verdict("", "", l.judged, 1.0, tol).passed;
-    if (l.fit.has_uncertainty())
+    if (l.basis == "limit" && l.fit.has_uncertainty())
       passed = passed && verdict("", "", l.fit.uncertainty, 0, tol).passed;
     h += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td>", passed ? "pass" : "fail", l.eta,
                      l.theta_deg);
@@ -175,12 +176,19 @@ std::string ratio_limit_table(const CampaignSummary& s) {
       const SweepPoint* p = find_sweep_point(s, l.eta, l.theta_deg, v);
       h += sweep_cell(p, p != nullptr ? p->ratio : kMissing);
     }
+    if (s.spec.fem_rigid) {
+      const SweepPoint* rigid = nullptr;
+      for (const SweepPoint& p : s.fem_rigid)
+        if (p.eta == l.eta && p.theta_deg == l.theta_deg) rigid = &p;
+      h += sweep_cell(rigid, rigid != nullptr ? rigid->ratio : kMissing);
+    }
     const std::string judged =
-        l.basis == "limit"      ? std::string("E/Cn &rarr; &infin;")
-        : l.basis == "one E/Cn" ? (l.judged_young_over_cn > 0
-                                       ? fmt::format("E/Cn = {} (no limit)", l.judged_young_over_cn)
-                                       : std::string("sample's E (no limit)"))
-                                : std::string("nothing (no limit)");
+        l.basis == "rigid grains" ? std::string("rigid grains")
+        : l.basis == "limit"      ? std::string("E/Cn &rarr; &infin;")
+        : l.basis == "one E/Cn"   ? (l.judged_young_over_cn > 0
+                                         ? fmt::format("E/Cn = {} (no limit)", l.judged_young_over_cn)
+                                         : std::string("sample's E (no limit)"))
+                                  : std::string("nothing (no limit)");
     h += fmt::format(
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}</td></tr>\n",
         number(l.fit.limit, 4), number(l.fit.slope, 4), number(l.fit.next_pair_limit, 4),
@@ -267,11 +275,13 @@ std::string banner(const CampaignSummary& s) {
     for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits += l.basis == "limit";
     const int n = static_cast<int>(s.strength_ratio_limit.size());
     const std::string basis =
-        limits == n ? std::string("the limit E/Cn &rarr; &infin; at every (eta, theta)")
-                    : fmt::format(
-                          "the limit at {} of {} (eta, theta); elsewhere a finite E/Cn, "
-                          "no limit (see the table)",
-                          limits, n);
+        s.spec.fem_rigid
+            ? std::string("the FEM with rigid grains (E/Cn = &infin;) at every (eta, theta)")
+        : limits == n ? std::string("the limit E/Cn &rarr; &infin; at every (eta, theta)")
+                      : fmt::format(
+                            "the limit at {} of {} (eta, theta); elsewhere a finite E/Cn, "
+                            "no limit (see the table)",
+                            limits, n);
     headline = fmt::format(
         "<p class=\"banner {}\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: "
         "<b>{}</b> (tolerance {}; judged on {}).</p>\n",

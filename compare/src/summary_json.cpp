@@ -111,7 +111,10 @@ json headline_json(const CampaignSummary& s) {
   return {{"check", "FEM/DEM strength ratio as E/Cn -> inf"},
           {"points", n},
           {"points_with_limit", limits},
-          {"basis", n == 0 ? "none" : (limits == n ? "limit" : "finite E/Cn where no limit")},
+          {"basis", n == 0             ? "none"
+                    : s.spec.fem_rigid ? "rigid grains"
+                    : limits == n      ? "limit"
+                                       : "finite E/Cn where no limit"},
           {"tolerance", s.spec.tolerances.strength_ratio},
           {"passed", s.headline_passed}};
 }
@@ -193,6 +196,19 @@ json summary_to_json(const CampaignSummary& s) {
                      {"ratio", number_or_null(p.ratio)}});
   }
   j["fem_sweep"] = sweep;
+  if (s.spec.fem_rigid) {
+    json rigid = json::array();
+    for (const SweepPoint& p : s.fem_rigid) {
+      rigid.push_back({{"eta", p.eta},
+                       {"theta_deg", p.theta_deg},
+                       {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
+                       {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
+                       {"runs_without_failure", p.runs_without_failure},
+                       {"missing", p.missing},
+                       {"ratio", number_or_null(p.ratio)}});
+    }
+    j["fem_rigid"] = rigid;
+  }
   json ratios = json::array(), differences = json::array();
   for (const StrengthRatio& r : s.strength_ratio) {
     ratios.push_back(

@@ -3,6 +3,8 @@
 // their own tests; these check running, resuming, partitioning and failure records).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -73,13 +75,22 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   EXPECT_EQ(quick.theta_deg, (std::vector<double>{0, 30, 60, 90}));
   EXPECT_EQ(quick.configurations, 1);
   EXPECT_EQ(quick.n_reference, 100);
-  // The FEM at three stiffnesses, for the E/Cn -> inf limit of the headline verdict:
-  // 8 runs x (1 DEM + 3 FEM).
-  EXPECT_EQ(quick.fem_young_over_cn, (std::vector<double>{5e3, 5e4, 5e5}));
-  // ... step-converged at 5e5: the implicit corrector, not IMPL-EX alone.
+  // The headline on the FEM with rigid grains (E/Cn = inf), the FEM at 5e3 for the report's
+  // curves: 8 runs x (1 DEM + 2 FEM).
+  EXPECT_EQ(quick.fem_young_over_cn, (std::vector<double>{5e3}));
+  EXPECT_TRUE(quick.fem_rigid);
+  // ... step-converged: the implicit corrector, not IMPL-EX alone.
   EXPECT_EQ(quick.fem.args, (std::vector<std::string>{"--integration", "implex-corrected",
                                                       "--steps-to-peak", "160"}));
-  EXPECT_EQ(campaign_jobs(quick).size(), 32u);
+  const auto jobs = campaign_jobs(quick);
+  EXPECT_EQ(jobs.size(), 24u);
+  EXPECT_EQ(std::count_if(jobs.begin(), jobs.end(),
+                          [](const Job& j) {
+                            return j.rigid_grains && j.directory_name == "fem_rigid" && !j.primary;
+                          }),
+            8);
+  EXPECT_TRUE(campaign_to_json(quick).at("fem_rigid").get<bool>());
+  EXPECT_EQ(campaign_from_json(campaign_to_json(quick), "quick").fem_rigid, true);
   const auto paper = campaign_preset("paper");
   EXPECT_EQ(paper.eta.size(), 6u);
   EXPECT_EQ(paper.theta_deg.size(), 19u);

@@ -58,6 +58,7 @@ CampaignSummary summary_of(
   }
   s.per_eta = eta_curves(spec, s.runs);
   s.fem_sweep = fem_sweep(spec, s.runs);
+  s.fem_rigid = fem_rigid_points(spec, s.runs);
   add_cross_method_metrics(s);
   add_verdicts(s);
   return s;
@@ -69,6 +70,37 @@ std::vector<const Verdict*> verdicts_starting(const CampaignSummary& s, const st
     if (v.check.rfind(start, 0) == 0) out.push_back(&v);
   }
   return out;
+}
+
+// With fem_rigid the headline is on the rigid-grain FEM's ratio (here 1.02 and 0.8 at the two
+// angles, judged against the tolerance 0.15), the sweep's limit (1 by construction) and its
+// uncertainty are information, and summary.json says so.
+TEST(StrengthRatioLimit, WithRigidGrainsTheVerdictIsOnTheirRatio) {
+  CampaignSpec spec = sweep_spec({5e3, 5e4, 5e5});
+  spec.fem_rigid = true;
+  const CampaignSummary s = summary_of(
+      spec, [](double v) { return 1.0 - 2000 / v; },
+      [](LoadedRun& r) {
+        if (r.job.rigid_grains)
+          r.analysis.sigma_yy_over_cn = kDemStrength * (r.job.run.theta_deg == 0 ? 1.02 : 0.8);
+      });
+  ASSERT_EQ(s.fem_rigid.size(), 2u);
+  EXPECT_NEAR(s.fem_rigid[0].ratio, 1.02, 1e-12);
+  ASSERT_EQ(s.strength_ratio_limit.size(), 2u);
+  EXPECT_EQ(s.strength_ratio_limit[0].basis, "rigid grains");
+  EXPECT_NEAR(s.strength_ratio_limit[0].judged, 1.02, 1e-12);
+  EXPECT_NEAR(s.strength_ratio_limit[0].fit.limit, 1.0, 1e-9);  // information
+  EXPECT_NEAR(s.strength_ratio_limit[1].judged, 0.8, 1e-12);
+  const auto headline = verdicts_starting(s, "FEM/DEM strength ratio, rigid grains");
+  ASSERT_EQ(headline.size(), 2u);
+  EXPECT_TRUE(headline[0]->passed);
+  EXPECT_FALSE(headline[1]->passed);
+  EXPECT_TRUE(verdicts_starting(s, "E/Cn -> inf limit uncertainty").empty());
+  EXPECT_FALSE(s.headline_passed);
+  const json j = summary_to_json(s);
+  EXPECT_EQ(j["headline"]["basis"], "rigid grains");
+  ASSERT_EQ(j["fem_rigid"].size(), 2u);
+  EXPECT_NEAR(j["fem_rigid"][1]["ratio"].get<double>(), 0.8, 1e-12);
 }
 
 TEST(StrengthRatioLimit, VerdictIsOnTheLimitNotOnTheFiniteRatio) {

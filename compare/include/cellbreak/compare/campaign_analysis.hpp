@@ -33,6 +33,9 @@ WeibullSummary weibull_summary(const std::vector<std::vector<double>>& by_config
 std::map<std::string, WeibullSummary> pooled_weibull(const CampaignSpec& spec,
                                                      const std::vector<EtaCurves>& per_eta);
 std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<LoadedRun>& runs);
+// With fem_rigid: one point per (eta, theta) of the rigid-grain FEM (young_over_cn 0).
+std::vector<SweepPoint> fem_rigid_points(const CampaignSpec& spec,
+                                         const std::vector<LoadedRun>& runs);
 // Fills strength_ratio and theta_c_difference (both methods only).
 void add_cross_method_metrics(CampaignSummary& summary);
 // Fills verdicts and all_passed from the curves, the cross-method metrics and the runs.

@@ -61,6 +61,10 @@ struct CampaignSpec {
   StepCommand fem;
   // FEM runs at each E/Cn; the first is the one compared with DEM. Empty: material.young.
   std::vector<double> fem_young_over_cn;
+  // Also run the FEM with rigid grains (`fem --grains rigid`, the E/Cn -> inf member of the
+  // model) on the configurations of the first E/Cn: the headline verdict is then on its
+  // ratio to the DEM (docs/compare.md, "The headline verdict").
+  bool fem_rigid = false;
   std::optional<FemSubset> fem_subset;  // absent: the FEM runs wherever the DEM does
   double bin_width_deg = 5.0;
   Tolerances tolerances;

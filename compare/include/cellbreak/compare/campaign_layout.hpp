@@ -1,5 +1,5 @@
 // Where a campaign's runs live: DIR/eta_E/config_C/theta_T/{sample.json, dem/, fem/,
-// fem_ecn_V/} with E, C, T written in shortest decimal form, and the flat, ordered list
+// fem_ecn_V/, fem_rigid/} with E, C, T written in shortest decimal form, and the flat, ordered list
 // of jobs (one per run and method, plus one per extra FEM E/Cn value). The order is fixed
 // (eta, configuration, theta, method), so job k is the same job for every process: ranks
 // partition the list by k mod R.
@@ -25,7 +25,8 @@ struct Job {
   std::string method;          // "dem" or "fem"
   double young_over_cn = 0;    // FEM only; 0 = the sample's own E
   bool primary = true;         // the FEM run compared with DEM (or a DEM run)
-  std::string directory_name;  // "dem", "fem", "fem_ecn_2000"
+  std::string directory_name;  // "dem", "fem", "fem_ecn_2000", "fem_rigid"
+  bool rigid_grains = false;   // FEM only: `fem --grains rigid` (young_over_cn 0, not primary)
 };
 
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);

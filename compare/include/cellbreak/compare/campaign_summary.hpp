@@ -133,8 +133,10 @@ struct StrengthRatio {
 struct StrengthRatioLimit {
   double eta = 1;
   double theta_deg = 0;
-  RigidLimit fit;            // over the sweep points with a finite ratio
-  std::string basis;         // "limit", "one E/Cn" or "no E/Cn point" (see judged_*)
+  RigidLimit fit;  // over the sweep points with a finite ratio
+  // "rigid grains" (fem_rigid: the ratio of the rigid-grain FEM, the fit as information),
+  // "limit", "one E/Cn" or "no E/Cn point" (see judged_*)
+  std::string basis;
   double judged = kMissing;  // the value the verdict is on: fit.limit, else the ratio left
   double judged_young_over_cn = kMissing;  // with basis "one E/Cn" (0: the sample's E)
 };
@@ -174,6 +176,9 @@ struct CampaignSummary {
   std::vector<EtaCurves> per_eta;
   std::map<std::string, WeibullSummary> pooled_weibull;  // per method
   std::vector<SweepPoint> fem_sweep;
+  // With fem_rigid: per (eta, theta) the rigid-grain FEM (young_over_cn 0) and the DEM over
+  // the configurations of the first E/Cn.
+  std::vector<SweepPoint> fem_rigid;
   std::vector<StrengthRatio> strength_ratio;             // both methods only; information
   std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
   std::vector<ThetaCDifference> theta_c_difference;      // likewise
