@@ -402,6 +402,10 @@ CampaignSpec campaign_preset(const std::string& name) {
     c.fem.timeout_seconds = 600;
     c.fem_young_over_cn = {5e3};
     c.fem_rigid = true;
+    // The verdict's tolerance from the two methods' solver-path spreads measured on this
+    // preset's samples (docs/compare.md, "The tolerance of the rigid-grain verdict"): the
+    // DEM's equilibrium window (up to 3.65 %) plus the FEM's n / 2n and K / 10 K (0.09 %).
+    c.tolerances.strength_ratio = 0.04;
   } else if (name == "paper") {
     c.name = "paper";
     c.eta = {1, 2, 3, 4, 5, 6};

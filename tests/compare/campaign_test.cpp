@@ -79,6 +79,7 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   // curves: 8 runs x (1 DEM + 2 FEM).
   EXPECT_EQ(quick.fem_young_over_cn, (std::vector<double>{5e3}));
   EXPECT_TRUE(quick.fem_rigid);
+  EXPECT_EQ(quick.tolerances.strength_ratio, 0.04);  // the spreads of docs/compare.md
   // ... step-converged: the implicit corrector, not IMPL-EX alone.
   EXPECT_EQ(quick.fem.args, (std::vector<std::string>{"--integration", "implex-corrected",
                                                       "--steps-to-peak", "160"}));
