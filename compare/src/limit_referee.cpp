@@ -59,6 +59,12 @@ double ratio_or_missing(double fc, double limit, bool has_failure) {
 
 }  // namespace
 
+bool refereed(const LoadedRun& r, const CampaignSpec& spec) {
+  if (!r.ok) return false;
+  if (r.job.method == "fem" && spec.fem_rigid) return r.job.rigid_grains;
+  return r.job.primary;
+}
+
 double limit_excess_tolerance(const std::string& method) {
   return method == "dem" ? 0.03 : 0.02;
 }
@@ -87,7 +93,7 @@ void add_limit_referee(CampaignSummary& s) {
   std::map<std::tuple<double, double>, LimitRefereePoint> points;
   std::map<std::string, std::vector<std::string>> above_runs;  // by method
   for (const LoadedRun& r : s.runs) {
-    if (!r.ok || !r.job.primary) continue;
+    if (!refereed(r, s.spec)) continue;
     const std::string& method = r.job.method;
     LimitRefereePoint& p = points[{r.job.run.eta, r.job.run.theta_deg}];
     p.eta = r.job.run.eta;
@@ -102,7 +108,7 @@ void add_limit_referee(CampaignSummary& s) {
     for (const auto& [method, count] : p.above) {
       std::vector<double> own, initial;
       for (const LoadedRun& r : s.runs) {
-        if (!r.ok || !r.job.primary || r.job.method != method || r.job.run.eta != p.eta ||
+        if (!refereed(r, s.spec) || r.job.method != method || r.job.run.eta != p.eta ||
             r.job.run.theta_deg != p.theta_deg) {
           continue;
         }

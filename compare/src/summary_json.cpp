@@ -101,7 +101,7 @@ json limit_counts_json(const CampaignSummary& s) {
   for (const std::string& method : s.spec.methods) {
     int with_limit = 0, without_limit = 0, above = 0, unbounded = 0;
     for (const LoadedRun& r : s.runs) {
-      if (!r.ok || r.job.method != method || !r.job.primary) continue;
+      if (r.job.method != method || !refereed(r, s.spec)) continue;
       with_limit += std::isfinite(r.limit.fc_over_limit) ? 1 : 0;
       without_limit += r.analysis.peak_found && !std::isfinite(r.limit.fc_over_limit) ? 1 : 0;
       unbounded += r.limit.status == "unbounded" ? 1 : 0;
@@ -154,7 +154,10 @@ json headline_json(const CampaignSummary& s) {
   return {{"check", "FEM/DEM strength ratio as E/Cn -> inf"},
           {"points", n},
           {"points_with_limit", limits},
-          {"basis", n == 0 ? "none" : (limits == n ? "limit" : "finite E/Cn where no limit")},
+          {"basis", n == 0             ? "none"
+                    : s.spec.fem_rigid ? "rigid grains"
+                    : limits == n      ? "limit"
+                                       : "finite E/Cn where no limit"},
           {"tolerance", s.spec.tolerances.strength_ratio},
           {"passed", s.headline_passed}};
 }
@@ -236,6 +239,19 @@ json summary_to_json(const CampaignSummary& s) {
                      {"ratio", number_or_null(p.ratio)}});
   }
   j["fem_sweep"] = sweep;
+  if (s.spec.fem_rigid) {
+    json rigid = json::array();
+    for (const SweepPoint& p : s.fem_rigid) {
+      rigid.push_back({{"eta", p.eta},
+                       {"theta_deg", p.theta_deg},
+                       {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
+                       {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
+                       {"runs_without_failure", p.runs_without_failure},
+                       {"missing", p.missing},
+                       {"ratio", number_or_null(p.ratio)}});
+    }
+    j["fem_rigid"] = rigid;
+  }
   json ratios = json::array(), differences = json::array();
   for (const StrengthRatio& r : s.strength_ratio) {
     ratios.push_back(

@@ -21,12 +21,17 @@ namespace cellbreak::compare {
 // 0.4-1.2 % at 320-640 steps to the peak, docs/verification-ladder.md), so 2 %.
 double limit_excess_tolerance(const std::string& method);
 
+// The runs the referee judges: the DEM's, and the FEM's closest to the LP's model, the
+// rigid-grain runs when the campaign has them (the LP's cells are rigid), else the primary ones.
+bool refereed(const LoadedRun& run, const CampaignSpec& spec);
+
 // The run's limit loads from `job_dir`/limit/ and `run_dir`/limit_initial/, and Fc over them
 // (`sigma_yy_over_cn` the run's, `has_failure` its peak.found).
 RunLimit load_run_limit(const std::filesystem::path& job_dir, const std::filesystem::path& run_dir,
                         double sigma_yy_over_cn, bool has_failure);
 
-// The referee's points (primary runs) and its check per method, beside the verdict: "runs above
+// The referee's points (the DEM's runs; the FEM's rigid-grain runs when the campaign has them,
+// else its primary ones) and its check per method, beside the verdict: "runs above
 // their own limit load". A run without a limit load is counted (summary.json), not a failed
 // check: the referee is missing, not the run wrong.
 void add_limit_referee(CampaignSummary& summary);
