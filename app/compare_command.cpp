@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -16,11 +17,13 @@
 #include "cellbreak/compare/report_writer.hpp"
 #include "cellbreak/compare/results_page.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
+#include "cellbreak/meshes/directory_lock.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "commands.hpp"
 #include "git_describe.hpp"
 #include "numeric_option.hpp"
+#include "run_directory.hpp"
 
 namespace cellbreak::app {
 
@@ -49,24 +52,40 @@ struct CompareOptions {
   std::string dem, fem, output, csv_dir;
   double bin_width_deg = 5.0;
   compare::Tolerances tolerances;
+  bool output_given = false, csv_dir_given = false;  // -o '' is an error, not "no -o"
   bool dry_run = false;
 };
 
+// A result directory argument (DEMDIR, FEMDIR): named in the message when it is not one.
+void check_result_directory(const std::string& dir, const char* argument) {
+  if (dir.empty()) throw InputError(fmt::format("{}: '': an empty path", argument));
+  std::error_code ec;
+  if (!fs::is_directory(dir, ec)) {
+    throw InputError(fmt::format("{}: {}: {}", argument, dir,
+                                 fs::exists(dir, ec) ? "not a directory" : "no such directory"));
+  }
+}
+
 int run_compare_command(const CompareOptions& o) {
   compare::check_bin_width("--bin-width", o.bin_width_deg);
+  check_result_directory(o.dem, "DEMDIR");
+  check_result_directory(o.fem, "FEMDIR");
+  for (const bool dry : {true, o.dry_run}) {  // all checked before any is created
+    if (o.output_given) check_output_file(o.output, "-o", dry);
+    if (o.csv_dir_given) check_output_directory(o.csv_dir, "--csv-dir", dry);
+  }
   const meshes::Result dem = meshes::read_result(fs::path(o.dem) / "result.json");
   const meshes::Result fem = meshes::read_result(fs::path(o.fem) / "result.json");
   compare::check_pair(o.dem, dem, o.fem, fem);
   if (o.dry_run) return 0;
   const compare::PairComparison c = compare::compare_pair(dem, fem, o.tolerances, o.bin_width_deg);
-  if (!o.csv_dir.empty()) {
-    fs::create_directories(o.csv_dir);
+  if (o.csv_dir_given) {
     for (const auto& [name, a] : {std::pair{"dem", &c.dem}, std::pair{"fem", &c.fem}}) {
       compare::write_angular_distribution_csv(
           a->distribution, fs::path(o.csv_dir) / fmt::format("angular_{}.csv", name));
     }
   }
-  if (!o.output.empty()) write_file_atomically(o.output, compare::to_json(c).dump(2) + "\n");
+  if (o.output_given) write_file_atomically(o.output, compare::to_json(c).dump(2) + "\n");
   for (const auto& [name, a] : {std::pair{"dem", &c.dem}, std::pair{"fem", &c.fem}}) {
     const auto& an = a->anisotropies;
     std::printf(
@@ -139,10 +158,32 @@ compare::CampaignSpec campaign_of_directory(const std::string& directory) {
 
 int run_campaign_command(const compare::CampaignSpec& spec, const CampaignOptions& o) {
   const std::vector<compare::Job> jobs = compare::select_jobs(spec, o.jobs);
+  check_output_directory(o.output, "-o", o.dry_run);
+  int rank = 0, ranks = 1;
+  compare::rank_from_environment(rank, ranks);
+  // One campaign process per rank in a directory: a second one (same rank) would redo and
+  // remove the first one's runs in progress. Held until the campaign ends.
+  const std::string lock_name = fmt::format(".cellbreak-campaign-rank-{}", rank);
+  const auto busy = [&](const std::string& owner) {
+    return InputError(fmt::format(
+        "-o: {}: another campaign runs there ({}); wait for it to end or choose another "
+        "directory",
+        o.output, owner.empty() ? std::string("owner unknown") : "pid " + owner));
+  };
   if (o.dry_run) {
+    std::string owner;
+    if (directory_locked(o.output, lock_name, &owner)) throw busy(owner);
     std::printf("campaign: %zu jobs, not run (--dry-run)\n", jobs.size());
     return 0;
   }
+  LockAttempt attempt;
+  try {
+    attempt = try_lock_directory(o.output, lock_name, "campaign");
+  } catch (const std::system_error& e) {
+    throw InputError(fmt::format("-o: {}: the campaign directory is not writable ({})", o.output,
+                                 e.code().message()));
+  }
+  if (!attempt.lock.held()) throw busy(attempt.owner);
   compare::RunnerOptions r;
   r.output = o.output;
   r.threads = o.threads;
@@ -190,7 +231,11 @@ void add_compare_commands(CLI::App& app, int& status) {
     cmd->add_flag("--dry-run", o->dry_run,
                   "Check the options and both results (same sample, the methods claimed), "
                   "compare nothing, write nothing");
-    cmd->callback([o, &status] { status = run_compare_command(*o); });
+    cmd->callback([o, cmd, &status] {
+      o->output_given = cmd->count("-o") > 0;
+      o->csv_dir_given = cmd->count("--csv-dir") > 0;
+      status = run_compare_command(*o);
+    });
   }
   {
     auto* cmd = app.add_subcommand(
@@ -242,8 +287,16 @@ void add_compare_commands(CLI::App& app, int& status) {
                     "small index.html listing each run's regeneration command");
     cmd->add_flag("--dry-run", o->dry_run,
                   "Read and check the directory's campaign.json, write nothing");
-    cmd->callback([o, &status] {
+    cmd->callback([o, cmd, &status] {
+      if (o->directory.empty()) throw InputError("CAMPAIGN_DIR: '': an empty path");
       const compare::CampaignSpec spec = campaign_of_directory(o->directory);
+      // Every path checked before any is created: a refusal writes nothing.
+      for (const bool dry : {true, o->dry_run}) {
+        check_output_directory(fs::path(o->directory) / "report", "CAMPAIGN_DIR", dry);
+        if (cmd->count("--results-page") > 0) {
+          check_output_directory(o->results_page, "--results-page", dry);
+        }
+      }
       if (!o->results_page.empty() &&
           fs::weakly_canonical(o->results_page) == fs::weakly_canonical(o->directory)) {
         throw InputError("--results-page: " + o->results_page + ": is the campaign directory");

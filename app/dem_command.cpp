@@ -199,7 +199,9 @@ void run(const DemOptions& o, int& status) {
   s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
   dem::validate_settings(s, "cellbreak dem");
   check_derived(sample, s);
-  claim_run_directory(o.output, "dem", sample, o.overwrite, o.dry_run);
+  // Held until the run ends: no other run writes into the directory meanwhile.
+  const RunDirectoryClaim claim =
+      claim_run_directory(o.output, "dem", sample, o.overwrite, o.dry_run);
   if (o.dry_run) {
     status = 0;
     return;

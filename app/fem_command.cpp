@@ -140,9 +140,11 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->callback([options, &status]() {
     fem::validate(options->parameters);  // before MPI starts: bad options fail fast
     const meshes::Sample sample = meshes::read_sample(options->sample);
-    if (first_rank()) {
-      claim_run_directory(options->output, "fem", sample, options->overwrite, options->dry_run);
-    }
+    // Held until the run ends: no other run writes into the directory meanwhile.
+    const RunDirectoryClaim claim = first_rank()
+                                        ? claim_run_directory(options->output, "fem", sample,
+                                                              options->overwrite, options->dry_run)
+                                        : RunDirectoryClaim{};
     if (options->dry_run) {
       status = 0;
       return;

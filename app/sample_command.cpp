@@ -86,12 +86,11 @@ void add_sample_command(CLI::App& app, int& status) {
     const meshes::GeneratorParameters& params = options->parameters;
     meshes::validate_generator_parameters(params, "cellbreak sample");
     const std::filesystem::path json_path = options->output;
+    check_output_file(json_path, "-o", options->dry_run);
     if (options->dry_run) {
       status = 0;
       return;
     }
-    require_writable_directory(json_path.has_parent_path() ? json_path.parent_path()
-                                                           : std::filesystem::path("."));
     const meshes::Sample sample = meshes::generate_sample(params);
     meshes::validate_sample(sample, "generated sample");
     std::filesystem::path vtp_path = json_path;

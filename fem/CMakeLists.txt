@@ -42,7 +42,10 @@ cellbreak_warnings(cellbreak_fem)
 # `cellbreak fem` as a module the executable loads only for a run
 # (cellbreak/fem/fem_command_entry.hpp says why), beside the executable.
 add_library(cellbreak_fem_module MODULE src/fem_command_entry.cpp)
-target_link_libraries(cellbreak_fem_module PRIVATE cellbreak_fem fmt::fmt)
+target_link_libraries(cellbreak_fem_module PRIVATE cellbreak_fem ${DEAL_II_LIBRARIES_RELEASE} fmt::fmt)
+# The entry catches deal.II's and PETSc's exceptions at the command boundary.
+target_include_directories(cellbreak_fem_module SYSTEM PRIVATE ${cellbreak_deal_ii_includes})
+target_compile_definitions(cellbreak_fem_module PRIVATE ${DEAL_II_USER_DEFINITIONS})
 set_target_properties(cellbreak_fem_module PROPERTIES
   OUTPUT_NAME cellbreak_fem_module
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/app)

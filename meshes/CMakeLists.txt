@@ -2,6 +2,7 @@
 # interfaces .vtp, .pvd) and the FEM quad mesh of a sample. No deal.II here.
 add_library(cellbreak_meshes
   src/atomic_file.cpp
+  src/directory_lock.cpp
   src/geometry.cpp
   src/json_format.cpp
   src/material_json.cpp

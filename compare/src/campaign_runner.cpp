@@ -9,6 +9,7 @@
 #include <atomic>
 #include <chrono>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <map>
 #include <memory>
@@ -370,13 +371,25 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
   CampaignExecution execution(spec, options);
   std::atomic<std::size_t> next{0};
   std::atomic<int> succeeded{0}, failed{0};
+  // An error of the campaign itself (not of a run: a disk that filled up under done.json)
+  // stops every worker and is rethrown here, never terminates the process from a thread.
+  std::mutex error_mutex;
+  std::exception_ptr error;
   const auto worker = [&] {
     for (;;) {
       const std::size_t k = next.fetch_add(1);
       if (k >= pending.size()) return;
       const Job& job = *pending[k];
       const auto start = std::chrono::steady_clock::now();
-      const bool ok = execution.run_job(job);
+      bool ok = false;
+      try {
+        ok = execution.run_job(job);
+      } catch (...) {
+        const std::lock_guard lock(error_mutex);
+        if (!error) error = std::current_exception();
+        next.store(pending.size());
+        return;
+      }
       (ok ? succeeded : failed).fetch_add(1);
       progress.job_finished(
           job_label(job), ok,
@@ -389,6 +402,7 @@ RunnerSummary run_campaign(const CampaignSpec& spec, const RunnerOptions& option
     for (int t = 0; t < n; ++t) threads.emplace_back(worker);
   }
   progress.finish();
+  if (error) std::rethrow_exception(error);
   summary.succeeded = succeeded;
   summary.failed = failed;
 

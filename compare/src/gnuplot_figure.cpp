@@ -71,10 +71,11 @@ std::string render_figure(const PlotFigure& fig, const fs::path& dir) {
   const std::string gnuplot = find_in_path("gnuplot");
   if (gnuplot.empty())
     throw std::runtime_error("figure " + fig.name + ": gnuplot not found in PATH");
-  const fs::path script = dir / (fig.name + ".gp.tmp");
+  // Absolute: a directory named like an option ("-1") must reach gnuplot as a file name.
+  const fs::path script = fs::absolute(dir / (fig.name + ".gp.tmp"));
   const fs::path svg_tmp = temporary_path_for(svg);
   {
-    std::ofstream gp(script);
+    std::ostringstream gp;
     gp << "set terminal svg size 600,400 font 'sans,11' background rgb 'white'\n";
     gp << "set output '" << svg_tmp.string() << "'\n";
     gp << "set datafile separator ','\n";
@@ -105,6 +106,7 @@ std::string render_figure(const PlotFigure& fig, const fs::path& dir) {
       }
       gp << "\n";
     }
+    write_file_atomically(script, gp.str());
   }
   const fs::path log = dir / (fig.name + ".gnuplot.log.tmp");
   const ChildOutcome o = run_child_process({gnuplot, script.string()}, "/dev/null", log, 60);
@@ -113,8 +115,7 @@ std::string render_figure(const PlotFigure& fig, const fs::path& dir) {
   fs::remove(log);
   if (!o.ok() || !fs::exists(svg_tmp)) {
     fs::remove(svg_tmp);
-    throw std::runtime_error(
-        fmt::format("figure {}: gnuplot failed ({})", fig.name, describe_failure(o, last, 60)));
+    throw WriteError(svg, fmt::format("gnuplot failed ({})", describe_failure(o, last, 60)));
   }
   commit_temporary(svg);
   std::ifstream in(svg);

@@ -1,18 +1,27 @@
 #include "cellbreak/fem/fem_command_entry.hpp"
 
+#include <deal.II/base/exceptions.h>
+#include <deal.II/lac/exceptions.h>
+#include <fmt/format.h>
+#include <petscsys.h>
+
 #include <cstdio>
 #include <filesystem>
+#include <new>
+#include <sstream>
+#include <string>
 
 #include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/result.hpp"
 
 namespace cellbreak::fem {
 
 namespace {
 
-int run_command(const meshes::Sample& sample, const FemParameters& parameters,
-                const std::string& output, const std::string& sample_path) {
-  const MpiSession mpi;
+int run_and_report(const MpiSession& mpi, const meshes::Sample& sample,
+                   const FemParameters& parameters, const std::string& output,
+                   const std::string& sample_path) {
   const meshes::Result result = run_brazilian(sample, parameters, output, sample_path);
   const bool failed = meshes::is_solver_failure(result.stop_reason);
   if (mpi.rank() == 0) {
@@ -29,6 +38,61 @@ int run_command(const meshes::Sample& sample, const FemParameters& parameters,
     }
   }
   return failed ? 3 : 0;
+}
+
+// One line from a deal.II exception's message (its own is several, with a stack trace).
+std::string one_line(const dealii::ExceptionBase& e) {
+  std::ostringstream info;
+  e.print_info(info);
+  std::string text;
+  for (const char c : info.str()) {
+    if (c == '\n' || c == '\t' || c == ' ') {
+      if (!text.empty() && text.back() != ' ') text += ' ';
+    } else {
+      text += c;
+    }
+  }
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text.empty() ? std::string(e.get_exc_name()) : text;
+}
+
+int report_failure(const std::string& sample_path, const std::string& what) {
+  std::fprintf(stderr, "cellbreak: fem: %s: %s; the files written so far are kept\n",
+               sample_path.c_str(), what.c_str());
+  return 3;
+}
+
+int run_command(const meshes::Sample& sample, const FemParameters& parameters,
+                const std::string& output, const std::string& sample_path) {
+  const MpiSession mpi;
+  // Out of memory and the libraries' own failures end the run here with one line and exit
+  // 3 (the result files are written at the run's end; the VTK frames before it are whole).
+  // A failed write (WriteError) goes on to the command line, which names the option.
+  const std::string at =
+      fmt::format("at refine {}, degree {}", parameters.refine, parameters.degree);
+  try {
+    return run_and_report(mpi, sample, parameters, output, sample_path);
+  } catch (const std::bad_alloc&) {
+    return report_failure(sample_path, "out of memory " + at);
+  } catch (const dealii::ExcPETScError& e) {
+    if (e.error_code == PETSC_ERR_MEM) return report_failure(sample_path, "out of memory " + at);
+    const char* text = nullptr;
+    PetscErrorMessage(static_cast<PetscErrorCode>(e.error_code), &text, nullptr);
+    return report_failure(sample_path, fmt::format("PETSc error {} ({}) {}", e.error_code,
+                                                   text != nullptr ? text : "unknown", at));
+  } catch (const dealii::ExceptionBase& e) {
+    return report_failure(sample_path, fmt::format("deal.II: {} {}", one_line(e), at));
+  } catch (const WriteError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // The solvers' own errors (already one line), e.g. a PETSc error inside MUMPS's solve.
+    std::string what = e.what();
+    what = what.substr(0, what.find('\n'));
+    if (what.starts_with("fem: ")) what.erase(0, 5);
+    const bool memory =
+        what.find(fmt::format("error number {}", PETSC_ERR_MEM)) != std::string::npos;
+    return report_failure(sample_path, memory ? "out of memory " + at : what + " " + at);
+  }
 }
 
 constexpr FemCommandEntry kEntry{&run_command};

@@ -1,5 +1,6 @@
 // MPI and PETSc for the process lifetime (fem_runs.hpp).
 #include <deal.II/base/mpi.h>
+#include <petscsys.h>
 
 #include "cellbreak/fem/fem_runs.hpp"
 
@@ -16,7 +17,11 @@ struct MpiSession::Impl {
   Utilities::MPI::MPI_InitFinalize mpi{argc, argv, 1};
 };
 
-MpiSession::MpiSession() : impl_(std::make_unique<Impl>()) {}
+MpiSession::MpiSession() : impl_(std::make_unique<Impl>()) {
+  // PETSc's default handler prints its own "[0]PETSC ERROR:" lines for every error; the
+  // error still reaches deal.II as ExcPETScError, which `cellbreak fem` reports as one line.
+  PetscPushErrorHandler(PetscIgnoreErrorHandler, nullptr);
+}
 MpiSession::~MpiSession() = default;
 int MpiSession::rank() const {
   return static_cast<int>(Utilities::MPI::this_mpi_process(MPI_COMM_WORLD));

@@ -40,18 +40,14 @@ vtkNew<vtkIntArray> int_array(const char* name, vtkIdType n) {
 }  // namespace
 
 void write_polydata_vtp(vtkPolyData* data, const std::filesystem::path& path) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const std::filesystem::path tmp = temporary_path_for(path);
+  // VTK renders into memory and the atomic writer puts it on disk: VTK's own file writing
+  // reports a full disk badly (it can abort), and never touches the file system here.
   vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetFileName(tmp.c_str());
+  writer->WriteToOutputStringOn();
   writer->SetInputData(data);
   writer->SetDataModeToBinary();
-  if (writer->Write() != 1) {
-    std::error_code ec;
-    std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string());
-  }
-  commit_temporary(path);
+  if (writer->Write() != 1) throw WriteError(path, "VTK could not render the file");
+  write_file_atomically(path, writer->GetOutputString());
 }
 
 void write_sample_vtp(const Sample& sample, const std::filesystem::path& path) {
