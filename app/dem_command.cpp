@@ -103,6 +103,47 @@ void check_derived(const meshes::Sample& sample, const dem::BrazilianSettings& s
   }
 }
 
+// The quasi-static validity of the settings (docs/dem.md, *Validity of the settings*): the
+// run must follow a bond's opening to rupture and the load's approach to the strength in
+// steps, or its peak is a number of the time discretisation, not a strength. Both bounds
+// are a priori (the sample and the settings only), so a run that breaks them is refused
+// before anything is written. `h_source`, `increment_source`: the option or the sample
+// field the value came from.
+constexpr double kMinStepsToOpen = 10.0;        // steps for a bond to open to rupture
+constexpr double kMaxLoadIncrementFine = 1e-3;  // Cn d per step: >= 1 000 steps to Cn d
+
+void check_quasi_static(const meshes::Sample& sample, const dem::BrazilianSettings& s,
+                        const std::string& h_source, const std::string& increment_source) {
+  const double d = sample.diameter;
+  const meshes::Material& m = sample.material;
+  double bond_length = 0.0;
+  for (const meshes::Bond& b : sample.bonds) bond_length += b.length;
+  if (sample.bonds.empty() || sample.cells.empty()) return;  // nothing to resolve
+  bond_length /= static_cast<double>(sample.bonds.size());
+  const double cell_mass =
+      m.density * std::numbers::pi * 0.25 * d * d / static_cast<double>(sample.cells.size());
+  // A cell pulled by one bond's cap force Cn l in free flight opens delta_c = Gc / Cn in
+  // n = sqrt(2 delta_c m / (Cn l)) / h steps.
+  const double delta_c = 2.0 * m.gamma / m.cn;
+  const double open_time = std::sqrt(2.0 * delta_c * cell_mass / (m.cn * bond_length));
+  const double h = s.simulation.time_step;
+  if (std::isfinite(open_time) && open_time / h < kMinStepsToOpen) {
+    throw InputError(fmt::format(
+        "{}: h = {:.3g} s resolves a bond's opening to rupture (Gc/Cn = {:.3g} m under its "
+        "cap force, a mean cell in free flight) in {:.3g} steps, fewer than {:g}: the run "
+        "would not be quasi-static; h <= {:.3g} s for this sample",
+        h_source, h, delta_c, open_time / h, kMinStepsToOpen, open_time / kMinStepsToOpen));
+  }
+  if (s.load_increment > kMaxLoadIncrementFine) {
+    throw InputError(fmt::format(
+        "{}: {:.3g} Cn d per step brings the load to Cn d in {:.3g} steps, fewer than {:g}: "
+        "the peak would not be resolved (at most {:g}; --max-load-increment sets the coarse "
+        "steps of quiet loading)",
+        increment_source, s.load_increment, 1.0 / s.load_increment, 1.0 / kMaxLoadIncrementFine,
+        kMaxLoadIncrementFine));
+  }
+}
+
 // The mixing's settings act with the Anderson acceleration only: given with another, they
 // would be ignored without a word.
 void check_anderson_options(const DemOptions& o, dem::NlgsAcceleration acceleration) {
@@ -199,6 +240,9 @@ void run(const DemOptions& o, int& status) {
   s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
   dem::validate_settings(s, "cellbreak dem");
   check_derived(sample, s);
+  check_quasi_static(
+      sample, s, o.time_step ? std::string("--time-step") : o.sample + ": loading.time_step",
+      o.load_increment ? std::string("--load-increment") : o.sample + ": loading.load_increment");
   // Held until the run ends: no other run writes into the directory meanwhile.
   const RunDirectoryClaim claim =
       claim_run_directory(o.output, "dem", sample, o.overwrite, o.dry_run);

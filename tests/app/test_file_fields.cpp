@@ -143,7 +143,7 @@ TEST_F(FileFields, SampleJson) {
   std::sort(fields.begin(), fields.end());
   fields.erase(std::unique(fields.begin(), fields.end()), fields.end());
 
-  int cases = 0, rejected = 0;
+  int cases = 0, rejected = 0, not_quasi_static = 0;
   for (const std::string& field : fields) {
     const double original = doc[pointer_of(field)].get<double>();
     for (const Value& value : kValues) {
@@ -160,15 +160,26 @@ TEST_F(FileFields, SampleJson) {
       if (inside) argv.push_back("--dry-run");
       const ProcessOutcome o = run_cellbreak(argv, case_dir / "io", 10.0);
       if (inside) {
-        EXPECT_EQ(o.exit_code, 0) << field << " = " << value.json << " is in range but: " << o.err;
+        // A value in its range can still make a combination that the DEM's quasi-static
+        // check refuses (docs/dem.md, *Validity of the settings*: Cn = 4.3e9 Pa with the
+        // sample's h): exit 2 with one line saying so, and nothing written.
+        const bool quasi_static = o.exit_code == 2 && one_line(o.err) &&
+                                  o.err.find("would not be quasi-static") != std::string::npos &&
+                                  !fs::exists(out);
+        EXPECT_TRUE(o.exit_code == 0 || quasi_static)
+            << field << " = " << value.json << " is in range but: " << o.err;
+        not_quasi_static += quasi_static ? 1 : 0;
       } else {
         ++rejected;
         expect_rejected(o, file, field, value, out);
       }
     }
   }
-  std::printf("sample.json: %zu numeric fields, %d cases, %d rejected, %d accepted\n",
-              fields.size(), cases, rejected, cases - rejected);
+  std::printf(
+      "sample.json: %zu numeric fields, %d cases, %d rejected, %d in range (%d of them refused "
+      "as not quasi-static)\n",
+      fields.size(), cases, rejected, cases - rejected, not_quasi_static);
+  EXPECT_EQ(not_quasi_static, 1);  // Cn = 4.3e9 Pa, and no other in-range value
 }
 
 TEST_F(FileFields, CampaignFile) {
