@@ -13,6 +13,7 @@ cellbreak_warnings(compare_fake_solver)
 
 cellbreak_add_test(compare_campaign_tests
   SOURCES campaign_test.cpp campaign_report_test.cpp results_page_test.cpp
+          campaign_disk_full_test.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_campaign_tests PRIVATE
   FAKE_SOLVER="$<TARGET_FILE:compare_fake_solver>")
