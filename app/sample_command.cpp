@@ -86,6 +86,10 @@ void add_sample_command(CLI::App& app, int& status) {
     const meshes::GeneratorParameters& params = options->parameters;
     meshes::validate_generator_parameters(params, "cellbreak sample");
     const std::filesystem::path json_path = options->output;
+    if (json_path.extension() == ".vtp") {  // the .vtp beside it would replace it
+      throw InputError("-o: " + json_path.string() +
+                       ": names a .vtp; the sample file is JSON and its .vtp is written beside it");
+    }
     check_output_file(json_path, "-o", options->dry_run);
     if (options->dry_run) {
       status = 0;

@@ -56,6 +56,19 @@ std::string one_line(const dealii::ExceptionBase& e) {
   return text.empty() ? std::string(e.get_exc_name()) : text;
 }
 
+// The function a deal.II exception names ("... in function\n    void dealii::F(args)"): F.
+std::string function_of(const dealii::ExceptionBase& e) {
+  const std::string text = e.what();
+  const auto at = text.find("in function");
+  if (at == std::string::npos) return {};
+  auto begin = text.find_first_not_of(" \n", at + 11);
+  const auto end = text.find_first_of("(\n", begin);
+  if (begin == std::string::npos || end == std::string::npos) return {};
+  const std::string line = text.substr(begin, end - begin);
+  const auto space = line.rfind(' ');  // after the return type
+  return space == std::string::npos ? line : line.substr(space + 1);
+}
+
 int report_failure(const std::string& sample_path, const std::string& what) {
   std::fprintf(stderr, "cellbreak: fem: %s: %s; the files written so far are kept\n",
                sample_path.c_str(), what.c_str());
@@ -78,8 +91,11 @@ int run_command(const meshes::Sample& sample, const FemParameters& parameters,
     if (e.error_code == PETSC_ERR_MEM) return report_failure(sample_path, "out of memory " + at);
     const char* text = nullptr;
     PetscErrorMessage(static_cast<PetscErrorCode>(e.error_code), &text, nullptr);
-    return report_failure(sample_path, fmt::format("PETSc error {} ({}) {}", e.error_code,
-                                                   text != nullptr ? text : "unknown", at));
+    const std::string where = function_of(e);
+    return report_failure(sample_path,
+                          fmt::format("PETSc error {}{}{} {}", e.error_code,
+                                      text != nullptr ? fmt::format(" ({})", text) : std::string(),
+                                      where.empty() ? std::string() : " in " + where, at));
   } catch (const dealii::ExceptionBase& e) {
     return report_failure(sample_path, fmt::format("deal.II: {} {}", one_line(e), at));
   } catch (const WriteError&) {

@@ -162,6 +162,7 @@ TEST_F(OutputPaths, BadOutputPathIsExitTwoNamingTheOptionAndDryRunAgrees) {
       {{"sample", "--cells", "12", "-o", ""}, "-o"},
       {{"sample", "--cells", "12", "-o", at("adir")}, "-o"},
       {{"sample", "--cells", "12", "-o", at("afile") + "/s.json"}, "-o"},
+      {{"sample", "--cells", "12", "-o", at("s.vtp")}, "-o"},
       {{"dem", s, "-o", ""}, "-o"},
       {{"dem", s, "-o", at("afile")}, "-o"},
       {{"dem", s, "-o", at("afile") + "/out"}, "-o"},
