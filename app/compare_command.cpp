@@ -61,7 +61,7 @@ void check_result_directory(const std::string& dir, const char* argument) {
   if (dir.empty()) throw InputError(fmt::format("{}: '': an empty path", argument));
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) {
-    throw InputError(fmt::format("{}: {}: {}", argument, dir,
+    throw InputError(fmt::format("{}: {}: {} (a run directory, holding result.json)", argument, dir,
                                  fs::exists(dir, ec) ? "not a directory" : "no such directory"));
   }
 }
