@@ -78,13 +78,23 @@ inline ChildOutcome run_cellbreak(const std::vector<std::string>& args, const fs
   return run_child_process(argv, log_dir / "stdout.txt", log_dir / "stderr.txt", 300);
 }
 
+// The done markers under `root`, counted while a campaign may be renaming and removing its
+// job directories: a walk that meets a directory renamed under it (the campaign's
+// NAME.partial -> NAME) is started again, never an exception. That exception, from this
+// poll of the killed-campaign test, was the test's flakiness.
 inline int count_done(const fs::path& root) {
-  int n = 0;
-  if (!fs::exists(root)) return 0;
-  for (const auto& e : fs::recursive_directory_iterator(root)) {
-    if (e.path().filename() == kDoneMarker) ++n;
+  for (int attempt = 0;; ++attempt) {
+    try {
+      int n = 0;
+      if (!fs::exists(root)) return 0;
+      for (const auto& e : fs::recursive_directory_iterator(root)) {
+        if (e.path().filename() == kDoneMarker) ++n;
+      }
+      return n;
+    } catch (const fs::filesystem_error&) {
+      if (attempt == 100) throw;
+    }
   }
-  return n;
 }
 
 class Campaign : public ::testing::Test {

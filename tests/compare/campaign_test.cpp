@@ -245,7 +245,11 @@ TEST_F(Campaign, KilledCampaignResumesWithoutRedoingFinishedRuns) {
   for (const auto& e : fs::recursive_directory_iterator(out)) {
     const std::string p = e.path().string();
     if (p.find(".partial") != std::string::npos || !e.is_regular_file()) continue;
-    EXPECT_EQ(p.find(".tmp."), std::string::npos) << p;
+    // A kill between an atomic write and its rename leaves NAME.tmp.PID of the killed
+    // process (the resume removes it); nothing else may hold ".tmp.".
+    const auto tmp = p.find(".tmp.");
+    EXPECT_TRUE(tmp == std::string::npos || p.substr(tmp + 5) == std::to_string(pid)) << p;
+    if (tmp != std::string::npos) continue;
     if (e.path().extension() == ".json") {
       json parsed;
       EXPECT_NO_THROW(parsed = json::parse(read_text(e.path()))) << p;
@@ -258,6 +262,9 @@ TEST_F(Campaign, KilledCampaignResumesWithoutRedoingFinishedRuns) {
   EXPECT_EQ(resumed.exit_code, 0);
   for (const auto& [p, t] : stamps) EXPECT_EQ(fs::last_write_time(p), t) << p << " was redone";
   EXPECT_EQ(count_done(out), 12);
+  for (const auto& e : fs::recursive_directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << e.path();
+  }
   const auto fresh = run_cellbreak(
       {"campaign", file.string(), "-o", (dir / "fresh").string(), "-j", "2"}, dir / "log2");
   EXPECT_EQ(fresh.exit_code, 0);
