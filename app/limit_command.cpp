@@ -75,7 +75,8 @@ int run_limit(const LimitOptions& o) {
   }
   limit::check_limit_problem(sample, problem,
                              o.contacts.empty() ? o.sample + ": initial contacts" : o.contacts);
-  claim_run_directory(o.output, "limit", sample, o.overwrite, o.dry_run);
+  const RunDirectoryClaim claim =
+      claim_run_directory(o.output, "limit", sample, o.overwrite, o.dry_run);
   if (o.dry_run) return 0;
   const limit::LimitSolution solution = limit::solve_limit_load(sample, problem, o.sample);
   const meshes::LimitResult result =
