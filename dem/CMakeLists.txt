@@ -10,6 +10,7 @@ add_library(cellbreak_dem
   src/frame.cpp
   src/local_problem_dump.cpp
   src/nlgs.cpp
+  src/reference_nlgs.cpp
   src/simulation.cpp
   src/simulation_bond_queries.cpp
   src/sweep_chunks.cpp

@@ -3,8 +3,12 @@
 // one. Header-only, tests only.
 #pragma once
 
+#include <sstream>
+#include <string>
+
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample.hpp"
+#include "cellbreak/meshes/sample_generator.hpp"
 
 namespace cellbreak::dem::testing {
 
@@ -41,6 +45,27 @@ inline meshes::Sample column(double side, int n) {
   }
   for (int k = 0; k < n; ++k) s.cells.push_back({2 * k, 2 * k + 1, 2 * k + 3, 2 * k + 2});
   return s;
+}
+
+// The local-problem dump (local_problem_dump.hpp) of a loaded step of the eta = 1, N0 = 100
+// disk: bond points yielding, platen contacts, 532 points.
+inline std::string dump_of_a_loaded_step(int sweep_parts, BondLaw law = BondLaw::kPlateau) {
+  meshes::GeneratorParameters p;
+  p.eta = 1.0;
+  p.n_reference = 100;
+  const meshes::Sample sample = meshes::generate_sample(p);
+  SimulationSettings s;
+  s.law = law;
+  s.time_step = 1e-7;
+  s.sweep_parts = sweep_parts;
+  Simulation sim(sample, s);
+  // 2e-2 Cn d per step: about 0.9 Cn d (sigma ~ 0.6 Cn) after 45 steps.
+  const double df = 2e-2 * sample.material.cn * sample.diameter;
+  sim.add_load({.body = sim.bodies().top_platen(), .fy1 = -df / s.time_step});
+  for (int k = 0; k < 45; ++k) sim.step();
+  std::ostringstream dump;
+  sim.step(&dump);
+  return dump.str();
 }
 
 }  // namespace cellbreak::dem::testing

@@ -15,6 +15,7 @@
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "dem_test_samples.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -105,25 +106,6 @@ TEST(LocalSolve, DispatchFollowsTheRecordsLaw) {
   expect_impulse(solve_local(k, 4.0, 0.0), 0.0, 0.0, LocalRegime::kOpening);
 }
 
-// A dump of a loaded step of the N0 = 100 disk (bond points yielding, platen contacts).
-std::string dump_of_a_loaded_step(int sweep_parts) {
-  meshes::GeneratorParameters p;
-  p.eta = 1.0;
-  p.n_reference = 100;
-  const meshes::Sample sample = meshes::generate_sample(p);
-  SimulationSettings s;
-  s.time_step = 1e-7;
-  s.sweep_parts = sweep_parts;
-  Simulation sim(sample, s);
-  // 2e-2 Cn d per step: about 0.9 Cn d (sigma ~ 0.6 Cn) after 45 steps.
-  const double df = 2e-2 * sample.material.cn * sample.diameter;
-  sim.add_load({.body = sim.bodies().top_platen(), .fy1 = -df / s.time_step});
-  for (int k = 0; k < 45; ++k) sim.step();
-  std::ostringstream dump;
-  sim.step(&dump);
-  return dump.str();
-}
-
 // Reading `dump` must throw InputError, and its message must contain `what`.
 void expect_refused_naming(const std::string& dump, const std::string& what) {
   std::istringstream in(dump);
@@ -138,7 +120,7 @@ void expect_refused_naming(const std::string& dump, const std::string& what) {
 TEST(LocalProblemDump, SolvingADumpReproducesItsSolution) {
   SweepPool pool(2);
   for (const int parts : {1, 2, -2}) {  // -2: two parts solved on two threads
-    std::istringstream in(dump_of_a_loaded_step(std::abs(parts)));
+    std::istringstream in(testing::dump_of_a_loaded_step(std::abs(parts)));
     LocalProblem problem = read_local_problem(in, "dump");
     ASSERT_EQ(problem.solution.size(), problem.records.size());
     ASSERT_GT(problem.records.size(), 500u);
@@ -161,7 +143,7 @@ TEST(LocalProblemDump, SolvingADumpReproducesItsSolution) {
 }
 
 TEST(LocalProblemDump, TruncatedOrForeignFilesAreBadInput) {
-  const std::string dump = dump_of_a_loaded_step(1);
+  const std::string dump = testing::dump_of_a_loaded_step(1);
   std::istringstream truncated(dump.substr(0, dump.size() / 2));
   EXPECT_THROW(read_local_problem(truncated, "dump"), InputError);
   std::istringstream foreign("{\"format\": \"cellbreak-sample\"}\n");
@@ -174,7 +156,7 @@ TEST(LocalProblemDump, TruncatedOrForeignFilesAreBadInput) {
 
 TEST(LocalProblemDump, AVersion3DumpIsReadAsSolvedWithTheAndersonMixing) {
   // Version 3 had no acceleration: its dumps were solved with the Anderson mixing.
-  const std::string dump = dump_of_a_loaded_step(1);
+  const std::string dump = testing::dump_of_a_loaded_step(1);
   ASSERT_EQ(dump.rfind("# cellbreak-dem-local-problem 4\n", 0), 0u);
   std::istringstream v4(dump);
   EXPECT_EQ(read_local_problem(v4, "dump").nlgs.acceleration, NlgsAcceleration::kConjugate);
@@ -193,7 +175,7 @@ TEST(LocalProblemDump, AVersion3DumpIsReadAsSolvedWithTheAndersonMixing) {
 TEST(LocalProblemDump, PartsThatShareABodyAreBadInput) {
   // Part 0 cut down to the first point: the second point of the same bond, now in part 1,
   // has the same two cells.
-  std::string dump = dump_of_a_loaded_step(2);
+  std::string dump = testing::dump_of_a_loaded_step(2);
   const std::size_t at = dump.find("\nparts 2 ") + 1;
   const std::size_t first_end = dump.find(' ', at + 8);
   dump.replace(at, first_end - at, "parts 2 1");
