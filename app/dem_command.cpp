@@ -68,7 +68,8 @@ struct DemOptions {
   bool anderson_options = false;  // --anderson-depth or --anderson-start given
   std::optional<double> time_step, load_increment, platen_friction, mu;
   std::optional<std::int64_t> dump_step;
-  std::string solve_file;  // --solve-local-problem
+  std::optional<int> sweep_parts;  // default: one part per thread
+  std::string solve_file;          // --solve-local-problem
   bool overwrite = false;
   bool dry_run = false;
   bool quiet = false;
@@ -197,6 +198,9 @@ void run(const DemOptions& o, int& status) {
   s.simulation.time_step = o.time_step.value_or(from_sample.simulation.time_step);
   s.load_increment = o.load_increment.value_or(from_sample.load_increment);
   s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
+  // The threads sweep the parts: without --sweep-parts each thread gets one, and the parts
+  // (which set the sweep order) are recorded as always.
+  s.simulation.sweep_parts = o.sweep_parts.value_or(s.simulation.threads);
   dem::validate_settings(s, "cellbreak dem");
   check_derived(sample, s);
   claim_run_directory(o.output, "dem", sample, o.overwrite, o.dry_run);
@@ -328,11 +332,13 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--dump-local-problem", o->dump_step,
                "Write the local problem of step STEP to DIR/local_problem_STEP.txt", kStep);
   add_quantity(cmd, "--threads", s.simulation.threads,
-               "Threads sweeping the NLGS parts (results do not depend on it)", kThreads)
+               "Threads sweeping the NLGS parts (given the parts, results do not depend on it)",
+               kThreads)
       ->capture_default_str();
-  add_quantity(cmd, "--sweep-parts", s.simulation.sweep_parts,
-               "Independent parts (strips) of the NLGS sweep", kThreads)
-      ->capture_default_str();
+  add_quantity(cmd, "--sweep-parts", o->sweep_parts,
+               "Independent parts (strips) of the NLGS sweep, at least --threads (default: "
+               "--threads; the parts set the sweep order)",
+               kThreads);
   add_quantity(cmd, "--sweep-streams", s.simulation.sweep_streams,
                "Runs of records taken in turn within each part (sets the sweep order; 1: the "
                "build order; 0: the law's default, plateau 4, mohr-brittle 1)",

@@ -78,13 +78,25 @@ TEST_F(DemCli, NegativeTimeStep) {
 }
 
 TEST_F(DemCli, MoreThreadsThanSweepPartsIsRefused) {
-  // The threads sweep the parts: --threads 2 alone would leave one idle, silently.
-  const Outcome o = run(sample() + " -o " + out() + " --threads 2");
+  // The threads sweep the parts: two threads on one part would leave one idle, silently.
+  const Outcome o = run(sample() + " -o " + out() + " --threads 2 --sweep-parts 1");
   expect_one_line_error(o, "--sweep-parts");
   EXPECT_EQ(o.status, 2);
   EXPECT_EQ(lines(o.err), 1);
   EXPECT_FALSE(fs::exists(out()));
   EXPECT_EQ(run(sample() + " -o " + out() + " --threads 2 --sweep-parts 2 --dry-run").status, 0);
+}
+
+TEST_F(DemCli, ThreadsAloneChooseOnePartEach) {
+  // --threads 2 alone is --threads 2 --sweep-parts 2, the parts recorded.
+  const std::string a = (dir_ / "a").string(), b = (dir_ / "b").string();
+  ASSERT_EQ(run(sample() + " -o " + a + " --threads 2 --max-steps 30 -q").status, 0);
+  ASSERT_EQ(run(sample() + " -o " + b + " --threads 2 --sweep-parts 2 --max-steps 30 -q").status,
+            0);
+  const nlohmann::json ra = nlohmann::json::parse(std::ifstream(fs::path(a) / "result.json"));
+  const nlohmann::json rb = nlohmann::json::parse(std::ifstream(fs::path(b) / "result.json"));
+  EXPECT_EQ(ra.at("solver_settings").at("sweep_parts").get<int>(), 2);
+  EXPECT_EQ(ra, rb);
 }
 
 TEST_F(DemCli, NonPositiveTolerance) {
