@@ -29,7 +29,7 @@ namespace {
 namespace fs = std::filesystem;
 
 // The ranges of the options (numeric_option.hpp states them in the help text).
-constexpr meshes::QuantityRange kJobs{1.0, 1024.0, false, false, true};
+constexpr meshes::QuantityRange kJobs{.lo = 1.0, .hi = 1024.0, .integer = true};
 constexpr meshes::QuantityRange kTolerance{0.0, 1.0};
 // 180 / width must also be a whole number of bins (compare::check_bin_width).
 constexpr meshes::QuantityRange kBinWidthDeg{180.0 / compare::kMaxAngularBins,

@@ -39,24 +39,24 @@ using meshes::QuantityRange;
 // Ranges of the DEM's own settings (the sample's quantities are in quantity_range.hpp).
 constexpr QuantityRange kThetaMethod{0.5, 1.0};
 constexpr QuantityRange kTolerance{1e-14, 1.0};
-constexpr QuantityRange kIterations{1.0, 1e6, false, false, true};
-constexpr QuantityRange kAndersonDepth{0.0, 16.0, false, false, true};
-constexpr QuantityRange kAlertDistance{1e-9, 1.0, false, false, false, true};  // m; 0: auto
+constexpr QuantityRange kIterations{.lo = 1.0, .hi = 1e6, .integer = true};
+constexpr QuantityRange kAndersonDepth{.lo = 0.0, .hi = 16.0, .integer = true};
+constexpr QuantityRange kAlertDistance{.lo = 1e-9, .hi = 1.0, .or_zero = true};  // m; 0: auto
 constexpr QuantityRange kParallelSine{1e-6, 0.5};
-constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  // m; 0: auto
-constexpr QuantityRange kPlatenMass{1e-9, 1e9, false, false, false, true};      // kg/m; 0: auto
+constexpr QuantityRange kViabilityGap{.lo = 1e-15, .hi = 1e-2, .or_zero = true};  // m; 0: auto
+constexpr QuantityRange kPlatenMass{.lo = 1e-9, .hi = 1e9, .or_zero = true};      // kg/m; 0: auto
 constexpr QuantityRange kEquilibriumTolerance{1e-6, 1.0};
-constexpr QuantityRange kLostEquilibriumSteps{1.0, 1e6, false, false, true};
-constexpr QuantityRange kHoldSteps{0.0, 1e9, false, false, true};
+constexpr QuantityRange kLostEquilibriumSteps{.lo = 1.0, .hi = 1e6, .integer = true};
+constexpr QuantityRange kHoldSteps{.lo = 0.0, .hi = 1e9, .integer = true};
 constexpr QuantityRange kSplitFraction{0.001, 0.5};
-constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
+constexpr QuantityRange kStepsAfterFailure{.lo = 0.0, .hi = 1e7, .integer = true};
 constexpr QuantityRange kTravelFraction{1e-6, 1.0};
-constexpr QuantityRange kSteps{1.0, 1e9, false, false, true};
-constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
-constexpr QuantityRange kStep{0.0, 1e9, false, false, true};
-constexpr QuantityRange kThreads{1.0, 64.0, false, false, true};
-constexpr QuantityRange kSweepStreams{0.0, 64.0, false, false, true};
-constexpr QuantityRange kMaxLoadIncrement{1e-9, 1.0, false, false, false, true};  // 0: fixed
+constexpr QuantityRange kSteps{.lo = 1.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kOutputEvery{.lo = 0.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kStep{.lo = 0.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kThreads{.lo = 1.0, .hi = 64.0, .integer = true};
+constexpr QuantityRange kSweepStreams{.lo = 0.0, .hi = 64.0, .integer = true};
+constexpr QuantityRange kMaxLoadIncrement{.lo = 1e-9, .hi = 1.0, .or_zero = true};  // 0: fixed
 constexpr QuantityRange kPlasticLoadIncrement{1e-9, 1.0};
 
 struct DemOptions {

@@ -21,24 +21,24 @@ namespace {
 
 using meshes::QuantityRange;
 
-constexpr QuantityRange kRefine{0.0, 6.0, false, false, true};
-constexpr QuantityRange kDegree{1.0, 2.0, false, false, true};
+constexpr QuantityRange kRefine{.lo = 0.0, .hi = 6.0, .integer = true};
+constexpr QuantityRange kDegree{.lo = 1.0, .hi = 2.0, .integer = true};
 constexpr QuantityRange kAlpha{1.0, 1e6};
 constexpr QuantityRange kDrop{0.0, 1.0};
 constexpr QuantityRange kViscosity{0.0, 100.0};
-constexpr QuantityRange kStepsToPeak{2.0, 1e6, false, false, true};
+constexpr QuantityRange kStepsToPeak{.lo = 2.0, .hi = 1e6, .integer = true};
 constexpr QuantityRange kStepGrowth{1.0, 10.0};
 constexpr QuantityRange kStepReject{1.0, 100.0};
 constexpr QuantityRange kImplexTolerance{0.0, 1e6};
-constexpr QuantityRange kMaxSteps{1.0, 1e7, false, false, true};
-constexpr QuantityRange kMaxCuts{0.0, 40.0, false, false, true};
-constexpr QuantityRange kMaxNewton{1.0, 1000.0, false, false, true};
-constexpr QuantityRange kCorrectorIterations{1.0, 100.0, false, false, true};
+constexpr QuantityRange kMaxSteps{.lo = 1.0, .hi = 1e7, .integer = true};
+constexpr QuantityRange kMaxCuts{.lo = 0.0, .hi = 40.0, .integer = true};
+constexpr QuantityRange kMaxNewton{.lo = 1.0, .hi = 1000.0, .integer = true};
+constexpr QuantityRange kCorrectorIterations{.lo = 1.0, .hi = 100.0, .integer = true};
 constexpr QuantityRange kNewtonTolerance{1e-11, 1.0};
 constexpr QuantityRange kStopFraction{0.01, 0.99};
 constexpr QuantityRange kSplitFraction{0.001, 0.5};
-constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
-constexpr QuantityRange kOutputEvery{0.0, 1e7, false, false, true};
+constexpr QuantityRange kStepsAfterFailure{.lo = 0.0, .hi = 1e7, .integer = true};
+constexpr QuantityRange kOutputEvery{.lo = 0.0, .hi = 1e7, .integer = true};
 
 struct FemOptions {
   std::string sample;

@@ -23,13 +23,13 @@ namespace ranges = meshes::ranges;
 
 // Ranges of the campaign's own quantities (the sample's are meshes::ranges).
 constexpr meshes::QuantityRange kThetaDeg{0.0, 90.0};
-constexpr meshes::QuantityRange kConfigurations{1.0, 1e4, false, false, true};
+constexpr meshes::QuantityRange kConfigurations{.lo = 1.0, .hi = 1e4, .integer = true};
 constexpr meshes::QuantityRange kTimeout{0.0, 1e7};  // s; 0: no limit
-constexpr meshes::QuantityRange kYoungOverCn{0.0, 1e6, true};
+constexpr meshes::QuantityRange kYoungOverCn{.lo = 0.0, .hi = 1e6, .lo_open = true};
 constexpr meshes::QuantityRange kStrengthRatio{0.0, 10.0};
 constexpr meshes::QuantityRange kThetaCDeg{0.0, 90.0};
 constexpr meshes::QuantityRange kHiramatsu{0.0, 10.0};
-constexpr meshes::QuantityRange kVersion{0.0, 1e6, false, false, true};
+constexpr meshes::QuantityRange kVersion{.lo = 0.0, .hi = 1e6, .integer = true};
 
 // A JSON object whose keys are checked off as they are read; leftovers are errors.
 class StrictObject {

@@ -12,6 +12,7 @@
 
 namespace cellbreak::meshes {
 
+// Written with designated initializers, the options by name: {.lo = 1, .hi = 64, .integer = true}.
 struct QuantityRange {
   double lo = 0.0;
   double hi = 0.0;
@@ -44,16 +45,16 @@ inline constexpr QuantityRange eta{1.0, 10.0};
 inline constexpr QuantityRange eta_measured{0.5, 20.0};
 inline constexpr QuantityRange stretch{1.0, 100.0};
 inline constexpr QuantityRange theta_deg{-360.0, 360.0};
-inline constexpr QuantityRange configuration{0.0, kIntMax, false, false, true};
-inline constexpr QuantityRange n_reference{4.0, 1e6, false, false, true};
-inline constexpr QuantityRange n_cells{1.0, 1e7, false, false, true};
-inline constexpr QuantityRange lloyd_iterations{0.0, 1e5, false, false, true};
-inline constexpr QuantityRange boundary_segments{8.0, 1e5, false, false, true};
+inline constexpr QuantityRange configuration{.lo = 0.0, .hi = kIntMax, .integer = true};
+inline constexpr QuantityRange n_reference{.lo = 4.0, .hi = 1e6, .integer = true};
+inline constexpr QuantityRange n_cells{.lo = 1.0, .hi = 1e7, .integer = true};
+inline constexpr QuantityRange lloyd_iterations{.lo = 0.0, .hi = 1e5, .integer = true};
+inline constexpr QuantityRange boundary_segments{.lo = 8.0, .hi = 1e5, .integer = true};
 // A sample file may hold any regular polygon (a hand-made square is the 4-gon).
-inline constexpr QuantityRange polygon_sides{3.0, 1e5, false, false, true};
-inline constexpr QuantityRange seed{0.0, 18446744073709551615.0, false, false, true};
-inline constexpr QuantityRange diameter{1e-6, 100.0};               // m: from a micron to 100 m
-inline constexpr QuantityRange bond_length_total{0.0, 1e12, true};  // m
+inline constexpr QuantityRange polygon_sides{.lo = 3.0, .hi = 1e5, .integer = true};
+inline constexpr QuantityRange seed{.lo = 0.0, .hi = 18446744073709551615.0, .integer = true};
+inline constexpr QuantityRange diameter{1e-6, 100.0};  // m: from a micron to 100 m
+inline constexpr QuantityRange bond_length_total{.lo = 0.0, .hi = 1e12, .lo_open = true};  // m
 
 // Material (sample.json's and the campaign file's "material", `cellbreak sample`).
 inline constexpr QuantityRange cn{1.0, 1e12};         // Pa
@@ -62,7 +63,7 @@ inline constexpr QuantityRange gamma{1e-6, 1e9};      // J/m^2
 inline constexpr QuantityRange friction{0.0, 100.0};  // Coulomb coefficient
 inline constexpr QuantityRange density{1e-3, 1e6};    // kg/m^3
 inline constexpr QuantityRange young{1e3, 1e15};      // Pa
-inline constexpr QuantityRange poisson{-1.0, 0.5, true, true};
+inline constexpr QuantityRange poisson{.lo = -1.0, .hi = 0.5, .lo_open = true, .hi_open = true};
 
 // Loading (sample.json's "loading", `cellbreak sample`, `cellbreak dem` overrides).
 inline constexpr QuantityRange load_increment{1e-9, 1.0};  // per step, units of Cn d
