@@ -15,6 +15,7 @@
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "csv_rows.hpp"
+#include "strength_pins.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -124,8 +125,8 @@ TEST(AdaptiveLoad, HeldLoadStaysAtItsLevelAndResumesWithTheFineIncrement) {
 // Fixed and adaptive increment on the test sample; relative tolerances: the solver-path
 // spread of each law (docs/dem.md). The plateau law's is 3 % with the hold, which follows
 // the mechanisms near the peak (the sweep order alone moves the test sample by 2.1 %;
-// measured here +1.38 % with the Anderson mixing, +0.25 % without); the brittle law moves
-// with the solver path by ~10 % (warm start, sweep order).
+// measured here -2.03 %); the brittle law moves with the solver path by ~10 % (warm start,
+// sweep order; measured here -2.13 %). Each value is pinned too (strength_pins.hpp).
 TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
   meshes::GeneratorParameters p;
   p.eta = 1.0;
@@ -162,6 +163,10 @@ TEST(AdaptiveLoad, BrazilianStrengthWithinTheSolverPathSensitivity) {
         static_cast<long long>(ai.coarse_steps), static_cast<long long>(ai.redone_steps),
         100 * shift);
     EXPECT_LT(std::abs(shift), law == BondLaw::kPlateau ? 0.03 : 0.15);
+    const bool plateau = law == BondLaw::kPlateau;
+    pins::expect_pinned(f.peak.sigma_c_over_cn,
+                        plateau ? pins::kPlateauEta1Fixed : pins::kMohrEta1Fixed);
+    pins::expect_pinned(a.peak.sigma_c_over_cn, plateau ? pins::kPlateauEta1 : pins::kMohrEta1);
     // Every step in which a bond broke, and the failure step with the run of steps out of
     // equilibrium that led to it, were taken with the fine increment: the increment of step i is
     // recovered from the applied force F_i = L_(i-1) + theta dF_i, L_i = L_(i-1) + dF_i

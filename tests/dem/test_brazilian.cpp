@@ -24,6 +24,7 @@
 #include "cellbreak/meshes/geometry.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "file_text.hpp"
+#include "strength_pins.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -85,13 +86,14 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
   const double sc = result.peak.sigma_c_over_cn;
   EXPECT_NEAR(sc, 2 * result.peak.force / (std::numbers::pi * 0.05 * 1e7), 1e-12);
   // Range [0.7, 1.6] (the paper finds about 1 on much finer samples; this N0 = 100 disk is
-  // stronger, docs/dem.md "Why sigma_c/Cn > 1"). Measured here: 1.478, where the disk
-  // splits. Its plastic mechanisms before that lock again at the load that started them (the
-  // load is held, docs/dem.md "Failure"); without the hold the first of them ended the run
-  // at 1.224 at this load rate, and at 1.439-1.449 when loaded 10-100 times slower, so the
-  // upper bound is that slow figure plus the 3 % solver-path spread of the hold.
+  // stronger, docs/dem.md "Why sigma_c/Cn > 1"). Its plastic mechanisms before the split lock
+  // again at the load that started them (the load is held, docs/dem.md "Failure"); without the
+  // hold the first of them ended the run at 1.224 at this load rate, and at 1.439-1.449 when
+  // loaded 10-100 times slower, so the upper bound is that slow figure plus the 3 % solver-path
+  // spread of the hold. Pinned: 1.4457, where the disk splits, within 2.5 % (its spread).
   EXPECT_GE(sc, 0.7);
   EXPECT_LE(sc, 1.6);
+  pins::expect_pinned(sc, pins::kPlateauEta1Coarse);
   std::printf("[ figures  ] plateau: Fc = %.6g N, sigma_c/Cn = %.4f, %lld steps, %.1f mean it.\n",
               result.peak.force, sc, static_cast<long long>(run.info.steps),
               run.info.mean_iterations);
@@ -206,6 +208,8 @@ TEST(Brazilian, MohrBrittleRunsToFailure) {
   }
   EXPECT_EQ(tension + shear, before);
   EXPECT_FALSE(r.info.broken_at_end.empty());
+  // Pinned: 0.1929 within 16 %, the brittle law's spread on this sample (strength_pins.hpp).
+  pins::expect_pinned(r.result.peak.sigma_c_over_cn, pins::kMohrEta1Coarse);
   std::printf(
       "[ figures  ] mohr-brittle: Fc = %.6g N, sigma_c/Cn = %.4f; %d bonds broken before "
       "the peak (%d tension, %d shear), %zu at the end\n",

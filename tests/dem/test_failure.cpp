@@ -12,6 +12,7 @@
 #include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "dem_test_samples.hpp"
+#include "strength_pins.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -119,6 +120,9 @@ TEST(DemFailure, MohrBrittleConfigurationOneFailsLikeConfigurationZero) {
     ASSERT_TRUE(r->result.peak.found);
     EXPECT_GE(r->result.peak.sigma_c_over_cn, 0.1);
     EXPECT_LE(r->result.peak.sigma_c_over_cn, 0.4);
+    // Pinned within the brittle law's spread on each sample (strength_pins.hpp).
+    pins::expect_pinned(r->result.peak.sigma_c_over_cn,
+                        r == &r0 ? pins::kMohrEta1 : pins::kMohrEta1Config1);
     // The run stops steps_after_failure = 200 steps after failure.
     EXPECT_EQ(r->info.steps, r->result.peak.failure_step + 201);
     EXPECT_LT(r->result.peak.step, r->result.peak.failure_step);
@@ -134,8 +138,8 @@ TEST(DemFailure, MohrBrittleConfigurationOneFailsLikeConfigurationZero) {
 // slower (3e-6 Cn d per step) the same rule gives 1.437, so that first loss is the load
 // rate's. Held, the load goes on to the strength that a run loaded ~3 times slower (3e-5,
 // a fixed increment) also reaches with the hold: the held run must split within 3 % of it
-// (the plateau law's solver-path spread with the hold, docs/measurements.md; measured 1.4723
-// against 1.4413, +2.2 %, and 1.4523 / 1.4467 held at fixed 1e-4 / 1e-5). The reference is
+// (the plateau law's solver-path spread with the hold, docs/measurements.md; measured 1.4457
+// against 1.4579, -0.8 %). Each of the three is pinned too (strength_pins.hpp). The reference is
 // a held run because without the hold the rate below which the first loss is not taken
 // moves with the solver: 1e-5 gave 1.439 with plain sweeps, 1.218 with the Anderson mixing.
 TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
@@ -167,6 +171,9 @@ TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
     EXPECT_EQ(r->peak.criterion, meshes::FailureCriterion::kSplit);
   }
   EXPECT_NEAR(held.peak.sigma_c_over_cn / quasi_static.peak.sigma_c_over_cn, 1.0, 0.03);
+  pins::expect_pinned(held.peak.sigma_c_over_cn, pins::kPlateauEta1);
+  pins::expect_pinned(fast.peak.sigma_c_over_cn, pins::kPlateauEta1NoHold);
+  pins::expect_pinned(quasi_static.peak.sigma_c_over_cn, pins::kPlateauEta1Slow);
 }
 
 // With 3 NLGS iterations per step every step is unconverged: none of them may count as a
@@ -196,6 +203,7 @@ TEST(DemFailure, EtaThreeThetaNinetyFails) {
   ASSERT_TRUE(r.result.peak.found);
   EXPECT_EQ(r.result.stop_reason, meshes::StopReason::kFailed);
   EXPECT_LT(r.info.steps, 100000);
+  pins::expect_pinned(r.result.peak.sigma_c_over_cn, pins::kPlateauEta3Theta90);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "cellbreak/dem/brazilian_test.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
+#include "strength_pins.hpp"
 
 namespace cellbreak::dem {
 namespace {
@@ -96,10 +97,14 @@ TEST(SweepOrder, PlateauStrengthStaysWithinTheSolverPathSensitivity) {
       strength[streams == 1 ? 0 : 1] = r.peak.sigma_c_over_cn;
     }
     // 3 %: the plateau law's solver-path spread once contained flows are held (η = 1:
-    // 1.4459 in build order, 1.4757 with 4 streams; the same sample loaded 3-100 times
-    // slower gives 1.439-1.476, docs/measurements.md); η = 4 moves by far less.
+    // 1.4759 in build order, 1.4457 with 4 streams; the same sample loaded 3-100 times
+    // slower gives 1.439-1.476, docs/measurements.md); η = 4 moves by far less. Each value is
+    // pinned too (strength_pins.hpp).
     EXPECT_LT(std::abs(strength[1] / strength[0] - 1.0), 0.03)
         << "eta " << eta << ": " << strength[0] << " -> " << strength[1];
+    pins::expect_pinned(strength[0],
+                        eta == 1.0 ? pins::kPlateauEta1BuildOrder : pins::kPlateauEta4BuildOrder);
+    pins::expect_pinned(strength[1], eta == 1.0 ? pins::kPlateauEta1 : pins::kPlateauEta4);
   }
   SimulationSettings brittle;
   brittle.law = BondLaw::kMohrBrittle;
