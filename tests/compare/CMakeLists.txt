@@ -1,7 +1,7 @@
 cellbreak_add_test(compare_analysis_tests
-  SOURCES anisotropy_tensors_test.cpp micro_stress_model_test.cpp weibull_fit_test.cpp
-          critical_angle_test.cpp rigid_limit_test.cpp strength_ratio_limit_test.cpp
-          fem_subset_test.cpp reproduction_table_test.cpp results_paper_test.cpp
+  SOURCES test_anisotropy_tensors.cpp test_micro_stress_model.cpp test_weibull_fit.cpp
+          test_critical_angle.cpp test_rigid_limit.cpp test_strength_ratio_limit.cpp
+          test_fem_subset.cpp test_reproduction_table.cpp test_results_paper.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_analysis_tests PRIVATE
   CELLBREAK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -12,18 +12,18 @@ target_link_libraries(compare_fake_solver PRIVATE cellbreak_meshes)
 cellbreak_warnings(compare_fake_solver)
 
 cellbreak_add_test(compare_campaign_tests
-  SOURCES campaign_test.cpp campaign_report_test.cpp results_page_test.cpp
+  SOURCES test_campaign.cpp test_campaign_report.cpp test_results_page.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_campaign_tests PRIVATE
   FAKE_SOLVER="$<TARGET_FILE:compare_fake_solver>")
 add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
 
 cellbreak_add_test(compare_report_tests
-  SOURCES report_test.cpp force_curves_test.cpp
+  SOURCES test_report.cpp test_force_curves.cpp
   LIBS cellbreak_compare)
 
 cellbreak_add_test(compare_command_tests
-  SOURCES compare_command_test.cpp
+  SOURCES test_compare_command.cpp
   LIBS cellbreak_compare)
 add_dependencies(compare_command_tests cellbreak)
 
@@ -31,7 +31,7 @@ add_dependencies(compare_command_tests cellbreak)
 # `cellbreak fem` subcommand.
 if(CELLBREAK_BUILD_FEM)
   cellbreak_add_test(compare_bond_force_convention_tests
-    SOURCES bond_force_convention_test.cpp
+    SOURCES test_bond_force_convention.cpp
     LIBS cellbreak_meshes ${VTK_LIBRARIES})
   add_dependencies(compare_bond_force_convention_tests cellbreak)
 endif()
