@@ -105,21 +105,19 @@ void collide_polygons(std::span<const Vec2> pa, int index_a, std::span<const Vec
   }
 }
 
-void detect_contacts(const DetectionInput& in, const std::function<bool(int, int)>& skip_pair,
-                     std::vector<ContactPoint>& out, DetectionScratch* scratch) {
-  out.clear();
-  std::optional<DetectionScratch> own_scratch;
-  DetectionScratch& w = scratch != nullptr ? *scratch : own_scratch.emplace();
-  const int n = in.n_cells;
-  auto cell = [&](int c) {
-    return in.vertices.subspan(in.vertex_begin[c], in.vertex_begin[c + 1] - in.vertex_begin[c]);
-  };
-  // Platens: each vertex within the alert distance is one point.
+namespace {
+
+std::span<const Vec2> cell_of(const DetectionInput& in, int c) {
+  return in.vertices.subspan(in.vertex_begin[c], in.vertex_begin[c + 1] - in.vertex_begin[c]);
+}
+
+// Platens: each vertex within the alert distance is one point.
+void platen_contacts(const DetectionInput& in, std::vector<ContactPoint>& out) {
   for (int pass = 0; pass < 2; ++pass) {
     if (pass == 0 && !in.bottom_platen) continue;
     if (pass == 1 && !in.top_platen) continue;
-    for (int c = 0; c < n; ++c) {
-      const auto poly = cell(c);
+    for (int c = 0; c < in.n_cells; ++c) {
+      const auto poly = cell_of(in, c);
       for (std::size_t k = 0; k < poly.size(); ++k) {
         const double gap = pass == 0 ? poly[k].y - in.bottom_y : in.top_y - poly[k].y;
         if (gap > in.alert) continue;
@@ -135,22 +133,30 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
       }
     }
   }
-  // Broad phase on boxes grown by half the alert distance: a uniform grid whose spacing is
-  // the largest box side, each box filed under the grid cell of its lower corner. Two boxes
-  // that overlap then have lower corners at most one grid cell apart along each axis, so each
-  // box is tested against the 3 x 3 cells around its own: O(N) tests, where a sweep along x
-  // tests a whole column of the disk per box, O(N^1.5) (docs/dem.md, "Detection").
+}
+
+// The grid of the broad phase: its spacing (the largest box side) and the range of the boxes'
+// lower corners.
+struct Grid {
+  double spacing = 0.0;
+  double x0 = std::numeric_limits<double>::infinity(), y0 = x0;
+  double x1 = -x0, y1 = -x0;
+};
+
+// The cells' boxes grown by half the alert distance (w.boxes; w.finite: the cell's position is
+// finite) and the grid they are filed in.
+Grid grow_boxes(const DetectionInput& in, DetectionScratch& w) {
   using Box = DetectionScratch::Box;
+  const int n = in.n_cells;
   std::vector<Box>& boxes = w.boxes;
   boxes.resize(static_cast<std::size_t>(n));
-  double spacing = 0.0, gx0 = std::numeric_limits<double>::infinity(), gy0 = gx0;
-  double gx1 = -gx0, gy1 = -gx0;
+  Grid g;
   std::vector<char>& finite = w.finite;
   finite.assign(static_cast<std::size_t>(n), 0);
   for (int c = 0; c < n; ++c) {
     Box b{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(),
           std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-    for (const Vec2 v : cell(c)) {
+    for (const Vec2 v : cell_of(in, c)) {
       b.x0 = std::min(b.x0, v.x);
       b.x1 = std::max(b.x1, v.x);
       b.y0 = std::min(b.y0, v.y);
@@ -161,90 +167,116 @@ void detect_contacts(const DetectionInput& in, const std::function<bool(int, int
     // A non-finite position pairs with nothing; the step's own check then stops the run.
     if (!std::isfinite(b.x0 + b.x1 + b.y0 + b.y1)) continue;
     finite[c] = 1;
-    spacing = std::max({spacing, boxes[c].x1 - boxes[c].x0, boxes[c].y1 - boxes[c].y0});
-    gx0 = std::min(gx0, boxes[c].x0);
-    gy0 = std::min(gy0, boxes[c].y0);
-    gx1 = std::max(gx1, boxes[c].x0);
-    gy1 = std::max(gy1, boxes[c].y0);
+    g.spacing = std::max({g.spacing, boxes[c].x1 - boxes[c].x0, boxes[c].y1 - boxes[c].y0});
+    g.x0 = std::min(g.x0, boxes[c].x0);
+    g.y0 = std::min(g.y0, boxes[c].y0);
+    g.x1 = std::max(g.x1, boxes[c].x0);
+    g.y1 = std::max(g.y1, boxes[c].y0);
   }
-  std::vector<std::pair<int, int>>& pairs = w.pairs;
-  pairs.clear();
   // Any spacing at least the largest side keeps the test exact; a coarser one keeps the grid
   // within 4 N + 16 cells when fragments have flown far apart.
-  const double width = gx1 - gx0, height = gy1 - gy0;
+  const double width = g.x1 - g.x0, height = g.y1 - g.y0;
   const double cells_allowed = 4.0 * n + 16.0;
-  if (spacing > 0.0 && (width / spacing + 1.0) * (height / spacing + 1.0) > cells_allowed) {
-    spacing =
-        std::max(spacing, std::sqrt(width * height / cells_allowed) + 1e-9 * (width + height));
-    while ((width / spacing + 1.0) * (height / spacing + 1.0) > cells_allowed) spacing *= 2.0;
+  if (g.spacing > 0.0 && (width / g.spacing + 1.0) * (height / g.spacing + 1.0) > cells_allowed) {
+    g.spacing =
+        std::max(g.spacing, std::sqrt(width * height / cells_allowed) + 1e-9 * (width + height));
+    while ((width / g.spacing + 1.0) * (height / g.spacing + 1.0) > cells_allowed) g.spacing *= 2.0;
   }
-  if (spacing > 0.0) {
-    const int columns = static_cast<int>(width / spacing) + 1;
-    const int rows = static_cast<int>(height / spacing) + 1;
-    const auto grid_column = [&](int c) { return static_cast<int>((boxes[c].x0 - gx0) / spacing); };
-    const auto grid_row = [&](int c) { return static_cast<int>((boxes[c].y0 - gy0) / spacing); };
-    // Counting sort by grid cell (row-major; by index within a cell).
-    std::vector<int>& start = w.start;
-    start.assign(static_cast<std::size_t>(columns) * rows + 1, 0);
-    for (int c = 0; c < n; ++c) {
-      if (finite[c]) ++start[grid_row(c) * columns + grid_column(c) + 1];
-    }
-    for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
-    std::vector<int>& filed = w.filed;
-    filed.resize(static_cast<std::size_t>(start.back()));
-    std::vector<int>& next = w.next;
-    next.assign(start.begin(), start.end() - 1);
-    for (int c = 0; c < n; ++c) {
-      if (finite[c]) filed[next[grid_row(c) * columns + grid_column(c)]++] = c;
-    }
-    // The boxes in filing order, so that a grid cell's boxes lie side by side; the cells'
-    // own order is random in space and, at N0 = 6 400, every box test waited for a cache
-    // line (docs/dem.md, "Detection").
-    std::vector<Box>& filed_boxes = w.filed_boxes;
-    filed_boxes.resize(filed.size());
-    for (std::size_t k = 0; k < filed.size(); ++k) filed_boxes[k] = boxes[filed[k]];
-    const auto test = [&](int k, int m) {
-      const Box& p = filed_boxes[k];
-      const Box& q = filed_boxes[m];
-      if (q.x0 > p.x1 || p.x0 > q.x1 || q.y0 > p.y1 || p.y0 > q.y1) return;
-      pairs.emplace_back(std::min(filed[k], filed[m]), std::max(filed[k], filed[m]));
-    };
-    // Each pair of boxes in neighbouring grid cells is tested once: within a grid cell, and
-    // against the forward half of the 3 x 3 stencil (east, and the three cells of the row
-    // above).
-    for (int j = 0; j < rows; ++j) {
-      for (int i = 0; i < columns; ++i) {
-        const int own_begin = start[j * columns + i], own_end = start[j * columns + i + 1];
-        const int east_end = i + 1 < columns ? start[j * columns + i + 2] : own_end;
-        int m0 = 0, m1 = 0;
-        if (j + 1 < rows) {
-          const int above = (j + 1) * columns;
-          m0 = start[above + std::max(i - 1, 0)];
-          m1 = start[above + std::min(i + 1, columns - 1) + 1];
-        }
-        for (int k = own_begin; k < own_end; ++k) {
-          for (int m = k + 1; m < east_end; ++m) test(k, m);
-          for (int m = m0; m < m1; ++m) test(k, m);
-        }
+  return g;
+}
+
+// Broad phase on the grown boxes (w.pairs, unordered): each box is filed under the grid cell of
+// its lower corner. Two boxes that overlap then have lower corners at most one grid cell apart
+// along each axis, so each box is tested against the 3 x 3 cells around its own: O(N) tests,
+// where a sweep along x tests a whole column of the disk per box, O(N^1.5) (docs/dem.md,
+// "Detection").
+void overlapping_boxes(int n, const Grid& g, DetectionScratch& w) {
+  using Box = DetectionScratch::Box;
+  const std::vector<Box>& boxes = w.boxes;
+  const std::vector<char>& finite = w.finite;
+  std::vector<std::pair<int, int>>& pairs = w.pairs;
+  pairs.clear();
+  if (!(g.spacing > 0.0)) return;
+  const double spacing = g.spacing;
+  const int columns = static_cast<int>((g.x1 - g.x0) / spacing) + 1;
+  const int rows = static_cast<int>((g.y1 - g.y0) / spacing) + 1;
+  const auto grid_column = [&](int c) { return static_cast<int>((boxes[c].x0 - g.x0) / spacing); };
+  const auto grid_row = [&](int c) { return static_cast<int>((boxes[c].y0 - g.y0) / spacing); };
+  // Counting sort by grid cell (row-major; by index within a cell).
+  std::vector<int>& start = w.start;
+  start.assign(static_cast<std::size_t>(columns) * rows + 1, 0);
+  for (int c = 0; c < n; ++c) {
+    if (finite[c]) ++start[grid_row(c) * columns + grid_column(c) + 1];
+  }
+  for (std::size_t k = 1; k < start.size(); ++k) start[k] += start[k - 1];
+  std::vector<int>& filed = w.filed;
+  filed.resize(static_cast<std::size_t>(start.back()));
+  std::vector<int>& next = w.next;
+  next.assign(start.begin(), start.end() - 1);
+  for (int c = 0; c < n; ++c) {
+    if (finite[c]) filed[next[grid_row(c) * columns + grid_column(c)]++] = c;
+  }
+  // The boxes in filing order, so that a grid cell's boxes lie side by side; the cells' own
+  // order is random in space, and at N0 = 6 400 every box test waited for a cache line
+  // (docs/dem.md, "Detection").
+  std::vector<Box>& filed_boxes = w.filed_boxes;
+  filed_boxes.resize(filed.size());
+  for (std::size_t k = 0; k < filed.size(); ++k) filed_boxes[k] = boxes[filed[k]];
+  const auto test = [&](int k, int m) {
+    const Box& p = filed_boxes[k];
+    const Box& q = filed_boxes[m];
+    if (q.x0 > p.x1 || p.x0 > q.x1 || q.y0 > p.y1 || p.y0 > q.y1) return;
+    pairs.emplace_back(std::min(filed[k], filed[m]), std::max(filed[k], filed[m]));
+  };
+  // Each pair of boxes in neighbouring grid cells is tested once: within a grid cell, and
+  // against the forward half of the 3 x 3 stencil (east, and the three cells of the row above).
+  for (int j = 0; j < rows; ++j) {
+    for (int i = 0; i < columns; ++i) {
+      const int own_begin = start[j * columns + i], own_end = start[j * columns + i + 1];
+      const int east_end = i + 1 < columns ? start[j * columns + i + 2] : own_end;
+      int m0 = 0, m1 = 0;
+      if (j + 1 < rows) {
+        const int above = (j + 1) * columns;
+        m0 = start[above + std::max(i - 1, 0)];
+        m1 = start[above + std::min(i + 1, columns - 1) + 1];
+      }
+      for (int k = own_begin; k < own_end; ++k) {
+        for (int m = k + 1; m < east_end; ++m) test(k, m);
+        for (int m = m0; m < m1; ++m) test(k, m);
       }
     }
   }
-  // The pairs in (lower, upper) order: a counting sort on the lower index, then each group
-  // (a few entries) sorted by the upper one.
+}
+
+// w.pairs into w.sorted in (lower, upper) order: a counting sort on the lower index, then each
+// group (a few entries) sorted by the upper one.
+void sort_pairs(int n, DetectionScratch& w) {
   std::vector<int>& group = w.group;
   group.assign(static_cast<std::size_t>(n) + 1, 0);
-  for (const auto& pair : pairs) ++group[pair.first + 1];
+  for (const auto& pair : w.pairs) ++group[pair.first + 1];
   for (std::size_t k = 1; k < group.size(); ++k) group[k] += group[k - 1];
   std::vector<std::pair<int, int>>& sorted = w.sorted;
-  sorted.resize(pairs.size());
+  sorted.resize(w.pairs.size());
   w.fill.assign(group.begin(), group.end() - 1);
-  for (const auto& pair : pairs) sorted[w.fill[pair.first]++] = pair;
+  for (const auto& pair : w.pairs) sorted[w.fill[pair.first]++] = pair;
   for (int a = 0; a < n; ++a) {
     std::sort(sorted.begin() + group[a], sorted.begin() + group[a + 1]);
   }
-  for (const auto& [i, j] : sorted) {
+}
+
+}  // namespace
+
+void detect_contacts(const DetectionInput& in, const std::function<bool(int, int)>& skip_pair,
+                     std::vector<ContactPoint>& out, DetectionScratch* scratch) {
+  out.clear();
+  std::optional<DetectionScratch> own_scratch;
+  DetectionScratch& w = scratch != nullptr ? *scratch : own_scratch.emplace();
+  platen_contacts(in, out);
+  overlapping_boxes(in.n_cells, grow_boxes(in, w), w);
+  sort_pairs(in.n_cells, w);
+  for (const auto& [i, j] : w.sorted) {
     if (skip_pair(i, j)) continue;
-    collide_polygons(cell(i), i, cell(j), j, in.alert, in.parallel_sine, out);
+    collide_polygons(cell_of(in, i), i, cell_of(in, j), j, in.alert, in.parallel_sine, out);
   }
 }
 
