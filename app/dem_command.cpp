@@ -21,7 +21,7 @@
 #include <fmt/format.h>
 
 #include "cellbreak/dem/bond_law.hpp"
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/quantity_range.hpp"

@@ -16,7 +16,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 
 int main(int argc, char** argv) {

@@ -7,7 +7,7 @@
 #include <ctime>
 #include <vector>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/nlgs.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"

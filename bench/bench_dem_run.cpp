@@ -22,7 +22,7 @@
 #include <string>
 #include <vector>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 
 namespace {

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
 #include "ladder_dem.hpp"
 #include "ladder_fem.hpp"

@@ -5,7 +5,8 @@ add_library(cellbreak_dem
   src/anderson_mixing.cpp
   src/conjugate_sweeps.cpp
   src/bond_law.cpp
-  src/brazilian_test.cpp
+  src/brazilian_run.cpp
+  src/equilibrium_watch.cpp
   src/detection.cpp
   src/frame.cpp
   src/local_problem_dump.cpp

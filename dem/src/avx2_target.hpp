@@ -7,7 +7,7 @@
 // compares whole runs.
 // Not AVX-512F: it has fused multiply-adds of its own, and GCC 12 fused a multiply-subtract
 // pair of the sweep into one (vfmaddsub) even under -ffp-contract=off, which changed the bits.
-// Figures: docs/measurements.md, 2026-12-23 (evening).
+// Figures: docs/measurements.md, "the sweep compiled for AVX2".
 #pragma once
 
 namespace cellbreak::dem {

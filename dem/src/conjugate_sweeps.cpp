@@ -1,4 +1,4 @@
-#include "cellbreak/dem/conjugate_sweeps.hpp"
+#include "conjugate_sweeps.hpp"
 
 #include <vector>
 
@@ -14,15 +14,14 @@ namespace {
 // direction no longer helps); in the steps of a run the change also grows a little when a
 // point changes regime. Tolerating 20 % took 0.61x (N0 = 400, eta = 4) and 0.72x (eta = 1)
 // the iterations of the runs; on three dumps 1.2 to 1.3 came within 10 % of the fewest
-// sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, 2026-12-21).
+// sweeps, 1 and 1.5 or more took up to 1.5x (docs/measurements.md, "conjugate sweeps").
 constexpr double kConjugateRestartRatio = 1.2;
 
 // Doubles left unused between two chunks' stretches of the per-record arrays: a page. The
 // hardware prefetcher runs several lines ahead of a stream but stops at a page boundary; with
-// one line between the stretches (as before 2026-12-23) the thread that swept part 0 fetched the
-// first lines of part 1's stretch at the end of each sweep, and part 1's thread then waited for
-// each of them to come back (eta = 4, N0 = 400, two threads with the cores far apart: 4.15-4.22
-// -> 3.85-3.88 s, bit-identical; docs/measurements.md, 2026-12-23, evening).
+// one line between the stretches the thread that swept part 0 fetched the first lines of part
+// 1's stretch at the end of each sweep, and part 1's thread then waited for each of them to
+// come back (docs/measurements.md, "a page between the parts").
 constexpr std::size_t kChunkGap = 4096 / sizeof(double);
 
 }  // namespace

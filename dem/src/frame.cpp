@@ -1,4 +1,4 @@
-#include "cellbreak/dem/frame.hpp"
+#include "frame.hpp"
 
 #include "cellbreak/meshes/bond_force.hpp"
 

@@ -9,6 +9,7 @@
 
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "sweep_layout.hpp"
 
 namespace cellbreak::dem {
 
@@ -176,11 +177,7 @@ LocalRegime regime_from_name(DumpReader& r, const std::string& name) {
 namespace {
 
 // The parts must be independent (no body in two of them), or a threaded solve would race.
-// The sweep array then holds the bodies of part 0, of part 1, ..., then the others (platens,
-// cells touched only by the tail), each group by index: as in a run (Simulation's sweep slots),
-// a thread's bodies are next to each other, and with two parts or more each part's are followed
-// by kPartSlotGap empty slots (nlgs.hpp), so that a threaded solve of a dump is timed as in the
-// run.
+// The bodies are then laid out as in a run (sweep_layout.hpp), each group by index.
 void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
   const int nb = static_cast<int>(p.bodies.size());
   p.n_bodies = nb;
@@ -197,15 +194,11 @@ void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
       }
     }
   }
-  std::vector<int> slot(nb);
-  int next = 0;
-  for (int q = 0; q <= parts; ++q) {
-    for (int i = 0; i < nb; ++i) {
-      if (part_of[i] == q) slot[i] = next++;
-    }
-    if (q < parts && parts > 1) next += kPartSlotGap;  // empty slots after a part, as in a run
-  }
-  std::vector<SweepBody> placed(static_cast<std::size_t>(next));
+  std::vector<int> by_index(nb);
+  for (int i = 0; i < nb; ++i) by_index[i] = i;
+  const SweepLayout layout = lay_out_sweep_bodies(by_index, part_of, parts);
+  const std::vector<int>& slot = layout.slot;
+  std::vector<SweepBody> placed(static_cast<std::size_t>(layout.slots));
   for (int i = 0; i < nb; ++i) placed[slot[i]] = p.bodies[i];
   p.bodies = std::move(placed);
   for (Interaction& k : p.records) {
@@ -216,19 +209,10 @@ void place_bodies_by_part(DumpReader& r, LocalProblem& p) {
 
 }  // namespace
 
-LocalProblem read_local_problem(std::istream& in, const std::string& source) {
-  // Version 4 (2026-12-21) added the acceleration; a version 3 dump was solved with the
-  // Anderson mixing (plain sweeps at depth 0), and is read so.
-  std::string first;
-  std::getline(in, first);
-  const bool version_3 = first == "# cellbreak-dem-local-problem 3";
-  if (!version_3 && first != "# cellbreak-dem-local-problem 4") {
-    throw InputError(source +
-                     ": line 1: not a cellbreak-dem-local-problem version 3 or 4 file (a dump "
-                     "written by cellbreak dem --dump-local-problem)");
-  }
-  DumpReader r(in, source);
-  LocalProblem p;
+namespace {
+
+// The step line: the step and the NLGS settings (a version 3 dump has no acceleration).
+void read_step_line(DumpReader& r, bool version_3, LocalProblem& p) {
   r.expect_line("the step line");
   r.keyword("step");
   p.step = static_cast<int>(r.integer(0, 2147483647));
@@ -255,7 +239,10 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
   p.nlgs.anderson_depth = static_cast<int>(r.integer(0, 16));
   r.keyword("anderson_start");
   p.nlgs.anderson_start = static_cast<int>(r.integer(1, 100000000));
+}
 
+// The bodies, in the dump's index order (placed by part later).
+void read_bodies(DumpReader& r, LocalProblem& p) {
   r.expect_line("the bodies line");
   r.keyword("bodies");
   const long nb = r.integer(0, 100000000);
@@ -274,7 +261,11 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
       r.fail("inverse masses must be >= 0");
     }
   }
+}
 
+// The points, in sweep order, with their warm start.
+void read_points(DumpReader& r, LocalProblem& p) {
+  const long nb = static_cast<long>(p.bodies.size());
   r.expect_line("the points line");
   r.keyword("points");
   const long np = r.integer(0, 100000000);
@@ -310,7 +301,11 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
     q.r_t = r.number();
     if (q.mu < 0.0 || q.cap_n < 0.0 || q.cap_t < 0.0) r.fail("mu and caps must be >= 0");
   }
+}
 
+// The ends of the independent parts.
+void read_parts(DumpReader& r, LocalProblem& p) {
+  const long np = static_cast<long>(p.records.size());
   r.expect_line("the parts line");
   r.keyword("parts");
   const long parts = r.integer(0, 64);
@@ -318,8 +313,11 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
     const long e = r.integer(p.part_end.empty() ? 0 : p.part_end.back(), np);
     p.part_end.push_back(static_cast<int>(e));
   }
-  place_bodies_by_part(r, p);
+}
 
+// The solution block, when there is one.
+void read_solution(DumpReader& r, LocalProblem& p) {
+  const long np = static_cast<long>(p.records.size());
   if (r.next_line()) {
     r.keyword("solution");
     if (r.integer(0, np) != np) r.fail("the solution must have one line per point");
@@ -338,6 +336,29 @@ LocalProblem read_local_problem(std::istream& in, const std::string& source) {
       p.solution[k].regime = regime_from_name(r, r.word());
     }
   }
+}
+
+}  // namespace
+
+LocalProblem read_local_problem(std::istream& in, const std::string& source) {
+  // Version 4 added the acceleration; a version 3 dump was solved with the
+  // Anderson mixing (plain sweeps at depth 0), and is read so.
+  std::string first;
+  std::getline(in, first);
+  const bool version_3 = first == "# cellbreak-dem-local-problem 3";
+  if (!version_3 && first != "# cellbreak-dem-local-problem 4") {
+    throw InputError(source +
+                     ": line 1: not a cellbreak-dem-local-problem version 3 or 4 file (a dump "
+                     "written by cellbreak dem --dump-local-problem)");
+  }
+  DumpReader r(in, source);
+  LocalProblem p;
+  read_step_line(r, version_3, p);
+  read_bodies(r, p);
+  read_points(r, p);
+  read_parts(r, p);
+  place_bodies_by_part(r, p);
+  read_solution(r, p);
   return p;
 }
 

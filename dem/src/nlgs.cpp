@@ -8,11 +8,11 @@
 
 #include "avx2_target.hpp"
 #include "cellbreak/dem/anderson_mixing.hpp"
-#include "cellbreak/dem/conjugate_sweeps.hpp"
-#include "cellbreak/dem/sweep_chunks.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
+#include "conjugate_sweeps.hpp"
+#include "sweep_chunks.hpp"
 
 namespace cellbreak::dem {
 

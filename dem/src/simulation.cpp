@@ -8,9 +8,10 @@
 #include <tuple>
 
 #include "cellbreak/dem/local_problem_dump.hpp"
-#include "cellbreak/dem/prefetch.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/meshes/geometry.hpp"
+#include "prefetch.hpp"
+#include "sweep_layout.hpp"
 
 namespace cellbreak::dem {
 
@@ -80,27 +81,25 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   for (std::size_t k = 1; k < pair_begin_.size(); ++k) pair_begin_[k] += pair_begin_[k - 1];
 
   // Sweep slots: cells by centroid x (ties by index), then the platens; strips of equal
-  // cell counts are the independent parts of the sweep, the platens belong to none. With two
-  // parts or more each part's slots are followed by kPartSlotGap empty ones (nlgs.hpp).
+  // cell counts are the independent parts of the sweep, the platens belong to none
+  // (sweep_layout.hpp: a page of empty slots after each part's).
   const int n = bodies_.n_cells;
   std::vector<int> by_x(n);
   for (int c = 0; c < n; ++c) by_x[c] = c;
   std::sort(by_x.begin(), by_x.end(),
             [this](int p, int q) { return std::tie(bodies_.x[p], p) < std::tie(bodies_.x[q], q); });
   const int parts = settings_.sweep_parts;
-  slot_.resize(bodies_.size());
   part_of_.resize(bodies_.size());
-  const int gap = parts > 1 ? kPartSlotGap : 0;
   for (int rank = 0; rank < n; ++rank) {
-    const int part = static_cast<int>(static_cast<std::int64_t>(rank) * parts / n);
-    slot_[by_x[rank]] = rank + gap * part;
-    part_of_[by_x[rank]] = part;
+    part_of_[by_x[rank]] = static_cast<int>(static_cast<std::int64_t>(rank) * parts / n);
   }
   for (int i = n; i < bodies_.size(); ++i) {
-    slot_[i] = i + gap * parts;
+    by_x.push_back(i);
     part_of_[i] = parts;
   }
-  sweep_slots_ = bodies_.size() + gap * parts;
+  SweepLayout layout = lay_out_sweep_bodies(by_x, part_of_, parts);
+  slot_ = std::move(layout.slot);
+  sweep_slots_ = layout.slots;
   bond_part_.resize(sample_.bonds.size());
   for (std::size_t b = 0; b < sample_.bonds.size(); ++b) {
     const meshes::Bond& bond = sample_.bonds[b];
@@ -186,10 +185,7 @@ std::size_t Simulation::build_bond_records() {
       k.py = 0.5 * (pi.y + pj.y);
       k.gap = meshes::dot(pj - pi, n);
       if (!p.broken) {
-        k.law = point_law(settings_.law);
-        k.cap_n = mat.cn * p.half_length * h;
-        k.cap_t = mat.ct * p.half_length * h;
-        k.mu = settings_.law == BondLaw::kMohrBrittle ? mat.ct / mat.cn : 0.0;
+        set_live_point_law(settings_.law, mat, p.half_length, h, k);
         k.r_n = warm_scale_ * p.r_n;
         k.r_t = warm_scale_ * p.r_t;
       } else {

@@ -1,8 +1,8 @@
-#include "cellbreak/dem/sweep_chunks.hpp"
+#include "sweep_chunks.hpp"
 
 #include "avx2_target.hpp"
-#include "cellbreak/dem/prefetch.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
+#include "prefetch.hpp"
 
 namespace cellbreak::dem {
 

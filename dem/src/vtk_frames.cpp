@@ -1,4 +1,4 @@
-#include "cellbreak/dem/vtk_frames.hpp"
+#include "vtk_frames.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>

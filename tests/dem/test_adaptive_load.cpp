@@ -12,7 +12,7 @@
 #include <filesystem>
 
 #include "cellbreak/dem/adaptive_load.hpp"
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "csv_rows.hpp"
 #include "strength_pins.hpp"

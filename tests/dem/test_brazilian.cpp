@@ -20,7 +20,7 @@
 #include <sstream>
 #include <string>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/meshes/geometry.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "file_text.hpp"

@@ -7,7 +7,7 @@
 #include <cstdio>
 
 #include "../support/hand_made_samples.hpp"
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"

@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <string>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "file_text.hpp"
 

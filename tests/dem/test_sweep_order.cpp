@@ -9,7 +9,7 @@
 #include <cmath>
 #include <vector>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample_generator.hpp"
 #include "strength_pins.hpp"

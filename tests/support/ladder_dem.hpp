@@ -10,7 +10,7 @@
 #include <limits>
 #include <vector>
 
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/simulation.hpp"
 #include "cellbreak/meshes/sample.hpp"
 

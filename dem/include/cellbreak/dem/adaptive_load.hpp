@@ -46,7 +46,7 @@ class AdaptiveLoad {
   // The next step must use the fine increment (e.g. the step of a local-problem dump).
   void use_fine() { increment_ = fine_; }
   // While held the load stays at its level (a step adds nothing), so that a contained flow
-  // can settle at the load that started it (brazilian_test.hpp); released, loading resumes
+  // can settle at the load that started it (equilibrium_watch.hpp); released, loading resumes
   // with the fine increment.
   void hold(bool on) {
     if (on) increment_ = fine_;

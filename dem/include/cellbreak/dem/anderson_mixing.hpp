@@ -3,7 +3,7 @@
 // the next iterate is g_k - dG gamma, where gamma minimises |f_k - dF gamma| over the
 // differences dF, dG of the residuals f = g - x and of the images. The NLGS uses it on the
 // impulses of a step whose sweeps have stalled: Gauss-Seidel on rigid cells glued at two
-// points per bond contracts by 0.9998 per sweep there (docs/dem.md, "Anderson mixing"), and
+// points per bond contracts by 0.9998 per sweep there (docs/dem.md, "NLGS", the accelerations), and
 // a few past sweeps span the slow directions. The small least-squares problem is solved
 // through its normal equations (depth <= 16, in a fixed order: deterministic). Holds its
 // history; reset() forgets it (a restart after a sweep that made the residual grow).

@@ -6,6 +6,14 @@
 // the dissipated work w and breaks the point at w >= Gc = 2 gamma; the mohr-brittle law
 // breaks it as soon as it ends a step opening or sliding. A broken point is a unilateral
 // Coulomb contact at the same material points as long as its sibling holds.
+//
+// The whole law, from this file: the caps a live point's record carries (set_live_point_law,
+// below: Cn lc/2 h and Ct lc/2 h as impulses, the cone slope of mohr-brittle); the regimes of
+// the local problem each law solves (local_solve.hpp: solve_plateau_bond, solve_mohr_bond,
+// solve_coulomb_contact); the dispatch from a record to its regime solve (solve_local,
+// interaction.hpp); the work, rupture and break mode at the end of the step
+// (end_of_step_update, bond_law.cpp). The design and its closed forms: docs/dem.md, "Rigid
+// limit of the bond law at velocity level".
 #pragma once
 
 #include <cstdint>
@@ -43,6 +51,17 @@ struct BondPointState {
 
 // The point law of a live bond point under `law`.
 PointLaw point_law(BondLaw law);
+
+// The step's law of a live bond point on its record k: the point law, the caps as impulses over
+// the step h (Cn lc/2 h in tension, Ct lc/2 h in shear) and, for mohr-brittle, the cone slope
+// Ct/Cn in `mu`.
+inline void set_live_point_law(BondLaw law, const meshes::Material& material, double half_length,
+                               double h, Interaction& k) {
+  k.law = point_law(law);
+  k.cap_n = material.cn * half_length * h;
+  k.cap_t = material.ct * half_length * h;
+  k.mu = law == BondLaw::kMohrBrittle ? material.ct / material.cn : 0.0;
+}
 
 // Advances a live point after the step's solve: `dissipated` = -r . u_end (J per m of
 // thickness) from the record. Returns true when the point breaks at this step.

@@ -21,8 +21,8 @@ enum class PointLaw : std::uint8_t {
 
 // 256 bytes, aligned on a cache line: what the sweep reads is on the first three lines of
 // each record and what the conjugate move reads (active, r_n, r_t) on the first, where with
-// the fields in the order of the build they straddled four and two (one-thread and two-thread
-// runs 2 % faster, bit-identical: docs/measurements.md, 2026-12-23, afternoon).
+// the fields in the order of the build they straddled four and two (bit-identical; figures:
+// docs/measurements.md, "the record's layout").
 struct alignas(64) Interaction {
   // What the sweep reads.
   int sa = 0, sb = 0;  // slots of a and b in the sweep's body array (SweepBody)

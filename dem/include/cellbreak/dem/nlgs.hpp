@@ -74,13 +74,6 @@ struct alignas(64) SweepBody {
   double inv_mass_x = 0.0, inv_mass_y = 0.0, inv_inertia = 0.0;
 };
 
-// Sweep-body slots left empty after each part's bodies when the sweep has two parts or more:
-// a page of them (each body is one line). The hardware prefetcher runs a few lines ahead of a
-// thread's stream through its bodies but stops at a page boundary; without the gap the thread
-// of part p fetched the first bodies of part p + 1, which that part's thread then waited to get
-// back (docs/measurements.md, 2026-12-23, evening). No record touches an empty slot.
-inline constexpr int kPartSlotGap = 4096 / sizeof(SweepBody);
-
 // Relative velocity (b relative to a) of record k from the current body velocities.
 template <class V>
 inline void relative_velocity_of(const Interaction& k, const V& a, const V& b, double& u_n,
@@ -127,7 +120,7 @@ void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const d
 // Storage the NLGS keeps from one solve to the next: the mixing's history and its copies of
 // the impulses and bodies, about 8 MB at N0 = 6 400. Allocated afresh at every step that
 // mixed, that memory was zeroed and faulted in again whenever the allocator had handed it
-// back to the system: up to half the time of a step (docs/dem.md, "Anderson mixing").
+// back to the system (docs/measurements.md, "Anderson mixing").
 struct NlgsWorkspace {
   AndersonMixer mixer{1, 0};
   std::vector<int> owner;  // per body slot: the chunk of the records that moves or restores it
@@ -164,7 +157,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
 // owner[slot] for each of `bodies` body slots: the part whose records (in part_end's parts)
 // touch it, part_end.size(), the tail, for a body only tail records touch (the platens, cells
 // at a strip's edge), or part_end.size() + 1 for a slot no record touches (an empty slot
-// between two parts' bodies, kPartSlotGap; a body in contact with nothing): what no record
+// between two parts' bodies, sweep_layout.hpp; a body in contact with nothing): what no record
 // touches, the NLGS never changes. Parts share no body, so each body has one owner.
 void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
                         std::size_t bodies, std::vector<int>& owner);

@@ -61,7 +61,7 @@ struct SimulationSettings {
   // 4 lets the processor overlap four independent local solves where a record of the build
   // order waits for the last one's impulse; 1 is the build order. 0: the law's default
   // (sweep_streams_for), 4 for the plateau law, 1 for the mohr-brittle law, whose strength
-  // follows the sweep order (docs/dem.md, "Sweep order").
+  // follows the sweep order (docs/dem.md, "NLGS", sweep order).
   int sweep_streams = 0;
   int threads = 1;  // threads sweeping the parts; results do not depend on it
   // What the NLGS does between sweeps (it sets nlgs.acceleration). Unset: the law's default

@@ -4,7 +4,7 @@
 // tens of microseconds) and then sleep on an atomic wait, so an idle pool costs no CPU.
 // With one thread, run() just calls the job on the caller's thread. It pays only with a
 // free core per thread: on an oversubscribed machine every iteration waits for a thread
-// that has been descheduled (docs/dem.md, "Speed").
+// that has been descheduled (docs/measurements.md, "two threads").
 #pragma once
 
 #include <atomic>

@@ -33,7 +33,7 @@ struct BrazilianSettings {
   // The increment may double per step up to this (Cn * d) while the response is rigid and
   // proportional (adaptive_load.hpp); 0 or load_increment: a fixed increment. On by
   // default: the steps fall 4x on the plateau law at an unchanged strength (docs/dem.md,
-  // "Speed").
+  // "Peak, failure and stop").
   double max_load_increment = 1e-2;
   // ... and up to this (Cn * d) while some bond points are at a cap and the steps are calm
   // (plastic flow); resolved to lie between load_increment and max_load_increment.

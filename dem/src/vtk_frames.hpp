@@ -6,8 +6,8 @@
 #include <filesystem>
 
 #include "cellbreak/dem/bodies.hpp"
-#include "cellbreak/dem/frame.hpp"
 #include "cellbreak/meshes/sample.hpp"
+#include "frame.hpp"
 
 namespace cellbreak::dem {
 

@@ -4,7 +4,7 @@
 // the calling thread). solve_nlgs (nlgs.hpp) builds one per solve and calls sweep() once per
 // iteration; the Anderson mixing's phases use job_part() to run each part on the thread that
 // sweeps it. What two threads pay for, and how this arrangement keeps it small, is the comment
-// on SweepChunks below (figures: docs/measurements.md, 2026-12-23).
+// on SweepChunks below (figures: docs/measurements.md, "the two-thread sweep").
 #pragma once
 
 #include <cstdint>
@@ -13,10 +13,10 @@
 #include <span>
 #include <vector>
 
-#include "cellbreak/dem/conjugate_sweeps.hpp"
 #include "cellbreak/dem/interaction.hpp"
 #include "cellbreak/dem/nlgs.hpp"
 #include "cellbreak/dem/sweep_pool.hpp"
+#include "conjugate_sweeps.hpp"
 
 namespace cellbreak::dem {
 
@@ -46,14 +46,14 @@ inline int job_part(int j, int parts) {
 //
 // What two threads pay for is the bodies the tail shares with the parts: each sweep moves them
 // from the core that swept a part to the one that sweeps the tail and back (19 bodies at
-// N0 = 400, eta = 4), and on this project's 2-core machines one cache line took 115 to 470 ns
-// to cross, depending on where the two cores were placed. Four things cut that: a body is one
+// N0 = 400, eta = 4), and a cache line's crossing costs tens of local solves, more where
+// the two cores are placed far apart. Four things cut that: a body is one
 // cache line (SweepBody is aligned), so that bodies of two chunks never share one; each chunk
 // first fetches, all at once and for writing, the bodies it shares with another chunk, instead
 // of meeting them one by one inside the sweep; a page of empty slots follows each part's bodies
 // and each chunk's stretch of the conjugate sweeps' per-record arrays, since the hardware
 // prefetcher running ahead of one thread's stream would otherwise take the first lines of the
-// next part's from the other core (kPartSlotGap); and the calling thread sweeps the last part,
+// next part's from the other core (sweep_layout.hpp); and the calling thread sweeps the last part,
 // then the tail (job_part), measured faster than the first part on it before those pages, very
 // likely for the same reason: the tail's records follow the last part's in memory.
 class alignas(64) SweepChunks {

@@ -1,4 +1,4 @@
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 
 #include <fmt/format.h>
 
@@ -9,13 +9,14 @@
 #include <vector>
 
 #include "cellbreak/dem/adaptive_load.hpp"
-#include "cellbreak/dem/frame.hpp"
-#include "cellbreak/dem/vtk_frames.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/failure_monitor.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
+#include "equilibrium_watch.hpp"
+#include "frame.hpp"
+#include "vtk_frames.hpp"
 
 namespace cellbreak::dem {
 
@@ -162,10 +163,6 @@ struct FrameWriter {
   }
 };
 
-}  // namespace
-
-namespace {
-
 // The step's numbers that every output depends on are finite (a solver never writes NaN).
 bool step_is_finite(const Simulation& sim, const StepReport& report, double displacement) {
   const EnergyTotals& e = sim.energies();
@@ -190,80 +187,6 @@ std::string curve_row(const Simulation& sim, const StepReport& report, std::int6
                      e.impact, report.nlgs.iterations, report.nlgs.residual,
                      failure.fragments().fragments().size());
 }
-
-// The DEM's side of the failure criterion: a step is in equilibrium when the bottom
-// reaction equals the applied force within the tolerance. After lost_equilibrium_steps
-// consecutive converged steps out of it (an unconverged step's reaction is not trusted
-// either way: it neither starts nor ends such a run) the load is held: if as many
-// converged steps in a row regain equilibrium within hold_steps, the flow was contained
-// and loading resumes; otherwise (or when the platen has travelled its limit) equilibrium
-// is lost for good. Without the hold a local mechanism that locks again after a few
-// hundred steps ends the run as if the disk had collapsed (docs/dem.md, "Failure").
-class EquilibriumWatch {
- public:
-  EquilibriumWatch(const meshes::Sample& sample, const BrazilianSettings& settings)
-      : settings_(settings), cohesive_(sample.bonds.size(), 1) {}
-
-  bool holding() const { return holding_; }
-  std::int64_t holds() const { return holds_; }
-  std::int64_t held_steps() const { return held_steps_; }
-
-  meshes::StepVerdict observe(meshes::FailureMonitor& failure, const Simulation& sim,
-                              const StepReport& report, int step, double load, bool travelled) {
-    const bool equilibrium =
-        std::abs(report.bottom_force - load) <= settings_.equilibrium_tolerance * load;
-    if (report.nlgs.converged) {
-      lost_run_ = equilibrium ? 0 : lost_run_ + 1;
-      regained_run_ = equilibrium ? regained_run_ + 1 : 0;
-    }
-    // After failure (a loss reported here fails the run at once) nothing is held: the
-    // monitor only counts the steps after failure.
-    bool lost = false;
-    if (failure.failed()) {
-      holding_ = false;
-    } else if (holding_) {
-      ++held_steps_;
-      ++hold_length_;
-      if (regained_run_ >= settings_.lost_equilibrium_steps) {
-        holding_ = false;
-      } else if (hold_length_ >= settings_.hold_steps) {
-        lost = true;
-      }
-    } else if (lost_run_ >= settings_.lost_equilibrium_steps) {
-      if (settings_.hold_steps > 0) {
-        holding_ = true;
-        hold_length_ = 0;
-        regained_run_ = 0;
-        ++holds_;
-      } else {
-        lost = true;
-      }
-    }
-    for (std::size_t k = 0; k < cohesive_.size(); ++k) {
-      cohesive_[k] = sim.bond_broken(static_cast<int>(k)) ? 0 : 1;
-    }
-    return failure.observe({.step = step,
-                            .cohesive = &cohesive_,
-                            .equilibrium_lost = lost || travelled,
-                            .counts_for_strength = equilibrium,
-                            // The force the sample carried: within the tolerance the applied force
-                            // can run ahead of the reaction while a mechanism has started to flow
-                            // (a plastic plateau), and Fc would then exceed the collapse load by up
-                            // to the tolerance (docs/verification-ladder.md, the chord rung).
-                            .strength_force = std::min(load, report.bottom_force),
-                            .carried_force = report.bottom_force});
-  }
-
- private:
-  const BrazilianSettings& settings_;
-  std::vector<char> cohesive_;
-  int lost_run_ = 0;      // consecutive converged steps out of equilibrium
-  int regained_run_ = 0;  // consecutive converged steps in equilibrium
-  bool holding_ = false;
-  int hold_length_ = 0;  // steps of the current hold
-  std::int64_t holds_ = 0;
-  std::int64_t held_steps_ = 0;
-};
 
 // NLGS figures over the run.
 struct SolverTally {
@@ -347,137 +270,202 @@ void fill_info(BrazilianRunInfo& info, const Simulation& sim, std::int64_t steps
   }
 }
 
+// The settings as the run uses them: the simulation's defaults resolved (sweep streams,
+// acceleration), a fixed increment as its own cap, the plastic cap between the fine increment
+// and the largest one.
+BrazilianSettings resolved(BrazilianSettings s, const SimulationSettings& simulation) {
+  s.simulation = simulation;
+  if (s.max_load_increment == 0.0) s.max_load_increment = s.load_increment;
+  s.max_plastic_load_increment =
+      std::clamp(s.max_plastic_load_increment, s.load_increment, s.max_load_increment);
+  return s;
+}
+
+// One Brazilian run, in the order of run(): the simulation and the load control set up
+// (constructor), load steps to failure, the result, the files. Force control: the platen load
+// is set before each step (constant during the step, the force at t + theta h), its increment
+// chosen by AdaptiveLoad, none while the EquilibriumWatch holds the load. The state at Fc (the
+// peak frame) is captured in one place, capture_peak().
+class BrazilianRun {
+ public:
+  BrazilianRun(const meshes::Sample& sample, const std::string& sample_path,
+               const BrazilianSettings& settings, const fs::path& out_dir)
+      : sample_(sample),
+        sample_path_(sample_path),
+        out_dir_(out_dir),
+        sim_(sample, settings.simulation),
+        settings_(resolved(settings, sim_.settings())),
+        top_(sim_.bodies().top_platen()),
+        control_(force(settings_.load_increment), force(settings_.max_load_increment),
+                 force(settings_.max_plastic_load_increment), settings_.quiet_iterations),
+        frames_{out_dir / "vtk", sample, sim_.bodies(), {}, 0},
+        failure_(sample, settings_.failure),
+        equilibrium_(sample, settings_) {
+    sim_.add_load({.body = top_});
+    top_y0_ = sim_.bodies().y[top_];
+  }
+  // The watch and the frame writer hold references into this object.
+  BrazilianRun(const BrazilianRun&) = delete;
+  BrazilianRun& operator=(const BrazilianRun&) = delete;
+
+  meshes::Result run(BrazilianRunInfo* info) {
+    if (settings_.write_files) fs::create_directories(out_dir_ / "vtk");
+    load_to_failure();
+    const Frame last = make_frame(sim_, report_, step_load_.empty() ? 0.0 : step_load_.back(),
+                                  displacement(), failure_.fragments().fragment_of_cell());
+    if (!have_peak_) peak_ = last;
+    const meshes::Result result = make_result(last);
+    if (settings_.write_files) write_files(result);
+    if (info != nullptr) fill_info(*info, sim_, step_, tally_, control_, last);
+    return result;
+  }
+
+ private:
+  // A load in units of Cn d, in N (per unit thickness).
+  double force(double in_cn_d) const { return in_cn_d * sample_.material.cn * sample_.diameter; }
+  double displacement() const { return top_y0_ - sim_.bodies().y[top_]; }
+
+  void load_to_failure() {
+    curve_ << kCurveHeader;
+    while (step_ < settings_.max_steps) {
+      const std::optional<double> load = load_step();
+      if (!load) continue;  // redone with the fine increment
+      if (!record_step(*load)) break;
+    }
+  }
+
+  // One step under the next load; the load if the step is kept, nothing if the coarse
+  // increment broke its regime's rule and the step was undone (AdaptiveLoad).
+  std::optional<double> load_step() {
+    std::ostringstream dump;
+    const bool dumping = settings_.write_files && step_ == settings_.dump_local_problem_step;
+    if (dumping) control_.use_fine();  // a dumped step is never redone
+    std::optional<SimulationSnapshot> before;
+    if (control_.coarse()) before = sim_.snapshot();
+    control_.hold(equilibrium_.holding());
+    const double load = control_.force_entering(settings_.simulation.theta);
+    sim_.set_load(0, {.body = top_, .fy0 = -load});
+    report_ = sim_.step(dumping ? &dump : nullptr);
+    const LoadStepOutcome outcome{.report = report_,
+                                  .bond_points_off_stick = sim_.bond_points_off_stick(),
+                                  .in_equilibrium = equilibrium_.in_equilibrium(report_, load)};
+    if (!control_.accept(outcome)) {
+      sim_.restore(*before);
+      return std::nullopt;
+    }
+    if (dumping) {
+      write_file_atomically(out_dir_ / fmt::format("local_problem_{}.txt", step_), dump.str());
+    }
+    return load;
+  }
+
+  // The kept step's records (curve row, peak, frames, failure verdict); false when the run
+  // stops here.
+  bool record_step(double load) {
+    step_load_.push_back(load);
+    step_carried_.push_back(std::min(load, report_.bottom_force));
+    const double moved = displacement();
+    if (!step_is_finite(sim_, report_, moved)) {
+      stop_reason_ = meshes::StopReason::kNonFinite;
+      return false;
+    }
+    tally_.add(report_, step_);
+    const bool travelled = moved >= settings_.travel_fraction * sample_.diameter;
+    const meshes::StepVerdict verdict =
+        equilibrium_.observe(failure_, sim_, report_, static_cast<int>(step_), load, travelled);
+    const std::vector<int>& fragment_of_cell = failure_.fragments().fragment_of_cell();
+    curve_ << curve_row(sim_, report_, step_, moved, load, failure_);
+    if (verdict.new_peak) capture_peak(load, moved, fragment_of_cell);
+    ++step_;
+    const bool periodic = settings_.output_every > 0 && step_ % settings_.output_every == 0;
+    if (settings_.write_files && (periodic || verdict.failed_now)) {
+      frames_.write(make_frame(sim_, report_, load, moved, fragment_of_cell));
+    }
+    if (verdict.stop) {
+      stop_reason_ = meshes::StopReason::kFailed;
+      return false;
+    }
+    if (travelled && failure_.failed() && !verdict.failed_now) {
+      stop_reason_ = meshes::StopReason::kPlatenTravel;
+      return false;
+    }
+    return true;
+  }
+
+  // The state at the new largest carried force (Fc so far): the frame that result.json
+  // describes (bonds, energies at the peak) and that is written as the peak's VTK frame.
+  void capture_peak(double load, double moved, const std::vector<int>& fragment_of_cell) {
+    peak_ = make_frame(sim_, report_, load, moved, fragment_of_cell);
+    have_peak_ = true;
+  }
+
+  meshes::Result make_result(const Frame& last) const {
+    meshes::Result r;
+    r.method = "dem";
+    r.law = to_string(settings_.simulation.law);
+    r.solver_settings = settings_to_json(settings_);
+    r.solver_statistics = statistics_json(step_, tally_, control_, peak_, last);
+    r.solver_statistics["equilibrium_holds"] = equilibrium_.holds();
+    r.solver_statistics["held_steps"] = equilibrium_.held_steps();
+    r.stop_reason = stop_reason_;
+    r.sample = meshes::summarise_sample(sample_, sample_path_);
+    // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step
+    // in equilibrium before the failure step; without a failure (the budget ran out) it is a
+    // lower bound and found is false.
+    failure_.fill(r.peak);
+    r.peak.time = peak_.time;
+    r.peak.platen_displacement = peak_.displacement;
+    r.peak.step = peak_.step;
+    meshes::fill_peak_stresses(r.peak, sample_.diameter, sample_.material.cn);
+    r.energies = to_energies(last.energies);
+    r.energies_at_peak = to_energies(peak_.energies);
+    r.bonds = bond_results(sample_, peak_, step_carried_);
+    r.curve_csv = "curve.csv";
+    r.pvd = "vtk/dem.pvd";
+    return r;
+  }
+
+  void write_files(const meshes::Result& r) {
+    frames_.write(peak_);
+    std::stable_sort(
+        frames_.entries.begin(), frames_.entries.end(),
+        [](const meshes::PvdEntry& a, const meshes::PvdEntry& b) { return a.time < b.time; });
+    meshes::write_pvd(frames_.entries, out_dir_ / "vtk" / "dem.pvd");
+    write_file_atomically(out_dir_ / "curve.csv", curve_.str());
+    meshes::write_result(r, out_dir_ / "result.json");
+  }
+
+  const meshes::Sample& sample_;
+  const std::string& sample_path_;
+  fs::path out_dir_;
+  Simulation sim_;
+  const BrazilianSettings settings_;  // resolved
+  int top_;
+  double top_y0_ = 0.0;
+  AdaptiveLoad control_;
+  FrameWriter frames_;
+  meshes::FailureMonitor failure_;
+  EquilibriumWatch equilibrium_;
+  // What the steps leave.
+  std::ostringstream curve_;
+  std::vector<double> step_load_;     // the applied force of every step taken
+  std::vector<double> step_carried_;  // min(applied force, bottom reaction) of every step
+  Frame peak_;
+  bool have_peak_ = false;
+  meshes::StopReason stop_reason_ = meshes::StopReason::kMaxSteps;
+  SolverTally tally_;
+  StepReport report_;
+  std::int64_t step_ = 0;
+};
+
 }  // namespace
 
 meshes::Result run_brazilian_test(const meshes::Sample& sample, const std::string& sample_path,
-                                  const BrazilianSettings& settings_in, const fs::path& out_dir,
+                                  const BrazilianSettings& settings, const fs::path& out_dir,
                                   BrazilianRunInfo* info) {
-  validate_settings(settings_in, "dem settings");
-  Simulation sim(sample, settings_in.simulation);
-  BrazilianSettings settings = settings_in;
-  settings.simulation = sim.settings();  // with the defaults resolved
-  if (settings.max_load_increment == 0.0) settings.max_load_increment = settings.load_increment;
-  settings.max_plastic_load_increment = std::clamp(
-      settings.max_plastic_load_increment, settings.load_increment, settings.max_load_increment);
-  const double theta = settings.simulation.theta;
-  const double d = sample.diameter;
-  const double df = settings.load_increment * sample.material.cn * d;
-  const int top = sim.bodies().top_platen();
-  // Force control: the platen load is set before each step (constant during the step,
-  // the force at t + theta h), its increment chosen by AdaptiveLoad.
-  sim.add_load({.body = top});
-  AdaptiveLoad control(df, settings.max_load_increment * sample.material.cn * d,
-                       settings.max_plastic_load_increment * sample.material.cn * d,
-                       settings.quiet_iterations);
-  std::vector<double> step_load;     // the applied force of every step taken
-  std::vector<double> step_carried;  // min(applied force, bottom reaction) of every step
-  const double top_y0 = sim.bodies().y[top];
-
-  if (settings.write_files) fs::create_directories(out_dir / "vtk");
-  FrameWriter frames{out_dir / "vtk", sample, sim.bodies(), {}, 0};
-
-  std::ostringstream curve;
-  curve << kCurveHeader;
-  meshes::FailureMonitor failure(sample, settings.failure);
-  EquilibriumWatch equilibrium(sample, settings);
-  Frame peak;
-  bool have_peak = false;
-  meshes::StopReason stop_reason = meshes::StopReason::kMaxSteps;
-  SolverTally tally;
-  StepReport report;
-  std::int64_t step = 0;
-  while (step < settings.max_steps) {
-    std::ostringstream dump;
-    const bool dumping = settings.write_files && step == settings.dump_local_problem_step;
-    if (dumping) control.use_fine();  // a dumped step is never redone
-    std::optional<SimulationSnapshot> before;
-    if (control.coarse()) before = sim.snapshot();
-    control.hold(equilibrium.holding());
-    const double load = control.force_entering(theta);
-    sim.set_load(0, {.body = top, .fy0 = -load});
-    report = sim.step(dumping ? &dump : nullptr);
-    const LoadStepOutcome outcome{.report = report,
-                                  .bond_points_off_stick = sim.bond_points_off_stick(),
-                                  .in_equilibrium = std::abs(report.bottom_force - load) <=
-                                                    settings.equilibrium_tolerance * load};
-    if (!control.accept(outcome)) {
-      sim.restore(*before);  // the coarse increment broke its regime's rule: redo it finely
-      continue;
-    }
-    step_load.push_back(load);
-    step_carried.push_back(std::min(load, report.bottom_force));
-    if (dumping) {
-      write_file_atomically(out_dir / fmt::format("local_problem_{}.txt", step), dump.str());
-    }
-    const double displacement = top_y0 - sim.bodies().y[top];
-    if (!step_is_finite(sim, report, displacement)) {
-      stop_reason = meshes::StopReason::kNonFinite;
-      break;
-    }
-    tally.add(report, step);
-
-    const bool travelled = displacement >= settings.travel_fraction * d;
-    const meshes::StepVerdict verdict =
-        equilibrium.observe(failure, sim, report, static_cast<int>(step), load, travelled);
-    const std::vector<int>& fragment_of_cell = failure.fragments().fragment_of_cell();
-
-    curve << curve_row(sim, report, step, displacement, load, failure);
-    if (verdict.new_peak) {
-      peak = make_frame(sim, report, load, displacement, fragment_of_cell);
-      have_peak = true;
-    }
-    ++step;
-    const bool periodic = settings.output_every > 0 && step % settings.output_every == 0;
-    if (settings.write_files && (periodic || verdict.failed_now)) {
-      frames.write(make_frame(sim, report, load, displacement, fragment_of_cell));
-    }
-    if (verdict.stop) {
-      stop_reason = meshes::StopReason::kFailed;
-      break;
-    }
-    if (travelled && failure.failed() && !verdict.failed_now) {
-      stop_reason = meshes::StopReason::kPlatenTravel;
-      break;
-    }
-  }
-  const Frame last =
-      make_frame(sim, report, step_load.empty() ? 0.0 : step_load.back(),
-                 top_y0 - sim.bodies().y[top], failure.fragments().fragment_of_cell());
-  if (!have_peak) peak = last;
-
-  meshes::Result r;
-  r.method = "dem";
-  r.law = to_string(settings.simulation.law);
-  r.solver_settings = settings_to_json(settings);
-  r.solver_statistics = statistics_json(step, tally, control, peak, last);
-  r.solver_statistics["equilibrium_holds"] = equilibrium.holds();
-  r.solver_statistics["held_steps"] = equilibrium.held_steps();
-  r.stop_reason = stop_reason;
-  r.sample = meshes::summarise_sample(sample, sample_path);
-  // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step
-  // in equilibrium before the failure step; without a
-  // failure (the budget ran out) it is a lower bound and found is false.
-  failure.fill(r.peak);
-  r.peak.time = peak.time;
-  r.peak.platen_displacement = peak.displacement;
-  r.peak.step = peak.step;
-  meshes::fill_peak_stresses(r.peak, d, sample.material.cn);
-  r.energies = to_energies(last.energies);
-  r.energies_at_peak = to_energies(peak.energies);
-  r.bonds = bond_results(sample, peak, step_carried);
-  r.curve_csv = "curve.csv";
-  r.pvd = "vtk/dem.pvd";
-  if (settings.write_files) {
-    frames.write(peak);
-    std::stable_sort(
-        frames.entries.begin(), frames.entries.end(),
-        [](const meshes::PvdEntry& a, const meshes::PvdEntry& b) { return a.time < b.time; });
-    meshes::write_pvd(frames.entries, out_dir / "vtk" / "dem.pvd");
-    write_file_atomically(out_dir / "curve.csv", curve.str());
-    meshes::write_result(r, out_dir / "result.json");
-  }
-  if (info != nullptr) fill_info(*info, sim, step, tally, control, last);
-  return r;
+  validate_settings(settings, "dem settings");
+  BrazilianRun run(sample, sample_path, settings, out_dir);
+  return run.run(info);
 }
 
 }  // namespace cellbreak::dem
