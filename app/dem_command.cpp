@@ -229,17 +229,10 @@ void run(const DemOptions& o, int& status) {
   }
 }
 
-}  // namespace
-
-void add_dem_command(CLI::App& app, int& status) {
+// The law, the time step and the loading (default: the sample's).
+void add_loading_options(CLI::App* cmd, DemOptions* o) {
   namespace r = meshes::ranges;
-  auto o = std::make_shared<DemOptions>();
   dem::BrazilianSettings& s = o->settings;
-  CLI::App* cmd = app.add_subcommand(
-      "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
-  cmd->add_option("sample", o->sample,
-                  "Sample file (sample.json); required unless --solve-local-problem");
-  cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
   cmd->add_option("--law", o->law, "Bond law: plateau or mohr-brittle (default: the sample's)");
   add_quantity(cmd, "--time-step", o->time_step, "Time step h, s (default: the sample's)",
                r::time_step);
@@ -259,6 +252,11 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--platen-friction", o->platen_friction,
                "Cell-platen friction (default: the sample's)", r::friction);
   add_quantity(cmd, "--mu", o->mu, "Friction after rupture (default: the sample's)", r::friction);
+}
+
+// The time integration, the NLGS and the contact detection.
+void add_solver_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--theta-method", s.simulation.theta,
                "Moreau-Jean theta of the time integration", kThetaMethod)
       ->capture_default_str();
@@ -301,6 +299,11 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--platen-mass", s.simulation.platen_mass,
                "Top platen mass, kg/m (0: the cells' mass)", kPlatenMass)
       ->capture_default_str();
+}
+
+// When the run fails and stops.
+void add_failure_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--equilibrium-tolerance", s.equilibrium_tolerance,
                "Equilibrium: bottom reaction equals the applied force within this fraction",
                kEquilibriumTolerance)
@@ -326,6 +329,11 @@ void add_dem_command(CLI::App& app, int& status) {
                kTravelFraction)
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", s.max_steps, "Step budget", kSteps)->capture_default_str();
+}
+
+// The sweep's parts and threads, the output files, the dump, the run directory.
+void add_sweep_and_output_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--output-every", s.output_every, "VTK frame every k steps (0: peak only)",
                kOutputEvery)
       ->capture_default_str();
@@ -353,6 +361,21 @@ void add_dem_command(CLI::App& app, int& status) {
                 "Check the sample, every option and the output directory, then exit (0 or 2) "
                 "without running or writing anything");
   cmd->add_flag("-q,--quiet", o->quiet, "No summary line");
+}
+
+}  // namespace
+
+void add_dem_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<DemOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
+  cmd->add_option("sample", o->sample,
+                  "Sample file (sample.json); required unless --solve-local-problem");
+  cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
+  add_loading_options(cmd, o.get());
+  add_solver_options(cmd, o.get());
+  add_failure_options(cmd, o.get());
+  add_sweep_and_output_options(cmd, o.get());
   cmd->callback([o, &status]() { run(*o, status); });
 }
 
