@@ -21,7 +21,7 @@
 #include <fmt/format.h>
 
 #include "cellbreak/dem/bond_law.hpp"
-#include "cellbreak/dem/brazilian_test.hpp"
+#include "cellbreak/dem/brazilian_run.hpp"
 #include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/quantity_range.hpp"
@@ -39,24 +39,24 @@ using meshes::QuantityRange;
 // Ranges of the DEM's own settings (the sample's quantities are in quantity_range.hpp).
 constexpr QuantityRange kThetaMethod{0.5, 1.0};
 constexpr QuantityRange kTolerance{1e-14, 1.0};
-constexpr QuantityRange kIterations{1.0, 1e6, false, false, true};
-constexpr QuantityRange kAndersonDepth{0.0, 16.0, false, false, true};
-constexpr QuantityRange kAlertDistance{1e-9, 1.0, false, false, false, true};  // m; 0: auto
+constexpr QuantityRange kIterations{.lo = 1.0, .hi = 1e6, .integer = true};
+constexpr QuantityRange kAndersonDepth{.lo = 0.0, .hi = 16.0, .integer = true};
+constexpr QuantityRange kAlertDistance{.lo = 1e-9, .hi = 1.0, .or_zero = true};  // m; 0: auto
 constexpr QuantityRange kParallelSine{1e-6, 0.5};
-constexpr QuantityRange kViabilityGap{1e-15, 1e-2, false, false, false, true};  // m; 0: auto
-constexpr QuantityRange kPlatenMass{1e-9, 1e9, false, false, false, true};      // kg/m; 0: auto
+constexpr QuantityRange kViabilityGap{.lo = 1e-15, .hi = 1e-2, .or_zero = true};  // m; 0: auto
+constexpr QuantityRange kPlatenMass{.lo = 1e-9, .hi = 1e9, .or_zero = true};      // kg/m; 0: auto
 constexpr QuantityRange kEquilibriumTolerance{1e-6, 1.0};
-constexpr QuantityRange kLostEquilibriumSteps{1.0, 1e6, false, false, true};
-constexpr QuantityRange kHoldSteps{0.0, 1e9, false, false, true};
+constexpr QuantityRange kLostEquilibriumSteps{.lo = 1.0, .hi = 1e6, .integer = true};
+constexpr QuantityRange kHoldSteps{.lo = 0.0, .hi = 1e9, .integer = true};
 constexpr QuantityRange kSplitFraction{0.001, 0.5};
-constexpr QuantityRange kStepsAfterFailure{0.0, 1e7, false, false, true};
+constexpr QuantityRange kStepsAfterFailure{.lo = 0.0, .hi = 1e7, .integer = true};
 constexpr QuantityRange kTravelFraction{1e-6, 1.0};
-constexpr QuantityRange kSteps{1.0, 1e9, false, false, true};
-constexpr QuantityRange kOutputEvery{0.0, 1e9, false, false, true};
-constexpr QuantityRange kStep{0.0, 1e9, false, false, true};
-constexpr QuantityRange kThreads{1.0, 64.0, false, false, true};
-constexpr QuantityRange kSweepStreams{0.0, 64.0, false, false, true};
-constexpr QuantityRange kMaxLoadIncrement{1e-9, 1.0, false, false, false, true};  // 0: fixed
+constexpr QuantityRange kSteps{.lo = 1.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kOutputEvery{.lo = 0.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kStep{.lo = 0.0, .hi = 1e9, .integer = true};
+constexpr QuantityRange kThreads{.lo = 1.0, .hi = 64.0, .integer = true};
+constexpr QuantityRange kSweepStreams{.lo = 0.0, .hi = 64.0, .integer = true};
+constexpr QuantityRange kMaxLoadIncrement{.lo = 1e-9, .hi = 1.0, .or_zero = true};  // 0: fixed
 constexpr QuantityRange kPlasticLoadIncrement{1e-9, 1.0};
 
 struct DemOptions {
@@ -68,7 +68,8 @@ struct DemOptions {
   bool anderson_options = false;  // --anderson-depth or --anderson-start given
   std::optional<double> time_step, load_increment, platen_friction, mu;
   std::optional<std::int64_t> dump_step;
-  std::string solve_file;  // --solve-local-problem
+  std::optional<int> sweep_parts;  // default: one part per thread
+  std::string solve_file;          // --solve-local-problem
   bool overwrite = false;
   bool dry_run = false;
   bool quiet = false;
@@ -238,6 +239,9 @@ void run(const DemOptions& o, int& status) {
   s.simulation.time_step = o.time_step.value_or(from_sample.simulation.time_step);
   s.load_increment = o.load_increment.value_or(from_sample.load_increment);
   s.dump_local_problem_step = o.dump_step ? static_cast<int>(*o.dump_step) : -1;
+  // The threads sweep the parts: without --sweep-parts each thread gets one, and the parts
+  // (which set the sweep order) are recorded as always.
+  s.simulation.sweep_parts = o.sweep_parts.value_or(s.simulation.threads);
   dem::validate_settings(s, "cellbreak dem");
   check_derived(sample, s);
   check_quasi_static(
@@ -271,17 +275,10 @@ void run(const DemOptions& o, int& status) {
   }
 }
 
-}  // namespace
-
-void add_dem_command(CLI::App& app, int& status) {
+// The law, the time step and the loading (default: the sample's).
+void add_loading_options(CLI::App* cmd, DemOptions* o) {
   namespace r = meshes::ranges;
-  auto o = std::make_shared<DemOptions>();
   dem::BrazilianSettings& s = o->settings;
-  CLI::App* cmd = app.add_subcommand(
-      "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
-  cmd->add_option("sample", o->sample,
-                  "Sample file (sample.json); required unless --solve-local-problem");
-  cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
   cmd->add_option("--law", o->law, "Bond law: plateau or mohr-brittle (default: the sample's)");
   add_quantity(cmd, "--time-step", o->time_step, "Time step h, s (default: the sample's)",
                r::time_step);
@@ -301,6 +298,11 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--platen-friction", o->platen_friction,
                "Cell-platen friction (default: the sample's)", r::friction);
   add_quantity(cmd, "--mu", o->mu, "Friction after rupture (default: the sample's)", r::friction);
+}
+
+// The time integration, the NLGS and the contact detection.
+void add_solver_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--theta-method", s.simulation.theta,
                "Moreau-Jean theta of the time integration", kThetaMethod)
       ->capture_default_str();
@@ -343,6 +345,11 @@ void add_dem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--platen-mass", s.simulation.platen_mass,
                "Top platen mass, kg/m (0: the cells' mass)", kPlatenMass)
       ->capture_default_str();
+}
+
+// When the run fails and stops.
+void add_failure_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--equilibrium-tolerance", s.equilibrium_tolerance,
                "Equilibrium: bottom reaction equals the applied force within this fraction",
                kEquilibriumTolerance)
@@ -368,17 +375,24 @@ void add_dem_command(CLI::App& app, int& status) {
                kTravelFraction)
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", s.max_steps, "Step budget", kSteps)->capture_default_str();
+}
+
+// The sweep's parts and threads, the output files, the dump, the run directory.
+void add_sweep_and_output_options(CLI::App* cmd, DemOptions* o) {
+  dem::BrazilianSettings& s = o->settings;
   add_quantity(cmd, "--output-every", s.output_every, "VTK frame every k steps (0: peak only)",
                kOutputEvery)
       ->capture_default_str();
   add_quantity(cmd, "--dump-local-problem", o->dump_step,
                "Write the local problem of step STEP to DIR/local_problem_STEP.txt", kStep);
   add_quantity(cmd, "--threads", s.simulation.threads,
-               "Threads sweeping the NLGS parts (results do not depend on it)", kThreads)
+               "Threads sweeping the NLGS parts (given the parts, results do not depend on it)",
+               kThreads)
       ->capture_default_str();
-  add_quantity(cmd, "--sweep-parts", s.simulation.sweep_parts,
-               "Independent parts (strips) of the NLGS sweep", kThreads)
-      ->capture_default_str();
+  add_quantity(cmd, "--sweep-parts", o->sweep_parts,
+               "Independent parts (strips) of the NLGS sweep, at least --threads (default: "
+               "--threads; the parts set the sweep order)",
+               kThreads);
   add_quantity(cmd, "--sweep-streams", s.simulation.sweep_streams,
                "Runs of records taken in turn within each part (sets the sweep order; 1: the "
                "build order; 0: the law's default, plateau 4, mohr-brittle 1)",
@@ -393,6 +407,21 @@ void add_dem_command(CLI::App& app, int& status) {
                 "Check the sample, every option and the output directory, then exit (0 or 2) "
                 "without running or writing anything");
   cmd->add_flag("-q,--quiet", o->quiet, "No summary line");
+}
+
+}  // namespace
+
+void add_dem_command(CLI::App& app, int& status) {
+  auto o = std::make_shared<DemOptions>();
+  CLI::App* cmd = app.add_subcommand(
+      "dem", "Contact Dynamics Brazilian test of a sample: result.json, curve.csv, vtk/dem.pvd");
+  cmd->add_option("sample", o->sample,
+                  "Sample file (sample.json); required unless --solve-local-problem");
+  cmd->add_option("-o,--output", o->output, "Output directory")->capture_default_str();
+  add_loading_options(cmd, o.get());
+  add_solver_options(cmd, o.get());
+  add_failure_options(cmd, o.get());
+  add_sweep_and_output_options(cmd, o.get());
   cmd->callback([o, &status]() { run(*o, status); });
 }
 

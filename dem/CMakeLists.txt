@@ -5,11 +5,13 @@ add_library(cellbreak_dem
   src/anderson_mixing.cpp
   src/conjugate_sweeps.cpp
   src/bond_law.cpp
-  src/brazilian_test.cpp
+  src/brazilian_run.cpp
+  src/equilibrium_watch.cpp
   src/detection.cpp
   src/frame.cpp
   src/local_problem_dump.cpp
   src/nlgs.cpp
+  src/reference_nlgs.cpp
   src/simulation.cpp
   src/simulation_bond_queries.cpp
   src/sweep_chunks.cpp
