@@ -16,6 +16,7 @@ add_library(cellbreak_meshes
   src/failure_monitor.cpp
   src/sample_fingerprint.cpp
   src/vtk_output.cpp
+  src/vtk_input.cpp
   # generator and quad mesh (sample_generator.hpp, quad_mesh.hpp)
   src/sample_generator.cpp
   src/clipped_voronoi.cpp

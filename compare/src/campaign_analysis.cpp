@@ -43,6 +43,7 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
     r.criterion = meshes::to_string(result.peak.criterion);
     r.stop_reason = meshes::to_string(result.stop_reason);
     r.failure_step = result.peak.failure_step;
+    r.fc_step = result.peak.step;
     r.diameter = result.sample.diameter;
     r.pvd = relative_to_root(dir, result.pvd, root);
     r.curve_csv = relative_to_root(dir, result.curve_csv, root);

@@ -83,6 +83,9 @@ std::string render_figure(const PlotFigure& fig, const fs::path& dir) {
     gp << "set ylabel '" << clean(fig.ylabel) << "' noenhanced\n";
     gp << "set grid\nset key outside right top noenhanced\n";
     if (fig.log_x) gp << "set logscale x\n";
+    if (std::isfinite(fig.y_min) && std::isfinite(fig.y_max) && fig.y_min < fig.y_max) {
+      gp << fmt::format("set yrange [{}:{}]\n", fig.y_min, fig.y_max);
+    }
     if (drawn.empty()) {
       gp << "set xrange [0:1]\nset yrange [0:1]\nset label 'no data' at 0.5,0.5 center\n";
       gp << "plot 2 notitle\n";

@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include "cellbreak/compare/crack_pattern_svg.hpp"
+#include "cellbreak/compare/crack_states.hpp"
 #include "cellbreak/compare/force_curves.hpp"
 #include "cellbreak/compare/limit_referee.hpp"
+#include "cellbreak/meshes/fragments.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "report_html.hpp"
 
@@ -239,12 +241,13 @@ std::string ratio_limit_table(const CampaignSummary& s) {
 
 std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
   std::string h = "<table class=\"cracks\"><tr><th>eta</th><th>theta</th>";
-  for (const auto& m : s.spec.methods) h += "<th>" + m + "</th>";
+  for (const auto& m : s.spec.methods) h += "<th>" + m + ": Fc, failure step, end of run</th>";
   h += "</tr>\n";
   for (double eta : s.spec.eta) {
     for (double theta : s.spec.theta_deg) {
       const RunKey key{eta, 0, theta};
-      h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, theta);
+      h += fmt::format("<tr id=\"cracks-{}\"><td>{}</td><td>{}</td>", flat_name(run_label(key)),
+                       eta, theta);
       std::optional<meshes::Sample> sample;
       try {
         sample = meshes::read_sample(run_directory(root, key) / "sample.json");
@@ -258,7 +261,23 @@ std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
         }
         h += "<td>";
         if (sample && run != nullptr && run->ok) {
-          h += crack_pattern_svg(*sample, run->bond_states);
+          for (const CrackState& state :
+               crack_states(*run, root, static_cast<int>(sample->bonds.size()))) {
+            if (!state.ok) {
+              h += "<span class=\"nostate\">" + escape(state.name + ": " + state.why) + "</span> ";
+              continue;
+            }
+            meshes::FragmentFinder finder(*sample);
+            std::vector<char> cohesive(sample->bonds.size(), 1);
+            for (std::size_t b = 0; b < cohesive.size() && b < state.bonds.size(); ++b) {
+              cohesive[b] = meshes::is_cohesive(state.bonds[b]);
+            }
+            finder.update(cohesive);
+            const int big = finder.fragments_at_least(kDebrisFraction);
+            h += crack_pattern_svg(
+                *sample, state.bonds, 150,
+                fmt::format("{}: {} fragment{}", state.name, big, big == 1 ? "" : "s"));
+          }
           h += "<br>" + (run->pvd.empty() ? std::string("no .pvd")
                                           : link("../" + run->pvd, "ParaView .pvd"));
         } else {

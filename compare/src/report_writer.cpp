@@ -36,15 +36,16 @@ std::string figure_html(const PlotFigure& f, std::string svg, const std::string&
       f.name, svg, html::escape(f.title), prefix);
 }
 
-// Renders every sample's force curves into report/curves/; returns the first sample's
-// figure inline (the opening picture), "" when there is none.
+// Renders every sample's force curves into report/curves/; returns the first sample's two
+// panels inline (the opening picture), "" when there is none.
 std::string force_curves(const CampaignSummary& s, const fs::path& root, const fs::path& dir) {
   fs::create_directories(dir / kForceCurveDir);
   std::string opening;
-  for (const PlotFigure& f : force_curve_figures(s, root)) {
-    std::string svg = render_figure(f, dir / kForceCurveDir);
-    if (opening.empty())
-      opening = figure_html(f, std::move(svg), std::string(kForceCurveDir) + "/");
+  const std::vector<PlotFigure> figures = force_curve_figures(s, root);
+  for (std::size_t k = 0; k < figures.size(); ++k) {
+    std::string svg = render_figure(figures[k], dir / kForceCurveDir);
+    if (k < 2)
+      opening += figure_html(figures[k], std::move(svg), std::string(kForceCurveDir) + "/");
   }
   return opening;
 }
@@ -109,8 +110,10 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
   h += "<h2 id=\"observations\">The paper's observations and ours</h2>\n";
   h += html::observations_table(s);
   h += "<h2 id=\"figures\">Figures</h2>\n" + figures;
-  h += "<h2 id=\"cracks\">Crack patterns: bond states at the onset of failure, "
-       "configuration 0; red: broken, orange: yielding</h2>\n";
+  h += "<h2 id=\"cracks\">Crack patterns, configuration 0: at Fc (the onset of failure, "
+       "result.json), at the failure step and at the end of the run (the interfaces files of "
+       "the .pvd series); cells coloured by fragment (grey: pieces under 1 % of the disk), "
+       "red: broken bonds, orange: yielding</h2>\n";
   h += html::crack_patterns(s, root);
   h += "<h2 id=\"runs\">Runs</h2>\n<p>Binned angular distributions of every run: "
        "<code>angular/&lt;run&gt;.csv</code>; F(t): both methods' force curves of the sample. "

@@ -21,7 +21,7 @@ add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
 
 cellbreak_add_test(compare_report_tests
   SOURCES report_test.cpp force_curves_test.cpp
-  LIBS cellbreak_compare)
+  LIBS cellbreak_compare fmt::fmt)
 
 cellbreak_add_test(compare_command_tests
   SOURCES compare_command_test.cpp

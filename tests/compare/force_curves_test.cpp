@@ -3,7 +3,10 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <fstream>
+
+#include <fmt/format.h>
 
 #include "cellbreak/compare/force_curves.hpp"
 #include "cellbreak/meshes/error.hpp"
@@ -63,14 +66,66 @@ TEST(ForceCurves, WithoutFailureTheLastRowIsTc) {
 }
 
 TEST(ForceCurves, MissingColumnsAndBadNumbersNameTheFileAndColumn) {
-  const fs::path no_force = write_csv("a.csv", "step,time,top_force\n0,1,2\n");
+  const fs::path no_force =
+      write_csv("a.csv", "step,time,platen_displacement,top_force\n0,1,0,2\n");
   const std::string m = error_of(no_force, "dem", 0);
   EXPECT_NE(m.find(no_force.string() + ": column 'bottom_force' missing"), std::string::npos) << m;
-  const fs::path nan = write_csv("b.csv", "time,force_top,step\n0,1,0\n1,nan,1\n");
+  const fs::path nan =
+      write_csv("b.csv", "time,force_top,step,platen_displacement\n0,1,0,0\n1,nan,1,0\n");
   const std::string n = error_of(nan, "fem", 1);
   EXPECT_NE(n.find(": line 3: force_top: 'nan' is not a finite number"), std::string::npos) << n;
-  EXPECT_NE(error_of(write_csv("c.csv", "time,force_top,step\n"), "fem", 0).find("no data row"),
+  EXPECT_NE(error_of(write_csv("c.csv", "time,force_top,step,platen_displacement\n"), "fem", 0)
+                .find("no data row"),
             std::string::npos);
+}
+
+// A DEM curve shaped like the first sample: the applied force ramps to Fc = 1, the
+// per-step reaction has impact spikes of 10 x before failure (step 5) and 50 x after.
+std::string spiky_dem_csv() {
+  std::string csv = "step,time,platen_displacement,applied_force,top_force,bottom_force\n";
+  const double load[9] = {0.2, 0.4, 0.6, 0.8, 1.0, 1.0, 0.9, 0.8, 0.7};
+  const double reaction[9] = {0.2, 10.0, 0.6, 0.8, 0.995, 0.3, 50.0, 0.1, 0.0};
+  for (int k = 0; k < 9; ++k) {
+    csv += fmt::format("{},{},{},{},{},{}\n", k, 1e-5 * (k + 1), 1e-6 * k, load[k], reaction[k],
+                       reaction[k]);
+  }
+  return csv;
+}
+
+TEST(ForceCurves, TheDemForceIsTheSmallerOfTheAppliedForceAndTheReaction) {
+  const fs::path csv = write_csv("spiky.csv", spiky_dem_csv());
+  const auto c = normalised_force_curve(csv, "dem", 5, 1.0, 1.0);
+  ASSERT_EQ(c.failure_row, 5u);
+  // Fc of this run: the largest min(applied, reaction) of a step in equilibrium (tolerance
+  // 1 %): step 4, 0.995. Before failure the plotted force never exceeds it by more than the
+  // tolerance, the 10 x impact included.
+  const double fc = 0.995, tolerance = 0.01;
+  for (std::size_t k = 0; k < c.failure_row; ++k) {
+    EXPECT_LE(c.force_over_cn_d[k], fc * (1 + tolerance)) << "row " << k;
+  }
+  EXPECT_NEAR(pre_failure_max(c), 0.995, 1e-12);
+  EXPECT_NEAR(c.displacement_over_d[3], 3e-6, 1e-15);
+}
+
+TEST(ForceCurves, TheAxisIsSetByThePreFailureRangeNotAPostFailureSpike) {
+  // The reaction alone would spike to 50 x Fc after failure; with the FEM beside it (peak
+  // 1.2 x the DEM's) the axis is 1.3 x the larger pre-failure force.
+  const auto dem = normalised_force_curve(write_csv("spiky2.csv", spiky_dem_csv()), "dem", 5, 1, 1);
+  const std::string fem_csv =
+      "time,platen_displacement,force_top,force_bottom,step\n"
+      "0,0,0,0,0\n0.5,1e-6,0.6,0.6,1\n1,2e-6,1.2,1.2,2\n"
+      "0.9,3e-6,60,60,3\n";
+  const auto fem = normalised_force_curve(write_csv("fem_spike.csv", fem_csv), "fem", 3, 1, 1);
+  const double top = force_axis_top({dem, fem}, {0.995, 1.2});
+  EXPECT_NEAR(top, 1.3 * 1.2, 1e-12);
+  EXPECT_LT(top, 2 * 1.2);
+  // A 50 x spike right at failure, a run alone: still under 2 x Fc.
+  const std::string post =
+      "step,time,platen_displacement,applied_force,top_force,bottom_force\n"
+      "0,1,0,0.5,0.5,0.5\n1,2,0,1,1,1\n2,3,0,1,50,50\n3,4,0,1,50,50\n";
+  const auto spike = normalised_force_curve(write_csv("post.csv", post), "dem", 2, 1, 1);
+  EXPECT_LT(force_axis_top({spike}, {1.0}), 2.0);
+  EXPECT_TRUE(std::isnan(force_axis_top({}, {})));
 }
 
 }  // namespace

@@ -226,16 +226,21 @@ TEST_F(Report, ForceCurvesOfBothMethodsPerSampleAreNormalisedAtFailure) {
       series[std::stoi(f[0])].push_back({std::stod(f[2]), std::stod(f[3])});
       titles[std::stoi(f[0])] = f[1];
     }
-    // dem curve, dem failure, fem curve, fem failure.
-    ASSERT_EQ(series.size(), 4u) << csv;
-    EXPECT_EQ(titles[1], "dem failure at step 2");
-    // F / (Cn d) at failure is sigma_yy/Cn (F = Fc there): 1 x for DEM, 0.9 x for FEM.
-    EXPECT_NEAR(series[1][0].first, 1.0, 0);
+    // dem curve, Fc and failure, fem curve, Fc and failure (no limit.json, nothing clipped).
+    ASSERT_EQ(series.size(), 6u) << csv;
+    EXPECT_EQ(titles[2], "dem failure at step 2");
+    EXPECT_EQ(titles[1].rfind("dem Fc = ", 0), 0u) << titles[1];
+    // F / (Cn d) at failure is sigma_yy/Cn (F = Fc there): 1 x for DEM, 0.9 x for FEM; the
+    // Fc marker sits at the same height (the synthetic Fc state is the failure step).
+    EXPECT_NEAR(series[2][0].first, 1.0, 0);
+    EXPECT_NEAR(series[2][0].second, dem, 1e-6 * dem);
     EXPECT_NEAR(series[1][0].second, dem, 1e-6 * dem);
-    EXPECT_NEAR(series[3][0].second, 0.9 * dem, 1e-6 * dem);
+    EXPECT_NEAR(series[5][0].second, 0.9 * dem, 1e-6 * dem);
     // DEM t = time (1e-5 (step + 1)), FEM t = step: the last rows are at 5/3 and 2.
     EXPECT_NEAR(series[0].back().first, 5.0 / 3.0, 1e-6);
-    EXPECT_NEAR(series[2].back().first, 2.0, 1e-12);
+    EXPECT_NEAR(series[3].back().first, 2.0, 1e-12);
+    ASSERT_TRUE(
+        fs::exists(dir / kForceCurveDir / (force_curve_figure_name(key) + "_displacement.svg")));
     ++samples;
   }
   EXPECT_EQ(samples, 28);

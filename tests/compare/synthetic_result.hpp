@@ -27,17 +27,20 @@ inline double synthetic_strength(double eta, double theta_deg, int configuration
 
 // The force curve: steps 0..4, F = (0, 0.5, 1, 0.4, 0.3) x the peak force, failure at step
 // 2, in each solver's curve.csv layout (columns in their order, with some of the others).
-// DEM: t = time = 1e-5 (step + 1) s, F = bottom_force. FEM: F = force_top, and a `time`
-// column (load parameter 0, 0.5, 1, 0.9, 0.8) that is not monotonic past the peak.
+// DEM: t = time = 1e-5 (step + 1) s, F = bottom_force (applied_force: the load column). FEM: F =
+// force_top, and a `time` column (load parameter 0, 0.5, 1, 0.9, 0.8) that is not monotonic past
+// the peak.
 inline constexpr int kSyntheticFailureStep = 2;
 inline std::string synthetic_curve_csv(const std::string& method, double peak_force) {
   const double shape[5] = {0.0, 0.5, 1.0, 0.4, 0.3};
   const double load[5] = {0.0, 0.5, 1.0, 0.9, 0.8};
-  std::string csv = method == "dem" ? "step,time,platen_displacement,top_force,bottom_force\n"
-                                    : "time,platen_displacement,force_top,force_bottom,step\n";
+  std::string csv = method == "dem"
+                        ? "step,time,platen_displacement,applied_force,top_force,bottom_force\n"
+                        : "time,platen_displacement,force_top,force_bottom,step\n";
   for (int k = 0; k < 5; ++k) {
     const double f = shape[k] * peak_force;
     csv += method == "dem" ? std::to_string(k) + "," + std::to_string(1e-5 * (k + 1)) + ",0," +
+                                 std::to_string(load[k] * peak_force) + "," +
                                  std::to_string(1.01 * f) + "," + std::to_string(f) + "\n"
                            : std::to_string(load[k]) + ",0," + std::to_string(f) + "," +
                                  std::to_string(0.99 * f) + "," + std::to_string(k) + "\n";

@@ -60,6 +60,7 @@ struct LoadedRun {
   std::string criterion;    // peak.criterion: "split", "equilibrium-lost" or "none"
   std::string stop_reason;  // why the run stopped (result.json's stop_reason)
   int failure_step = -1;    // step at which failure was detected, -1 when none
+  int fc_step = -1;         // step of the Fc state (peak.step), for the force-curve marker
   double diameter = 0;      // m, for F / (Cn d)
   std::string pvd;          // relative to the campaign directory, "" if none
   std::string curve_csv;    // likewise

@@ -1,10 +1,14 @@
 // The paper's opening picture, per sample: both methods' force curves F / (Cn d) against
-// the normalised time t / t_c, overlaid, with the failure step marked. Columns are read
-// from each run's curve.csv by name (both solvers may add columns): DEM t = `time`,
-// F = `bottom_force` (the reaction); FEM t = `step` (the load-step number; its `time`
-// column is a load parameter, not monotonic past the peak), F = `force_top`. t_c is the t
-// of the row whose `step` is the result's failure step; a run without failure (or whose
-// failure step is not in its curve) uses the last row's t, and the legend says so.
+// the normalised time t / t_c, overlaid, with Fc and the failure step marked at their true
+// heights, and a second panel against the platen displacement / d. Columns are read from
+// each run's curve.csv by name (both solvers may add columns): DEM t = `time`, F =
+// min(`applied_force`, `bottom_force`), the force the disk carries as Fc is defined (the
+// per-step reaction alone includes the impulses of impacts, docs/compare.md); FEM t = `step`
+// (the load-step number; its `time` column is a load parameter, not monotonic past the
+// peak), F = `force_top`. t_c is the t of the row whose `step` is the result's failure step;
+// a run without failure (or whose failure step is not in its curve) uses the last row's t,
+// and the legend says so. The y-axis is set by the pre-failure data (1.3 x the larger
+// pre-failure maximum): post-failure values beyond it are clipped and marked at the top.
 #pragma once
 
 #include <filesystem>
@@ -26,8 +30,11 @@ struct ForceCurve {
   std::string method;
   std::vector<double> t_over_tc;
   std::vector<double> force_over_cn_d;
-  double tc = 0;               // in the method's time unit (s for DEM, steps for FEM)
-  bool tc_at_failure = false;  // false: t_c is the last row's t
+  std::vector<double> displacement_over_d;  // platen_displacement / d
+  std::vector<int> step;
+  std::size_t failure_row = 0;  // rows before it are pre-failure (= size without failure)
+  double tc = 0;                // in the method's time unit (s for DEM, steps for FEM)
+  bool tc_at_failure = false;   // false: t_c is the last row's t
   double failure_force_over_cn_d = kMissing;  // at the failure row
 };
 
@@ -35,11 +42,21 @@ struct ForceCurve {
 ForceCurve normalised_force_curve(const std::filesystem::path& curve_csv, const std::string& method,
                                   int failure_step, double cn, double diameter);
 
-// "force_eta_2_config_0_theta_30"
+// The largest force before the failure row (every row without failure), NaN when none.
+double pre_failure_max(const ForceCurve& curve);
+
+// The force axis' top for these curves: kForceAxisHeadroom x the larger pre-failure maximum
+// (and of the Fc values given); NaN when there is none.
+inline constexpr double kForceAxisHeadroom = 1.3;
+double force_axis_top(const std::vector<ForceCurve>& curves, const std::vector<double>& fc);
+
+// "force_eta_2_config_0_theta_30"; the displacement panel adds "_displacement".
 std::string force_curve_figure_name(const RunKey& sample);
 
-// One figure per sample with at least one finished primary run, in run order. A curve
-// that cannot be read is left out and the figure's title says why.
+// Two figures per sample with at least one finished primary run, in run order: against
+// t / t_c, then against the platen displacement / d. A curve that cannot be read is left out
+// and the figure's title says why. The run's limit load (LoadedRun::limit), when known, is a
+// horizontal line.
 std::vector<PlotFigure> force_curve_figures(const CampaignSummary& summary,
                                             const std::filesystem::path& root);
 

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,10 @@ struct PlotFigure {
   std::string xlabel, ylabel;
   bool log_x = false;
   std::vector<PlotSeries> series;
+  // The y-axis range; NaN: gnuplot's autoscale. Points beyond it stay in the CSV (gnuplot
+  // clips them); a figure that clips says so with a series of its own.
+  double y_min = std::numeric_limits<double>::quiet_NaN();
+  double y_max = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Writes DIR/<name>.csv and DIR/<name>.svg; returns the SVG text. Throws
