@@ -20,7 +20,7 @@ target_compile_definitions(compare_campaign_tests PRIVATE
 add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
 
 cellbreak_add_test(compare_report_tests
-  SOURCES report_test.cpp force_curves_test.cpp
+  SOURCES report_test.cpp force_curves_test.cpp crack_pattern_test.cpp
   LIBS cellbreak_compare fmt::fmt)
 
 cellbreak_add_test(compare_command_tests
