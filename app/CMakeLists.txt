@@ -21,6 +21,9 @@ foreach(module dem fem compare limit)
     target_link_libraries(cellbreak_cli PUBLIC cellbreak_${module})
     string(TOUPPER ${module} upper)
     target_compile_definitions(cellbreak_cli PUBLIC CELLBREAK_HAVE_${upper}_COMMAND=1)
+    if(module STREQUAL "compare")
+      target_sources(cellbreak_cli PRIVATE view_command.cpp)  # the ParaView script of a run
+    endif()
   endif()
 endforeach()
 

@@ -23,6 +23,7 @@ void add_all_commands(CLI::App& app, int& status) {
 #endif
 #ifdef CELLBREAK_HAVE_COMPARE_COMMAND
   add_compare_commands(app, status);
+  add_view_command(app, status);
 #endif
 }
 

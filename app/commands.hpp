@@ -16,6 +16,8 @@ void add_fem_command(CLI::App& app, int& status);
 void add_limit_command(CLI::App& app, int& status);
 // compare, campaign and validate
 void add_compare_commands(CLI::App& app, int& status);
+// view: a ParaView script for a run or a pair (compare/'s paraview_script.hpp)
+void add_view_command(CLI::App& app, int& status);
 
 // Every subcommand this build has, on `app` (the one definition of the CLI: main runs it,
 // the tests walk its options).

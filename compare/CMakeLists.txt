@@ -27,6 +27,7 @@ add_library(cellbreak_compare
   src/gnuplot_figure.cpp
   src/crack_pattern_svg.cpp
   src/crack_states.cpp
+  src/paraview_script.cpp
   src/force_curves.cpp
   src/report_figures.cpp
   src/report_tables.cpp

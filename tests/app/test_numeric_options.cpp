@@ -154,8 +154,8 @@ TEST(NumericOptionsCoverage, EverySubcommandIsTested) {
   app::add_all_commands(app, status);
   std::set<std::string> names;
   for (const CLI::App* sub : app.get_subcommands({})) names.insert(sub->get_name());
-  const std::set<std::string> tested = {"sample",  "dem",      "fem",      "limit",
-                                        "compare", "campaign", "validate", "report"};
+  const std::set<std::string> tested = {"sample",   "dem",      "fem",    "limit", "compare",
+                                        "campaign", "validate", "report", "view"};
   for (const std::string& name : names) EXPECT_TRUE(tested.contains(name)) << name;
 }
 
@@ -206,6 +206,23 @@ TEST_F(NumericOptions, Report) {
       EXPECT_NE(o.err.find("CAMPAIGN_DIR: " + dir.string()), std::string::npos) << o.err;
       EXPECT_FALSE(fs::exists(dir / "report"));
     }
+  }
+}
+
+// `view` has no numeric option either; a directory without results (and one that does not
+// exist) is one line and exit 2, no script written.
+TEST_F(NumericOptions, View) {
+  EXPECT_TRUE(numeric_options("view").empty());
+  const fs::path bad = dir_ / "no_results";
+  fs::create_directories(bad);
+  for (const fs::path& dir : {bad, dir_ / "missing"}) {
+    const fs::path script = dir_ / "view.py";
+    const ProcessOutcome o =
+        run_cellbreak({"view", dir.string(), "-o", script.string()}, dir_ / "io", 10.0);
+    EXPECT_EQ(o.exit_code, 2) << dir << ": " << o.err;
+    EXPECT_TRUE(one_line(o.err)) << o.err;
+    EXPECT_NE(o.err.find(dir.string() + ": "), std::string::npos) << o.err;
+    EXPECT_FALSE(fs::exists(script));
   }
 }
 

@@ -157,5 +157,31 @@ TEST(CampaignCommand, ThreadCountIsRangeChecked) {
   fs::remove_all(dir);
 }
 
+// `cellbreak view` on a finished pair: the script opens both series (absolute paths), the
+// Threshold on state, colours by fragment_id and jumps to t / t_c = 1; on one run, that run.
+TEST_F(CompareCommand, ViewWritesAParaViewScriptOfBothSeries) {
+  const fs::path script = root_ / "view.py";
+  const ChildOutcome o =
+      run_child_process({cellbreak_exe(), "view", dir("a"), "-o", script.string()},
+                        root_ / "stdout.txt", root_ / "stderr.txt", 60);
+  ASSERT_EQ(o.exit_code, 0) << read_text(root_ / "stderr.txt");
+  const std::string py = read_text(script);
+  const std::string dem = fs::absolute(root_ / "a/dem/vtk/run.pvd").lexically_normal().string();
+  const std::string fem = fs::absolute(root_ / "a/fem/vtk/run.pvd").lexically_normal().string();
+  EXPECT_NE(py.find("('dem', '" + dem + "', 3.0000000000000001e-05)"), std::string::npos) << py;
+  EXPECT_NE(py.find("('fem', '" + fem + "', 2)"), std::string::npos) << py;
+  EXPECT_NE(py.find("Threshold("), std::string::npos);
+  EXPECT_NE(py.find("t.Scalars = ['CELLS', 'state']"), std::string::npos);
+  EXPECT_NE(py.find("'fragment_id'"), std::string::npos);
+  EXPECT_NE(py.find("AddCameraLink("), std::string::npos);
+  EXPECT_NE(py.find("scene.AnimationTime = 1.0"), std::string::npos);
+  const ChildOutcome one =
+      run_child_process({cellbreak_exe(), "view", dir("a/fem"), "-o", script.string()},
+                        root_ / "stdout.txt", root_ / "stderr.txt", 60);
+  ASSERT_EQ(one.exit_code, 0);
+  EXPECT_EQ(read_text(script).find(dem), std::string::npos);
+  EXPECT_NE(read_text(script).find(fem), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cellbreak::compare
