@@ -44,6 +44,10 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
     r.stop_reason = meshes::to_string(result.stop_reason);
     r.failure_step = result.peak.failure_step;
     r.fc_step = result.peak.step;
+    const auto tol = result.solver_settings.find("equilibrium_tolerance");
+    if (tol != result.solver_settings.end() && tol->is_number()) {
+      r.equilibrium_tolerance = tol->get<double>();
+    }
     r.diameter = result.sample.diameter;
     r.pvd = relative_to_root(dir, result.pvd, root);
     r.curve_csv = relative_to_root(dir, result.curve_csv, root);

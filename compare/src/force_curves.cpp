@@ -74,15 +74,23 @@ std::map<std::string, std::vector<double>> read_csv_columns(const fs::path& path
 }
 
 ForceCurve normalised_force_curve(const fs::path& curve_csv, const std::string& method,
-                                  int failure_step, double cn, double diameter) {
+                                  int failure_step, double cn, double diameter,
+                                  double equilibrium_tolerance) {
   const Columns c = columns_of(method);
   std::vector<std::string> names{c.time, c.force, "step", "platen_displacement"};
   if (c.cap != nullptr) names.emplace_back(c.cap);
   auto columns = read_csv_columns(curve_csv, names);
   const std::vector<double>& t = columns[c.time];
   std::vector<double> force = columns[c.force];
+  std::vector<char> equilibrium(force.size(), 1);
   if (c.cap != nullptr) {
-    for (std::size_t k = 0; k < force.size(); ++k) force[k] = std::min(force[k], columns[c.cap][k]);
+    for (std::size_t k = 0; k < force.size(); ++k) {
+      const double applied = columns[c.cap][k];
+      if (equilibrium_tolerance >= 0) {
+        equilibrium[k] = std::abs(force[k] - applied) <= equilibrium_tolerance * applied;
+      }
+      force[k] = std::min(force[k], applied);
+    }
   }
   const std::vector<double>& step = columns["step"];
   const std::vector<double>& displacement = columns["platen_displacement"];
@@ -103,6 +111,7 @@ ForceCurve normalised_force_curve(const fs::path& curve_csv, const std::string& 
     curve.step.push_back(static_cast<int>(step[k]));
   }
   curve.failure_row = failure_row;
+  curve.in_equilibrium = equilibrium;
   if (curve.tc_at_failure) curve.failure_force_over_cn_d = force[failure_row] / scale;
   return curve;
 }
@@ -111,6 +120,7 @@ double pre_failure_max(const ForceCurve& c) {
   double largest = kMissing;
   const std::size_t end = std::min(c.failure_row, c.force_over_cn_d.size());
   for (std::size_t k = 0; k < end; ++k) {
+    if (k < c.in_equilibrium.size() && c.in_equilibrium[k] == 0) continue;
     if (!(largest >= c.force_over_cn_d[k])) largest = c.force_over_cn_d[k];
   }
   return largest;
@@ -178,7 +188,22 @@ PlotFigure panel(const RunKey& key, const std::vector<LoadedCurve>& curves, bool
     const std::string legend = c.tc_at_failure
                                    ? fmt::format("{} ({})", r.job.method, r.criterion)
                                    : fmt::format("{} (no failure: t_c = end of run)", r.job.method);
-    f.series.push_back({legend, "lines", x, c.force_over_cn_d, {}, {}, {}});
+    PlotSeries line{legend, "lines", {}, {}, {}, {}, {}};
+    PlotSeries off{r.job.method + " out of equilibrium before failure",
+                   "points pt 7 ps 0.25",
+                   {},
+                   {},
+                   {},
+                   {},
+                   {}};
+    for (std::size_t k = 0; k < x.size(); ++k) {
+      const bool drawn = k >= c.failure_row || k >= c.in_equilibrium.size() || c.in_equilibrium[k];
+      PlotSeries& to = drawn ? line : off;
+      to.x.push_back(x[k]);
+      to.y.push_back(c.force_over_cn_d[k]);
+    }
+    f.series.push_back(line);
+    if (!off.x.empty()) f.series.push_back(off);
     for (std::size_t k = 0; k < x.size(); ++k) {
       if (std::isfinite(top) && c.force_over_cn_d[k] > top) {
         clipped.x.push_back(x[k]);

@@ -79,12 +79,13 @@ TEST(ForceCurves, MissingColumnsAndBadNumbersNameTheFileAndColumn) {
             std::string::npos);
 }
 
-// A DEM curve shaped like the first sample: the applied force ramps to Fc = 1, the
-// per-step reaction has impact spikes of 10 x before failure (step 5) and 50 x after.
+// A DEM curve shaped like the first sample: the applied force ramps to Fc, the
+// per-step reaction has impact spikes of 10 x before failure (step 6) and 50 x after, and
+// during a hold out of equilibrium (step 5) the applied force runs 5 % past Fc.
 std::string spiky_dem_csv() {
   std::string csv = "step,time,platen_displacement,applied_force,top_force,bottom_force\n";
-  const double load[9] = {0.2, 0.4, 0.6, 0.8, 1.0, 1.0, 0.9, 0.8, 0.7};
-  const double reaction[9] = {0.2, 10.0, 0.6, 0.8, 0.995, 0.3, 50.0, 0.1, 0.0};
+  const double load[9] = {0.2, 0.4, 0.6, 0.8, 1.0, 1.05, 1.05, 0.9, 0.8};
+  const double reaction[9] = {0.2, 10.0, 0.6, 0.8, 0.995, 5.0, 0.3, 50.0, 0.1};
   for (int k = 0; k < 9; ++k) {
     csv += fmt::format("{},{},{},{},{},{}\n", k, 1e-5 * (k + 1), 1e-6 * k, load[k], reaction[k],
                        reaction[k]);
@@ -92,25 +93,35 @@ std::string spiky_dem_csv() {
   return csv;
 }
 
-TEST(ForceCurves, TheDemForceIsTheSmallerOfTheAppliedForceAndTheReaction) {
+TEST(ForceCurves, TheDemCurveIsTheCarriedForceOfTheStepsInEquilibrium) {
   const fs::path csv = write_csv("spiky.csv", spiky_dem_csv());
-  const auto c = normalised_force_curve(csv, "dem", 5, 1.0, 1.0);
-  ASSERT_EQ(c.failure_row, 5u);
-  // Fc of this run: the largest min(applied, reaction) of a step in equilibrium (tolerance
-  // 1 %): step 4, 0.995. Before failure the plotted force never exceeds it by more than the
-  // tolerance, the 10 x impact included.
-  const double fc = 0.995, tolerance = 0.01;
+  const double tolerance = 0.01;
+  const auto c = normalised_force_curve(csv, "dem", 6, 1.0, 1.0, tolerance);
+  ASSERT_EQ(c.failure_row, 6u);
+  // Fc of this run: the largest min(applied, reaction) of a step in equilibrium before
+  // failure: step 4, 0.995. The curve (rows in equilibrium before failure) never exceeds it
+  // by more than the tolerance; the impact (step 1) and the hold (step 5, min = the applied
+  // 1.05) are flagged out of equilibrium and drawn apart.
+  const double fc = 0.995;
+  EXPECT_EQ(c.in_equilibrium, (std::vector<char>{1, 0, 1, 1, 1, 0, 0, 0, 0}));
   for (std::size_t k = 0; k < c.failure_row; ++k) {
-    EXPECT_LE(c.force_over_cn_d[k], fc * (1 + tolerance)) << "row " << k;
+    if (c.in_equilibrium[k]) {
+      EXPECT_LE(c.force_over_cn_d[k], fc * (1 + tolerance)) << "row " << k;
+    }
   }
-  EXPECT_NEAR(pre_failure_max(c), 0.995, 1e-12);
+  EXPECT_NEAR(c.force_over_cn_d[1], 0.4, 1e-12);   // min(applied, reaction): not the 10 x
+  EXPECT_NEAR(c.force_over_cn_d[5], 1.05, 1e-12);  // the applied force during the hold
+  EXPECT_NEAR(pre_failure_max(c), fc, 1e-12);
   EXPECT_NEAR(c.displacement_over_d[3], 3e-6, 1e-15);
+  // Without a tolerance every row counts (the FEM's case).
+  EXPECT_NEAR(pre_failure_max(normalised_force_curve(csv, "dem", 6, 1.0, 1.0)), 1.05, 1e-12);
 }
 
 TEST(ForceCurves, TheAxisIsSetByThePreFailureRangeNotAPostFailureSpike) {
   // The reaction alone would spike to 50 x Fc after failure; with the FEM beside it (peak
   // 1.2 x the DEM's) the axis is 1.3 x the larger pre-failure force.
-  const auto dem = normalised_force_curve(write_csv("spiky2.csv", spiky_dem_csv()), "dem", 5, 1, 1);
+  const auto dem =
+      normalised_force_curve(write_csv("spiky2.csv", spiky_dem_csv()), "dem", 6, 1, 1, 0.01);
   const std::string fem_csv =
       "time,platen_displacement,force_top,force_bottom,step\n"
       "0,0,0,0,0\n0.5,1e-6,0.6,0.6,1\n1,2e-6,1.2,1.2,2\n"

@@ -61,9 +61,11 @@ struct LoadedRun {
   std::string stop_reason;  // why the run stopped (result.json's stop_reason)
   int failure_step = -1;    // step at which failure was detected, -1 when none
   int fc_step = -1;         // step of the Fc state (peak.step), for the force-curve marker
-  double diameter = 0;      // m, for F / (Cn d)
-  std::string pvd;          // relative to the campaign directory, "" if none
-  std::string curve_csv;    // likewise
+  // The DEM's equilibrium tolerance (solver_settings.equilibrium_tolerance); -1: none (FEM).
+  double equilibrium_tolerance = -1;
+  double diameter = 0;    // m, for F / (Cn d)
+  std::string pvd;        // relative to the campaign directory, "" if none
+  std::string curve_csv;  // likewise
   // Bond states at the onset of failure (result.json's bonds), for the crack patterns.
   std::vector<meshes::BondStateKind> bond_states;
   RunLimit limit;

@@ -33,16 +33,25 @@ struct ForceCurve {
   std::vector<double> displacement_over_d;  // platen_displacement / d
   std::vector<int> step;
   std::size_t failure_row = 0;  // rows before it are pre-failure (= size without failure)
-  double tc = 0;                // in the method's time unit (s for DEM, steps for FEM)
-  bool tc_at_failure = false;   // false: t_c is the last row's t
+  // Row in equilibrium (DEM: |reaction - applied| <= tolerance x applied, as the failure
+  // criterion counts it; every FEM row). Fc is the largest carried force of such a row before
+  // failure, so the curve draws these and every row after failure; the pre-failure rows out
+  // of equilibrium (holds, impacts) are points of their own.
+  std::vector<char> in_equilibrium;
+  double tc = 0;               // in the method's time unit (s for DEM, steps for FEM)
+  bool tc_at_failure = false;  // false: t_c is the last row's t
   double failure_force_over_cn_d = kMissing;  // at the failure row
 };
 
 // Throws InputError (curve.csv unreadable) or std::invalid_argument (unknown method).
+// equilibrium_tolerance: the DEM run's (result.json solver_settings); negative: every row
+// is in equilibrium.
 ForceCurve normalised_force_curve(const std::filesystem::path& curve_csv, const std::string& method,
-                                  int failure_step, double cn, double diameter);
+                                  int failure_step, double cn, double diameter,
+                                  double equilibrium_tolerance = -1);
 
-// The largest force before the failure row (every row without failure), NaN when none.
+// The largest force of a row in equilibrium before the failure row (every row without
+// failure), NaN when none.
 double pre_failure_max(const ForceCurve& curve);
 
 // The force axis' top for these curves: kForceAxisHeadroom x the larger pre-failure maximum
