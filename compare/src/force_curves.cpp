@@ -176,6 +176,7 @@ PlotFigure panel(const RunKey& key, const std::vector<LoadedCurve>& curves, bool
                false,
                {}};
   f.title += notes;
+  f.key = "below maxcols 2";  // the plot keeps the width; the legend is long
   f.y_min = 0;
   f.y_max = top;
   double x_lo = 1e300, x_hi = -1e300;
@@ -261,8 +262,9 @@ std::vector<PlotFigure> sample_figures(const CampaignSummary& s, const RunKey& k
       continue;
     }
     try {
-      curves.push_back({&r, normalised_force_curve(root / r.curve_csv, r.job.method, r.failure_step,
-                                                   r.analysis.cn, r.diameter)});
+      curves.push_back(
+          {&r, normalised_force_curve(root / r.curve_csv, r.job.method, r.failure_step,
+                                      r.analysis.cn, r.diameter, r.equilibrium_tolerance)});
       plain.push_back(curves.back().curve);
       fc.push_back(r.analysis.sigma_yy_over_cn);
     } catch (const std::exception& e) {

@@ -81,7 +81,7 @@ std::string render_figure(const PlotFigure& fig, const fs::path& dir) {
     gp << "set title '" << clean(fig.title) << "' noenhanced\n";
     gp << "set xlabel '" << clean(fig.xlabel) << "' noenhanced\n";
     gp << "set ylabel '" << clean(fig.ylabel) << "' noenhanced\n";
-    gp << "set grid\nset key outside right top noenhanced\n";
+    gp << "set grid\nset key " << clean(fig.key) << " noenhanced\n";
     if (fig.log_x) gp << "set logscale x\n";
     if (std::isfinite(fig.y_min) && std::isfinite(fig.y_max) && fig.y_min < fig.y_max) {
       gp << fmt::format("set yrange [{}:{}]\n", fig.y_min, fig.y_max);

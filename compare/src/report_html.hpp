@@ -31,6 +31,10 @@ std::string flat_name(const std::string& label);
 
 // The headline (the FEM/DEM ratio as E/Cn -> inf) and the verdict with the job counts.
 std::string banner(const CampaignSummary& summary);
+// The report's first screen in three sentences: the checks that passed, those that did not,
+// and why (each failed check's value against its target and tolerance, with the figure that
+// shows it, and how the first sample's runs failed, linked to its force curves and cracks).
+std::string first_screen(const CampaignSummary& summary);
 std::string verdict_table(const CampaignSummary& summary);
 std::string observations_table(const CampaignSummary& summary);
 // The reproduction rows (reproduction_table.hpp): ours per method with its uncertainty and

@@ -371,4 +371,74 @@ std::string banner(const CampaignSummary& s) {
              jobs - s.failed, s.failed, s.all_passed ? "all passed" : "some FAILED");
 }
 
+namespace {
+
+// The figure that shows a check, as an in-page link.
+std::string figure_link_of(const CampaignSummary& s, const std::string& check) {
+  if (check.find("ratio") != std::string::npos || check.find("E/Cn") != std::string::npos) {
+    return s.spec.fem_young_over_cn.empty()
+               ? link("#fig-strength_ratio", "the FEM/DEM ratio")
+               : link("#fig-strength_ratio_vs_young_over_cn", "the ratio against E/Cn");
+  }
+  if (check.find("theta_c") != std::string::npos) return link("#fig-theta_c_vs_eta", "theta_c");
+  if (check.find("Hiramatsu") != std::string::npos) {
+    return link("#fig-hiramatsu_vs_eta", "the Hiramatsu estimate");
+  }
+  if (check.find("limit load") != std::string::npos) {
+    return link("#fig-strength_over_limit_load", "Fc over the limit load");
+  }
+  return link("#runs", "the run table");
+}
+
+}  // namespace
+
+std::string first_screen(const CampaignSummary& s) {
+  std::vector<std::string> passed, failed;
+  std::string why;
+  for (const Verdict& v : s.verdicts) {
+    const std::string name =
+        escape(v.check) + (v.where.empty() ? "" : " (" + escape(v.where) + ")");
+    if (v.passed) {
+      passed.push_back(name);
+      continue;
+    }
+    failed.push_back(name);
+    if (why.size() < 600) {
+      why += fmt::format("{}{} is {} against {} &plusmn; {} (see {})", why.empty() ? "" : "; ",
+                         name, number(v.value, 4), number(v.target), number(v.tolerance),
+                         figure_link_of(s, v.check));
+    }
+  }
+  const auto list = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + items[k];
+    return out;
+  };
+  // The first sample's two runs: how each failed, for the force curve and crack links.
+  std::string sample;
+  const std::vector<RunKey> keys = campaign_runs(s.spec);
+  if (!keys.empty()) {
+    const std::string base = run_label(keys.front());
+    for (const LoadedRun& r : s.runs) {
+      if (!r.ok || !r.job.primary || r.label.rfind(base + "/", 0) != 0) continue;
+      sample += fmt::format("{}{} {} at Fc/(Cn d) = {}", sample.empty() ? "" : ", ", r.job.method,
+                            escape(r.criterion), number(r.analysis.sigma_yy_over_cn, 4));
+    }
+    sample =
+        fmt::format(" On the first sample ({}: {}) the {} and the {} show how each method failed.",
+                    escape(base), sample.empty() ? "no finished run" : sample,
+                    link("#fig-" + force_curve_figure_name(keys.front()), "force curves"),
+                    link("#cracks-" + flat_name(base), "crack patterns"));
+  }
+  return fmt::format(
+      "<div id=\"first-screen\"><p><b>Passed</b> ({} of {} checks): {}.</p>\n"
+      "<p><b>Not passed</b>: {}.</p>\n<p><b>Why</b>: {}.{}</p></div>\n",
+      passed.size(), s.verdicts.size(), passed.empty() ? "none" : list(passed),
+      failed.empty() ? "nothing" : list(failed),
+      failed.empty() ? "every check is within its tolerance (see " +
+                           link("#verdicts", "the verdict table") + ")"
+                     : why,
+      sample);
+}
+
 }  // namespace cellbreak::compare::report_html

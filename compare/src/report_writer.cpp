@@ -77,6 +77,7 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
   h += std::string(html::kStyle) + "</head><body>\n";
   h += "<h1>cellbreak: DEM and FEM on identical samples &mdash; campaign " +
        html::escape(s.spec.name) + "</h1>\n";
+  h += html::first_screen(s);
   h += html::banner(s);
   if (!opening.empty()) {
     h += "<h2 id=\"force-curves\">Force against normalised time, first sample (every sample: "

@@ -28,6 +28,7 @@ struct PlotFigure {
   // clips them); a figure that clips says so with a series of its own.
   double y_min = std::numeric_limits<double>::quiet_NaN();
   double y_max = std::numeric_limits<double>::quiet_NaN();
+  std::string key = "outside right top";  // gnuplot's `set key` placement
 };
 
 // Writes DIR/<name>.csv and DIR/<name>.svg; returns the SVG text. Throws
