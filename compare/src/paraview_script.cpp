@@ -94,8 +94,8 @@ std::string paraview_script(const std::vector<ViewSeries>& series) {
   s += R"(]
 
 
-def threshold_broken(source):
-    t = Threshold(registrationName=source.SMProxy.GetXMLLabel() + ' broken', Input=source)
+def threshold_broken(source, name):
+    t = Threshold(registrationName=name + ' broken', Input=source)
     t.Scalars = ['CELLS', 'state']
     if hasattr(t, 'LowerThreshold'):  # ParaView >= 5.10
         t.LowerThreshold = 2
@@ -111,9 +111,12 @@ for k, (name, pvd, tc) in enumerate(SERIES):
     reader = PVDReader(registrationName=name, FileName=pvd)
     scaled = TemporalShiftScale(registrationName=name + ' t/t_c', Input=reader)
     scaled.Scale = 1.0 / tc
-    cracks = threshold_broken(scaled)
-    view = GetActiveViewOrCreate('RenderView') if k == 0 else CreateView('RenderView')
-    if k > 0:
+    scaled.UpdatePipeline(1.0)
+    cracks = threshold_broken(scaled, name)
+    # The GUI's first render view is reused; pvbatch has none, so every view is made.
+    view = GetActiveView() if k == 0 else None
+    if view is None:
+        view = CreateView('RenderView')
         AssignViewToLayout(view=view, layout=layout, hint=0)
     view.InteractionMode = '2D'
     view.OrientationAxesVisibility = 0
