@@ -59,19 +59,29 @@ std::string crack_pattern_svg(const meshes::Sample& sample,
     }
     svg += "</g>";
   }
-  svg += "<g stroke-linecap=\"round\">";
+  // One path per bond state (a move-line pair per bond): a fifth of the size of one <line>
+  // element per bond.
+  std::string broken_path, yielding_path;
   for (std::size_t b = 0; b < states.size(); ++b) {
     if (states[b] == meshes::BondStateKind::kIntact) continue;
     const auto& bond = sample.bonds[b];
-    const bool broken = states[b] == meshes::BondStateKind::kBroken;
     const auto [x0, y0] = xy(sample.vertices[bond.v0]);
     const auto [x1, y1] = xy(sample.vertices[bond.v1]);
-    svg += fmt::format(
-        "<line x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\" stroke=\"{}\" "
-        "stroke-width=\"{}\"/>",
-        x0, y0, x1, y1, broken ? "#c0392b" : "#f39c12", broken ? 1.8 : 1.0);
+    std::string& path = states[b] == meshes::BondStateKind::kBroken ? broken_path : yielding_path;
+    path += fmt::format("M{:.1f} {:.1f}L{:.1f} {:.1f}", x0, y0, x1, y1);
   }
-  svg += "</g>";
+  if (!yielding_path.empty()) {
+    svg +=
+        "<path fill=\"none\" stroke=\"#f39c12\" stroke-width=\"1\" stroke-linecap=\"round\" "
+        "d=\"" +
+        yielding_path + "\"/>";
+  }
+  if (!broken_path.empty()) {
+    svg +=
+        "<path fill=\"none\" stroke=\"#c0392b\" stroke-width=\"1.8\" stroke-linecap=\"round\" "
+        "d=\"" +
+        broken_path + "\"/>";
+  }
   if (!caption.empty()) {
     svg += fmt::format(
         "<text x=\"{}\" y=\"{}\" font-size=\"11\" font-family=\"sans-serif\" "

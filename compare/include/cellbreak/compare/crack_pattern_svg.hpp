@@ -3,7 +3,8 @@
 // (the clusters of cells still held by a bond that is not broken, fragments.hpp; fragments
 // of less than kDebrisFraction of the disk area share one grey), with the broken bonds drawn
 // along their shared edges (yielding ones in a lighter colour). Polygons are grouped by
-// fragment, one <g fill> each, so the picture stays small. The same picture for DEM and FEM,
+// fragment, one <g fill> each, and the bonds of a state are one <path>, so the picture stays
+// small. The same picture for DEM and FEM,
 // so the two methods' patterns sit side by side in the report.
 #pragma once
 
