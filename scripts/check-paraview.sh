@@ -69,7 +69,9 @@ background = px[0, 0]
 differs = (abs(px - background).sum(axis=2) > 24)
 print(f"{w} {h} {differs.mean():.4f}")
 PY
-read -r width height share < <(xvfb-run -a pvpython "$work/share.py" "$shot" 2>/dev/null || pvpython "$work/share.py" "$shot")
+# The last line only: ParaView may print its own messages first.
+numbers="$(xvfb-run -a pvpython "$work/share.py" "$shot" 2>/dev/null || pvpython "$work/share.py" "$shot")"
+read -r width height share <<< "$(printf '%s\n' "$numbers" | tail -n 1)"
 bytes=$(stat -c %s "$shot")
 echo "check-paraview: $shot: ${width}x${height} px, $bytes bytes, non-background share $share"
 awk -v s="$share" -v m="$min_share" 'BEGIN { exit !(s >= m) }' ||
