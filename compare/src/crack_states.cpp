@@ -64,7 +64,22 @@ std::vector<CrackState> crack_states(const LoadedRun& run, const fs::path& root,
     if (!failure.ok) failure.why = e.what();
     if (!end.ok) end.why = e.what();
   }
-  return {fc, failure, end};
+  std::vector<CrackState> states{fc, failure, end};
+  // The run's limit mechanism (docs/limit.md), when its limit load was computed.
+  const fs::path limit_dir = fs::path(run.pvd).parent_path().parent_path() / "limit";
+  const fs::path limit_vtp = root / limit_dir / "vtk" / "interfaces_0000.vtp";
+  if (fs::is_regular_file(limit_vtp)) {
+    CrackState limit{
+        "limit mechanism", false, "", (limit_dir / "vtk/interfaces_0000.vtp").string(), 0, {}};
+    try {
+      limit.bonds = meshes::read_interface_states(limit_vtp, n_bonds);
+      limit.ok = true;
+    } catch (const std::exception& e) {
+      limit.why = e.what();
+    }
+    states.push_back(limit);
+  }
+  return states;
 }
 
 }  // namespace cellbreak::compare

@@ -241,7 +241,8 @@ std::string ratio_limit_table(const CampaignSummary& s) {
 
 std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
   std::string h = "<table class=\"cracks\"><tr><th>eta</th><th>theta</th>";
-  for (const auto& m : s.spec.methods) h += "<th>" + m + ": Fc, failure step, end of run</th>";
+  for (const auto& m : s.spec.methods)
+    h += "<th>" + m + ": Fc, failure step, end of run, limit mechanism</th>";
   h += "</tr>\n";
   for (double eta : s.spec.eta) {
     for (double theta : s.spec.theta_deg) {
@@ -274,9 +275,11 @@ std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
             }
             finder.update(cohesive);
             const int big = finder.fragments_at_least(kDebrisFraction);
-            h += crack_pattern_svg(
-                *sample, state.bonds, 150,
-                fmt::format("{}: {} fragment{}", state.name, big, big == 1 ? "" : "s"));
+            const std::string caption =
+                state.name == "limit mechanism"
+                    ? state.name
+                    : fmt::format("{}: {} fragment{}", state.name, big, big == 1 ? "" : "s");
+            h += crack_pattern_svg(*sample, state.bonds, 150, caption);
           }
           h += "<br>" + (run->pvd.empty() ? std::string("no .pvd")
                                           : link("../" + run->pvd, "ParaView .pvd"));

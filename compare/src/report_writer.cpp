@@ -113,7 +113,8 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
   h += "<h2 id=\"figures\">Figures</h2>\n" + figures;
   h += "<h2 id=\"cracks\">Crack patterns, configuration 0: at Fc (the onset of failure, "
        "result.json), at the failure step and at the end of the run (the interfaces files of "
-       "the .pvd series); cells coloured by fragment (grey: pieces under 1 % of the disk), "
+       "the .pvd series), and the run's limit-load mechanism when computed (orange: the bond "
+       "points that move); cells coloured by fragment (grey: pieces under 1 % of the disk), "
        "red: broken bonds, orange: yielding</h2>\n";
   h += html::crack_patterns(s, root);
   h += "<h2 id=\"runs\">Runs</h2>\n<p>Binned angular distributions of every run: "

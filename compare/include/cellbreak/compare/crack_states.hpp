@@ -2,7 +2,9 @@
 // bonds), the failure step and the end of the run (the interfaces files of the run's .pvd
 // series, vtk_input.hpp). The failure frame is the first interfaces frame at or after the
 // failure time (DEM: the `time` of the failure step's curve.csv row; FEM: the step number,
-// its ParaView time); the end frame is the last one. A state that cannot be read says why.
+// its ParaView time); the end frame is the last one. When the run's limit load was computed
+// (RUNDIR/limit/, docs/limit.md) a fourth state is its collapse mechanism: the bond points
+// that move (state 1) drawn as yielding. A state that cannot be read says why.
 #pragma once
 
 #include <filesystem>
@@ -23,8 +25,8 @@ struct CrackState {
   std::vector<meshes::BondStateKind> bonds;
 };
 
-// Fc, failure, end, in that order; `root` is the campaign directory (LoadedRun's paths are
-// relative to it).
+// Fc, failure, end (and the limit mechanism), in that order; `root` is the campaign directory
+// (LoadedRun's paths are relative to it).
 std::vector<CrackState> crack_states(const LoadedRun& run, const std::filesystem::path& root,
                                      int n_bonds);
 
