@@ -92,6 +92,22 @@ TEST(CrackPattern, TheFailureStateOfASplitRunIsReadFromTheSeriesAndShowsTwoFragm
   const std::string failure = crack_pattern_svg(s, states[1].bonds);
   EXPECT_GE(fragment_colours_of_svg(failure).size(), 2u);
   EXPECT_LT(failure.size(), 40000u) << "thumbnail too large";
+  // With the run's limit load computed, its mechanism is a fourth state (moving points: 1).
+  fs::create_directories(root / "run/limit/vtk");
+  meshes::write_interfaces_vtp(diametral(s, BondStateKind::kYielding),
+                               root / "run/limit/vtk/interfaces_0000.vtp");
+  const auto with_limit = crack_states(run, root, static_cast<int>(s.bonds.size()));
+  ASSERT_EQ(with_limit.size(), 4u);
+  ASSERT_TRUE(with_limit[3].ok) << with_limit[3].why;
+  EXPECT_EQ(with_limit[3].name, "limit mechanism");
+  EXPECT_EQ(with_limit[3].bonds,
+            states[1].bonds.empty() ? with_limit[3].bonds : std::vector<BondStateKind>([&] {
+              auto b = states[1].bonds;
+              for (auto& x : b) {
+                if (x == BondStateKind::kBroken) x = BondStateKind::kYielding;
+              }
+              return b;
+            }()));
   fs::remove_all(root);
 }
 
