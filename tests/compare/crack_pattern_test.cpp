@@ -100,14 +100,12 @@ TEST(CrackPattern, TheFailureStateOfASplitRunIsReadFromTheSeriesAndShowsTwoFragm
   ASSERT_EQ(with_limit.size(), 4u);
   ASSERT_TRUE(with_limit[3].ok) << with_limit[3].why;
   EXPECT_EQ(with_limit[3].name, "limit mechanism");
-  EXPECT_EQ(with_limit[3].bonds,
-            states[1].bonds.empty() ? with_limit[3].bonds : std::vector<BondStateKind>([&] {
-              auto b = states[1].bonds;
-              for (auto& x : b) {
-                if (x == BondStateKind::kBroken) x = BondStateKind::kYielding;
-              }
-              return b;
-            }()));
+  // The diametral bonds move (drawn yielding), the others stay: the failure state's pattern.
+  std::vector<BondStateKind> moving = states[1].bonds;
+  for (auto& state : moving) {
+    if (state == BondStateKind::kBroken) state = BondStateKind::kYielding;
+  }
+  EXPECT_EQ(with_limit[3].bonds, moving);
   fs::remove_all(root);
 }
 
