@@ -4,8 +4,10 @@
 #include <fmt/format.h>
 
 #include "cellbreak/compare/crack_pattern_svg.hpp"
+#include "cellbreak/compare/crack_states.hpp"
 #include "cellbreak/compare/force_curves.hpp"
 #include "cellbreak/compare/limit_referee.hpp"
+#include "cellbreak/meshes/fragments.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "report_html.hpp"
 
@@ -247,12 +249,14 @@ std::string ratio_limit_table(const CampaignSummary& s) {
 
 std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
   std::string h = "<table class=\"cracks\"><tr><th>eta</th><th>theta</th>";
-  for (const auto& m : s.spec.methods) h += "<th>" + m + "</th>";
+  for (const auto& m : s.spec.methods)
+    h += "<th>" + m + ": Fc, failure step, end of run, limit mechanism</th>";
   h += "</tr>\n";
   for (double eta : s.spec.eta) {
     for (double theta : s.spec.theta_deg) {
       const RunKey key{eta, 0, theta};
-      h += fmt::format("<tr><td>{}</td><td>{}</td>", eta, theta);
+      h += fmt::format("<tr id=\"cracks-{}\"><td>{}</td><td>{}</td>", flat_name(run_label(key)),
+                       eta, theta);
       std::optional<meshes::Sample> sample;
       try {
         sample = meshes::read_sample(run_directory(root, key) / "sample.json");
@@ -266,7 +270,25 @@ std::string crack_patterns(const CampaignSummary& s, const fs::path& root) {
         }
         h += "<td>";
         if (sample && run != nullptr && run->ok) {
-          h += crack_pattern_svg(*sample, run->bond_states);
+          for (const CrackState& state :
+               crack_states(*run, root, static_cast<int>(sample->bonds.size()))) {
+            if (!state.ok) {
+              h += "<span class=\"nostate\">" + escape(state.name + ": " + state.why) + "</span> ";
+              continue;
+            }
+            meshes::FragmentFinder finder(*sample);
+            std::vector<char> cohesive(sample->bonds.size(), 1);
+            for (std::size_t b = 0; b < cohesive.size() && b < state.bonds.size(); ++b) {
+              cohesive[b] = meshes::is_cohesive(state.bonds[b]);
+            }
+            finder.update(cohesive);
+            const int big = finder.fragments_at_least(kDebrisFraction);
+            const std::string caption =
+                state.name == "limit mechanism"
+                    ? state.name
+                    : fmt::format("{}: {} fragment{}", state.name, big, big == 1 ? "" : "s");
+            h += crack_pattern_svg(*sample, state.bonds, 150, caption);
+          }
           h += "<br>" + (run->pvd.empty() ? std::string("no .pvd")
                                           : link("../" + run->pvd, "ParaView .pvd"));
         } else {
@@ -360,6 +382,76 @@ std::string banner(const CampaignSummary& s) {
              "E/Cn): {}. Every number here is in <a href=\"summary.json\">summary.json</a>.</p>\n",
              s.verdict_passed ? "pass" : "fail", s.verdict_passed ? "pass" : "FAILED", jobs,
              jobs - s.failed, s.failed, s.all_passed ? "all passed" : "some FAILED");
+}
+
+namespace {
+
+// The figure that shows a check, as an in-page link.
+std::string figure_link_of(const CampaignSummary& s, const std::string& check) {
+  if (check.find("ratio") != std::string::npos || check.find("E/Cn") != std::string::npos) {
+    return s.spec.fem_young_over_cn.empty()
+               ? link("#fig-strength_ratio", "the FEM/DEM ratio")
+               : link("#fig-strength_ratio_vs_young_over_cn", "the ratio against E/Cn");
+  }
+  if (check.find("theta_c") != std::string::npos) return link("#fig-theta_c_vs_eta", "theta_c");
+  if (check.find("Hiramatsu") != std::string::npos) {
+    return link("#fig-hiramatsu_vs_eta", "the Hiramatsu estimate");
+  }
+  if (check.find("limit load") != std::string::npos) {
+    return link("#fig-strength_over_limit_load", "Fc over the limit load");
+  }
+  return link("#runs", "the run table");
+}
+
+}  // namespace
+
+std::string first_screen(const CampaignSummary& s) {
+  std::vector<std::string> passed, failed;
+  std::string why;
+  for (const Verdict& v : s.verdicts) {
+    const std::string name =
+        escape(v.check) + (v.where.empty() ? "" : " (" + escape(v.where) + ")");
+    if (v.passed) {
+      passed.push_back(name);
+      continue;
+    }
+    failed.push_back(name);
+    if (why.size() < 600) {
+      why += fmt::format("{}{} is {} against {} &plusmn; {} (see {})", why.empty() ? "" : "; ",
+                         name, number(v.value, 4), number(v.target), number(v.tolerance),
+                         figure_link_of(s, v.check));
+    }
+  }
+  const auto list = [](const std::vector<std::string>& items) {
+    std::string out;
+    for (std::size_t k = 0; k < items.size(); ++k) out += (k ? ", " : "") + items[k];
+    return out;
+  };
+  // The first sample's two runs: how each failed, for the force curve and crack links.
+  std::string sample;
+  const std::vector<RunKey> keys = campaign_runs(s.spec);
+  if (!keys.empty()) {
+    const std::string base = run_label(keys.front());
+    for (const LoadedRun& r : s.runs) {
+      if (!r.ok || !r.job.primary || r.label.rfind(base + "/", 0) != 0) continue;
+      sample += fmt::format("{}{} {} at Fc/(Cn d) = {}", sample.empty() ? "" : ", ", r.job.method,
+                            escape(r.criterion), number(r.analysis.sigma_yy_over_cn, 4));
+    }
+    sample =
+        fmt::format(" On the first sample ({}: {}) the {} and the {} show how each method failed.",
+                    escape(base), sample.empty() ? "no finished run" : sample,
+                    link("#fig-" + force_curve_figure_name(keys.front()), "force curves"),
+                    link("#cracks-" + flat_name(base), "crack patterns"));
+  }
+  return fmt::format(
+      "<div id=\"first-screen\"><p><b>Passed</b> ({} of {} checks): {}.</p>\n"
+      "<p><b>Not passed</b>: {}.</p>\n<p><b>Why</b>: {}.{}</p></div>\n",
+      passed.size(), s.verdicts.size(), passed.empty() ? "none" : list(passed),
+      failed.empty() ? "nothing" : list(failed),
+      failed.empty() ? "every check is within its tolerance (see " +
+                           link("#verdicts", "the verdict table") + ")"
+                     : why,
+      sample);
 }
 
 }  // namespace cellbreak::compare::report_html

@@ -21,8 +21,8 @@ target_compile_definitions(compare_campaign_tests PRIVATE
 add_dependencies(compare_campaign_tests compare_fake_solver cellbreak)
 
 cellbreak_add_test(compare_report_tests
-  SOURCES test_report.cpp test_force_curves.cpp
-  LIBS cellbreak_compare)
+  SOURCES test_report.cpp test_force_curves.cpp test_crack_pattern.cpp
+  LIBS cellbreak_compare fmt::fmt)
 
 cellbreak_add_test(compare_command_tests
   SOURCES test_compare_command.cpp
