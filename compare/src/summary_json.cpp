@@ -85,6 +85,17 @@ json to_json(const LoadedRun& r) {
   return j;
 }
 
+// A FEM point (of the E/Cn sweep or with rigid grains) against the DEM; the sweep adds its E/Cn.
+json to_json(const SweepPoint& p) {
+  return {{"eta", p.eta},
+          {"theta_deg", p.theta_deg},
+          {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
+          {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
+          {"runs_without_failure", p.runs_without_failure},
+          {"missing", p.missing},
+          {"ratio", number_or_null(p.ratio)}};
+}
+
 json to_json(const LimitRefereePoint& p) {
   json j{{"eta", p.eta}, {"theta_deg", p.theta_deg}, {"farther", p.farther}};
   for (const auto& [method, stats] : p.fc_over_limit) {
@@ -229,27 +240,14 @@ json summary_to_json(const CampaignSummary& s) {
   j["pooled_weibull"] = pooled;
   json sweep = json::array();
   for (const SweepPoint& p : s.fem_sweep) {
-    sweep.push_back({{"young_over_cn", p.young_over_cn},
-                     {"eta", p.eta},
-                     {"theta_deg", p.theta_deg},
-                     {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
-                     {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
-                     {"runs_without_failure", p.runs_without_failure},
-                     {"missing", p.missing},
-                     {"ratio", number_or_null(p.ratio)}});
+    json point = to_json(p);
+    point["young_over_cn"] = p.young_over_cn;
+    sweep.push_back(point);
   }
   j["fem_sweep"] = sweep;
   if (s.spec.fem_rigid) {
     json rigid = json::array();
-    for (const SweepPoint& p : s.fem_rigid) {
-      rigid.push_back({{"eta", p.eta},
-                       {"theta_deg", p.theta_deg},
-                       {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
-                       {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
-                       {"runs_without_failure", p.runs_without_failure},
-                       {"missing", p.missing},
-                       {"ratio", number_or_null(p.ratio)}});
-    }
+    for (const SweepPoint& p : s.fem_rigid) rigid.push_back(to_json(p));
     j["fem_rigid"] = rigid;
   }
   json ratios = json::array(), differences = json::array();
