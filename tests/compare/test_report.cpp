@@ -6,9 +6,9 @@
 
 #include <unistd.h>
 
+#include <cctype>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <set>
 #include <sstream>
 
@@ -185,11 +185,19 @@ TEST_F(Report, EveryFigureIsPresentWithItsData) {
 TEST_F(Report, NoBrokenLocalLink) {
   const fs::path dir = *root_ / "report";
   const std::string html = read_text(dir / "index.html");
-  const std::regex attr("(href|src)=\"([^\"]*)\"");
+  // Every href="..." and src="..." (a plain scan: std::regex warns under the sanitizers).
+  std::vector<std::string> targets;
+  for (const std::string attribute : {"href=\"", "src=\""}) {
+    for (std::size_t at = html.find(attribute); at != std::string::npos;
+         at = html.find(attribute, at + 1)) {
+      // Only a whole attribute name: "src" inside "data-src" is not one.
+      if (at > 0 && std::isalnum(static_cast<unsigned char>(html[at - 1]))) continue;
+      const std::size_t begin = at + attribute.size();
+      targets.push_back(html.substr(begin, html.find('"', begin) - begin));
+    }
+  }
   int local = 0, pvd = 0;
-  for (auto it = std::sregex_iterator(html.begin(), html.end(), attr); it != std::sregex_iterator();
-       ++it) {
-    std::string target = (*it)[2].str();
+  for (std::string target : targets) {
     if (target.rfind("http", 0) == 0 || target.rfind("#", 0) == 0) continue;
     target = target.substr(0, target.find('#'));
     EXPECT_TRUE(fs::exists(dir / target)) << target;
