@@ -31,6 +31,14 @@
 namespace cellbreak::testing {
 namespace {
 
+// The FEM cases need the `fem` subcommand, which a build without the FEM (the sanitizer
+// preset) does not have.
+#ifdef CELLBREAK_HAVE_FEM_COMMAND
+constexpr bool kHaveFem = true;
+#else
+constexpr bool kHaveFem = false;
+#endif
+
 namespace fs = std::filesystem;
 
 // `cellbreak ARGS` in a forked child with CELLBREAK_FAIL_WRITES=fail (empty: unset).
@@ -185,7 +193,7 @@ TEST_F(OutputPaths, BadOutputPathIsExitTwoNamingTheOptionAndDryRunAgrees) {
     for (const bool dry : {true, false}) {
       std::vector<std::string> args = c.args;
       if (dry) args.push_back("--dry-run");
-      if (args[0] == "fem" && !dry && cellbreak_executable().empty()) continue;
+      if (args[0] == "fem" && (!kHaveFem || (!dry && cellbreak_executable().empty()))) continue;
       const ProcessOutcome o =
           args[0] == "fem" && !dry ? run_exe(args, "", io()) : run_cellbreak(args, io(), 60.0);
       std::string shown;
@@ -214,6 +222,7 @@ TEST_F(OutputPaths, AlreadyFullOrReadOnlyFileSystemIsExitTwoAndLeavesNothing) {
         {"campaign", at("s.json"), "-o", at("full") + "/camp"},
     };
     for (auto& args : runs) {
+      if (args[0] == "fem" && !kHaveFem) continue;
       if (dry) args.push_back("--dry-run");
       const ProcessOutcome o = run_cellbreak(args, io(), 60.0);
       if (args[0] == "campaign") {
@@ -266,7 +275,7 @@ TEST_F(OutputPaths, DiskFilledDuringTheRunIsExitThreeWithOneLine) {
       run_failing({"sample", "--cells", "12", "-o", at("new") + "/s.json"}, "s.vtp", io());
   expect_failed_write(s, "s.vtp", "-o " + at("new") + "/s.json", dir_);
 
-  if (!cellbreak_executable().empty()) {
+  if (kHaveFem && !cellbreak_executable().empty()) {
     const ProcessOutcome f =
         run_exe({"fem", at("s.json"), "-o", at("fem"), "--output-every", "1", "--max-steps", "6"},
                 "solution_0002.vtu", io());
@@ -319,6 +328,7 @@ int wait_exit(pid_t pid) {
 // directory holds the winner's result and no file of the loser's method.
 TEST_F(OutputPaths, FemAndDemIntoOneDirectoryAtOnceLoseNoData) {
   if (cellbreak_executable().empty()) GTEST_SKIP() << "CELLBREAK_EXE not set";
+  if (!kHaveFem) GTEST_SKIP() << "this build has no fem subcommand";
   const std::vector<std::string> fem{"fem", at("s.json"), "--max-steps", "200"};
   const std::vector<std::string> dem{"dem", at("s.json"), "-q"};
   int trial = 0;
