@@ -105,7 +105,13 @@ def threshold_broken(source, name):
     return t
 
 
-layout = GetLayout() or CreateLayout('cellbreak')
+# ParaView's GUI has a layout; pvbatch has none (GetLayout raises without an active view).
+try:
+    layout = GetLayout()
+except RuntimeError:
+    layout = None
+if layout is None:
+    layout = CreateLayout('cellbreak')
 views = []
 for k, (name, pvd, tc) in enumerate(SERIES):
     reader = PVDReader(registrationName=name, FileName=pvd)
@@ -127,7 +133,7 @@ for k, (name, pvd, tc) in enumerate(SERIES):
         lut = GetColorTransferFunction('fragment_id')
         lut.ApplyPreset('Rainbow Uniform', True)
     shown = Show(cracks, view)
-    ColorBy(shown, None)
+    shown.ColorArrayName = ['POINTS', '']  # a solid colour (ColorBy(None) fails in 5.11)
     shown.AmbientColor = shown.DiffuseColor = [0.75, 0.1, 0.1]
     shown.LineWidth = 3
     text = Text(registrationName=name + ' label', Text=name + ' (t / t_c)')
