@@ -1,7 +1,7 @@
 // Projected DEM time of the paper's campaign (6 eta x 5 configurations x 19 theta = 570
 // runs at N0 = 400) from a stratified subset: every eta, theta in {0, 30, 60, 90},
 // configuration 0, each run to failure in up to four modes: `fixed` (the paper's fixed
-// increment, the build-order sweep, no hold: the settings before 2026-12-16), `first-loss`
+// increment, the build-order sweep, no hold: the first defaults), `first-loss`
 // (the adaptive increment and the law's sweep streams, but the first loss of equilibrium
 // fails: the defaults before the hold), `unmixed` (with the hold, but plain Gauss-Seidel:
 // the defaults before the Anderson mixing), `anderson` (the Anderson mixing: the defaults

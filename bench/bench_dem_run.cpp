@@ -1,9 +1,9 @@
 // Wall time of full DEM Brazilian tests to failure, N0 = 100 and 400, eta = 1 and 4, each
 // run `repeats` times in the same process: `fixed` (the paper's fixed increment and the
-// build-order sweep, the defaults before 2026-12-16), `adaptive` (the adaptive increment, the
-// build-order sweep: the defaults of 2026-12-16), `unmixed` (today's defaults with plain
-// Gauss-Seidel sweeps), `anderson` (today's defaults with the Anderson mixing instead of the
-// conjugate sweeps: the defaults before 2026-12-21), `default` (today's defaults: the
+// build-order sweep, the first defaults), `adaptive` (the adaptive increment, the
+// build-order sweep: the defaults before the sweep streams), `unmixed` (today's defaults with
+// plain Gauss-Seidel sweeps), `anderson` (today's defaults with the Anderson mixing instead of
+// the conjugate sweeps: the defaults before the conjugate sweeps), `default` (today's defaults: the
 // adaptive increment, the law's sweep streams, the conjugate sweeps, one thread) and
 // `threads` (the defaults with the sweep
 // in 2 parts on `threads` threads), and `to-fail` (`threads` stopped at the failure step,
