@@ -81,7 +81,8 @@ std::vector<ViewSeries> view_series(const fs::path& dir) {
 std::string paraview_script(const std::vector<ViewSeries>& series) {
   std::string s =
       "# Written by `cellbreak view`: the runs' .pvd series side by side, cells coloured by\n"
-      "# fragment_id, a Threshold on the interfaces' state (2: broken) over them, time\n"
+      "# fragment_id, a Threshold on the interfaces' state (2: broken; 1 for a limit load's\n"
+      "# mechanism: the bond points that move at a cap) over them, time\n"
       "# rescaled to t / t_c so one scene time is the same instant of every run, cameras\n"
       "# linked, at t / t_c = 1 (the failure frame). pvpython view.py [screenshot.png]\n"
       "import sys\n"
@@ -94,14 +95,14 @@ std::string paraview_script(const std::vector<ViewSeries>& series) {
   s += R"(]
 
 
-def threshold_broken(source, name):
-    t = Threshold(registrationName=name + ' broken', Input=source)
+def threshold_state(source, name, state):
+    t = Threshold(registrationName=name + ' state ' + str(state), Input=source)
     t.Scalars = ['CELLS', 'state']
     if hasattr(t, 'LowerThreshold'):  # ParaView >= 5.10
-        t.LowerThreshold = 2
-        t.UpperThreshold = 2
+        t.LowerThreshold = state
+        t.UpperThreshold = state
     else:
-        t.ThresholdRange = [2, 2]
+        t.ThresholdRange = [state, state]
     return t
 
 
@@ -118,7 +119,10 @@ for k, (name, pvd, tc) in enumerate(SERIES):
     scaled = TemporalShiftScale(registrationName=name + ' t/t_c', Input=reader)
     scaled.Scale = 1.0 / tc
     scaled.UpdatePipeline(1.0)
-    cracks = threshold_broken(scaled, name)
+    # A run's cracks are its broken interfaces (state 2); a limit load's mechanism is the bond
+    # points that move at a cap (state 1).
+    mechanism = name.endswith('limit')
+    cracks = threshold_state(scaled, name, 1 if mechanism else 2)
     # The GUI's first render view is reused; pvbatch has none, so every view is made.
     view = GetActiveView() if k == 0 else None
     if view is None:
@@ -134,7 +138,7 @@ for k, (name, pvd, tc) in enumerate(SERIES):
         lut.ApplyPreset('Rainbow Uniform', True)
     shown = Show(cracks, view)
     shown.ColorArrayName = ['POINTS', '']  # a solid colour (ColorBy(None) fails in 5.11)
-    shown.AmbientColor = shown.DiffuseColor = [0.75, 0.1, 0.1]
+    shown.AmbientColor = shown.DiffuseColor = [0.95, 0.55, 0.1] if mechanism else [0.75, 0.1, 0.1]
     shown.LineWidth = 3
     text = Text(registrationName=name + ' label', Text=name + ' (t / t_c)')
     Show(text, view)
