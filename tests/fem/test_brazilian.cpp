@@ -26,6 +26,7 @@
 
 #include "../meshes/generated_samples.hpp"
 #include "../support/csv_rows.hpp"
+#include "../support/shell_command.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
@@ -34,28 +35,11 @@ namespace cellbreak::fem {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Command;
+using testing::run;
 
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cellbreak_fem_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-struct Command {
-  int status = -1;
-  std::string output;
-};
-
-Command run(const std::string& command) {
-  Command c;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return c;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) c.output += buffer.data();
-  const int raw = pclose(pipe);
-  c.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return c;
+  return testing::fresh_directory("cellbreak_fem_test_", name);
 }
 
 TEST(BrazilianRun, WritesResultCurveAndParaViewSeries) {

@@ -17,6 +17,7 @@
 #include "../support/csv_rows.hpp"
 #include "../support/ladder_fem.hpp"
 #include "../support/ladder_samples.hpp"
+#include "../support/shell_command.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
@@ -25,11 +26,8 @@ namespace cellbreak::fem {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct Command {
-  int status = -1;
-  std::string output;
-};
+using testing::Command;
+using testing::run;
 
 FemParameters rigid(const std::string& integration = "implicit") {
   FemParameters p;
@@ -121,22 +119,8 @@ TEST(RigidGrains, TestSampleStrengthHardlyMovesWithTenTimesThePenalty) {
   EXPECT_NEAR(k.peak.sigma_c_over_cn, 1.4352, 0.005);  // pinned; n = 320 gives 1.4352 too
 }
 
-Command run(const std::string& command) {
-  Command c;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return c;
-  std::array<char, 512> buffer{};
-  while (fgets(buffer.data(), buffer.size(), pipe) != nullptr) c.output += buffer.data();
-  const int raw = pclose(pipe);
-  c.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  return c;
-}
-
 fs::path fresh_directory(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("cellbreak_rigid_test_" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
+  return testing::fresh_directory("cellbreak_rigid_test_", name);
 }
 
 // The projection and its solve are made on rank 0 in the canonical dof order, so 2 ranks
