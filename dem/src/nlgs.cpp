@@ -282,9 +282,7 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
       stats.local_solves += s.solves;
     }
     stats.iterations = it;
-    stats.residual = size > 0.0     ? std::sqrt(change / size)
-                     : change > 0.0 ? std::numeric_limits<double>::infinity()
-                                    : 0.0;
+    stats.residual = relative_impulse_change(change, size);
     if (stats.residual <= settings.tolerance) {
       stats.converged = true;
       break;

@@ -29,9 +29,7 @@ NlgsStats solve_nlgs_reference(std::span<Interaction> records, std::span<SweepBo
       ++stats.local_solves;
     }
     stats.iterations = it;
-    stats.residual = size > 0.0     ? std::sqrt(change / size)
-                     : change > 0.0 ? std::numeric_limits<double>::infinity()
-                                    : 0.0;
+    stats.residual = relative_impulse_change(change, size);
     if (stats.residual <= settings.tolerance) {
       stats.converged = true;
       break;

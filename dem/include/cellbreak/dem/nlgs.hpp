@@ -20,7 +20,9 @@
 // bodies, and the residual sums are added part by part in a fixed order.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string>
@@ -67,6 +69,15 @@ struct NlgsStats {
   int mixed_iterations = 0;    // sweeps followed by an Anderson step
   int conjugate_restarts = 0;  // sweeps that changed the impulses more than the one before
 };
+
+// The convergence measure of one sweep: the quadratic-mean relative change of the impulses,
+// sqrt(sum |dr|^2 / sum |r|^2) (infinite when the impulses vanished but moved, 0 when nothing
+// moved), the one test of the reference and the fast solver alike.
+inline double relative_impulse_change(double change, double size) {
+  return size > 0.0     ? std::sqrt(change / size)
+         : change > 0.0 ? std::numeric_limits<double>::infinity()
+                        : 0.0;
+}
 
 // What the sweep reads and writes of a body.
 struct alignas(64) SweepBody {
