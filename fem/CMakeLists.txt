@@ -23,6 +23,7 @@ add_library(cellbreak_fem
   src/root_solver.cpp
   src/solution_output.cpp
   src/cohesive_model.cpp
+  src/cohesive_model_state.cpp
   src/fem_runs.cpp
   src/step_control.cpp
   src/brazilian_run.cpp

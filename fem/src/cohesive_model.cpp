@@ -1,11 +1,9 @@
 // The model of the load path, in deal.II's step-8 rhythm: setup_system (discretisation,
 // grain boundaries, the global system), assemble_system (bulk, interfaces, platens),
 // solve (the linear solve inside Newton), output_results (solution_output.cpp); the load
-// step itself is newton(). The terms live in their own files (docs/fem.md, "Code map").
+// step itself is newton(). The terms live in their own files (docs/fem.md, "Code map"); the
+// model's state is cohesive_model_impl.hpp, its read-only queries cohesive_model_state.cpp.
 #include "cohesive_model.hpp"
-
-#include <deal.II/base/mpi.h>
-#include <deal.II/lac/vector.h>
 
 #include <algorithm>
 #include <chrono>
@@ -13,16 +11,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "assembly_grid.hpp"
-#include "bulk_elasticity.hpp"
-#include "cellbreak/meshes/bond_force.hpp"
-#include "discretisation.hpp"
-#include "face_pairs.hpp"
-#include "interface_assembler.hpp"
-#include "linear_system.hpp"
-#include "platen_contact.hpp"
-#include "rigid_grains.hpp"
-#include "solution_output.hpp"
+#include "cohesive_model_impl.hpp"
 
 namespace cellbreak::fem {
 
@@ -49,62 +38,6 @@ double modulus_of(const ModelSetup& setup) {
 }
 
 }  // namespace
-
-struct CohesiveModel::Impl {
-  explicit Impl(const ModelSetup& setup);
-
-  void setup_system(const ModelSetup& setup);
-  void assemble_system(bool with_matrix);
-  void solve(const Vector<double>& rhs, Vector<double>& solution);
-  NewtonReport newton(bool lateral, double expansion, int max_solves, bool accept_start);
-  NewtonReport load_step(bool lateral, double expansion);
-  void apply_edge_values();
-  bool residual_ok(double norm) const {
-    return std::isfinite(norm) && norm <= parameters.newton_tolerance * force_scale;
-  }
-
-  MPI_Comm comm = MPI_COMM_WORLD;
-  FemParameters parameters;
-  meshes::Material material;
-  std::vector<meshes::Bond> bonds;
-  double strength = 1.0;     // Pa, for the force scale
-  double force_scale = 1.0;  // N: Newton converges when |residual| <= tolerance * force_scale
-  double grounding = 0.0;    // tiny diagonal added to the tangent only (floating fragments)
-  bool implex = true;
-  bool corrected = false;  // implex-corrected: an implicit corrector after the IMPL-EX Newton
-  InterfaceStepMeasure predictor_measure;  // the IMPL-EX predictor's, when corrected
-  bool measure_from_predictor = false;
-  bool reuse = true;     // keep the tangent and its factorisation while the matrix is unchanged
-  bool rigid = false;    // rigid grains: no bulk, the system projected on the rigid motions
-  double modulus = 0.0;  // modulus_of(): E or K dcl
-
-  Discretisation discretisation;
-  std::unique_ptr<RigidGrains> rigid_grains;
-  BulkElasticity bulk;
-  std::unique_ptr<InterfaceTerms> interfaces;
-  std::unique_ptr<PlatenContact> platens;  // also holds the outer faces for edge loading
-  BoundaryExtremes extremes;
-  LinearSystem system;
-  AssemblyGrid grid;
-
-  // Loading: platens, or fixed and driven edges (constraints).
-  bool platen_loading = true;
-  std::vector<types::global_dof_index> fixed_dofs;
-  std::vector<std::pair<types::global_dof_index, unsigned int>> driven_dofs;
-  meshes::Vec2 direction;
-
-  // State: current iterate / trial, and committed.
-  Vector<double> u;
-  Vector<double> u_committed;
-  double lambda = 0.0;
-  double lambda_committed = 0.0;
-  double control_weight = 0.0;  // control: lateral expansion + control_weight * lambda
-  double step_size = 0.0;       // this step's pseudo-time increment
-  double last_step_size = 0.0;  // the last committed step's
-  double viscous = 0.0;
-  double platen_friction = 0.0;
-  SolverStatistics statistics;
-};
 
 CohesiveModel::Impl::Impl(const ModelSetup& setup)
     : parameters(setup.parameters),
@@ -392,93 +325,6 @@ void CohesiveModel::revert() {
   m.interfaces->set_implicit_intact(false);
   m.measure_from_predictor = false;
   m.assemble_system(false);
-}
-
-double CohesiveModel::lambda() const {
-  return impl_->lambda;
-}
-double CohesiveModel::lateral_expansion() const {
-  return impl_->u[impl_->extremes.right_dof] - impl_->u[impl_->extremes.left_dof];
-}
-std::array<double, 2> CohesiveModel::platen_forces() const {
-  return impl_->platen_loading ? impl_->platens->forces() : std::array<double, 2>{0.0, 0.0};
-}
-std::vector<meshes::PlatenPointForce> CohesiveModel::platen_touching_points() const {
-  const Impl& m = *impl_;
-  if (!m.platen_loading) return {};
-  return m.platens->touching_points(m.discretisation, m.u, m.lambda);
-}
-InterfaceTotals CohesiveModel::interface_totals() const {
-  return impl_->interfaces->totals();
-}
-double CohesiveModel::bulk_elastic_energy() const {
-  if (impl_->rigid) return 0.0;  // a rigid motion stores nothing
-  return impl_->bulk.energy(impl_->discretisation, impl_->u);
-}
-double CohesiveModel::viscous_dissipation() const {
-  return impl_->viscous;
-}
-double CohesiveModel::platen_friction() const {
-  return impl_->platen_friction;
-}
-double CohesiveModel::interface_stiffness() const {
-  return impl_->interfaces->law().stiffness;
-}
-double CohesiveModel::stiffness_modulus() const {
-  return impl_->modulus;
-}
-int CohesiveModel::n_dofs() const {
-  return static_cast<int>(impl_->discretisation.dof_handler.n_dofs());
-}
-bool CohesiveModel::is_root() const {
-  return Utilities::MPI::this_mpi_process(impl_->comm) == 0;
-}
-int CohesiveModel::n_ranks() const {
-  return static_cast<int>(Utilities::MPI::n_mpi_processes(impl_->comm));
-}
-const SolverStatistics& CohesiveModel::statistics() const {
-  return impl_->statistics;
-}
-
-std::vector<meshes::BondResult> CohesiveModel::bond_results(std::size_t n_bonds) const {
-  const auto& m = *impl_;
-  const std::vector<InterfaceTally> tallies = m.interfaces->tally_by_bond(n_bonds);
-  std::vector<meshes::BondResult> results(n_bonds);
-  for (std::size_t b = 0; b < n_bonds; ++b) {
-    const auto& t = tallies[b];
-    auto& r = results[b];
-    r.state = t.state();
-    r.force = t.force_on_j;
-    r.w = t.length > 0.0 ? t.w / t.length : t.w;
-    if (b >= m.bonds.size()) continue;
-    const auto [f_n, f_t] = meshes::bond_force_components(r.force, m.bonds[b].normal);
-    r.f_n = f_n;
-    r.f_t = f_t;
-  }
-  return results;
-}
-
-std::vector<meshes::BondStateKind> CohesiveModel::bond_states(std::size_t n_bonds) const {
-  std::vector<meshes::BondStateKind> states;
-  states.reserve(n_bonds);
-  for (const auto& t : impl_->interfaces->tally_by_bond(n_bonds)) states.push_back(t.state());
-  return states;
-}
-
-std::vector<meshes::InterfaceSegment> CohesiveModel::interface_segments() const {
-  return impl_->interfaces->segments(impl_->u, impl_->bonds);
-}
-
-std::vector<std::array<double, 3>> CohesiveModel::stress_at(
-    const std::vector<meshes::Vec2>& points) const {
-  return impl_->bulk.stress_at(impl_->discretisation, impl_->u, points);
-}
-
-void CohesiveModel::write_solution_vtu(const std::filesystem::path& path,
-                                       const std::vector<int>& fragment_of_cell) const {
-  const auto& m = *impl_;
-  fem::write_solution_vtu(m.discretisation, m.u, m.bulk.elasticity(), m.parameters.degree,
-                          fragment_of_cell, is_root(), path);
 }
 
 ModelSnapshot CohesiveModel::snapshot() const {
