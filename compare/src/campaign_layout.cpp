@@ -1,6 +1,9 @@
 #include "cellbreak/compare/campaign_layout.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
+
+#include <system_error>
 
 namespace cellbreak::compare {
 
@@ -19,6 +22,30 @@ std::string job_label(const Job& job) {
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run) {
   return root / fmt::format("eta_{}", run.eta) / fmt::format("config_{}", run.configuration) /
          fmt::format("theta_{}", run.theta_deg);
+}
+
+void install_directory(const std::filesystem::path& made, const std::filesystem::path& target,
+                       const std::string& marker) {
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::rename(made, target, error);  // rename(2) refuses a non-empty target: no mixed contents
+  if (!error) return;
+  if (!fs::exists(target)) {
+    fs::rename(made, target);  // the error was not a rival's directory: report it
+    return;
+  }
+  if (fs::exists(target / marker) || !fs::exists(made / marker)) {
+    fs::remove_all(made);
+    return;
+  }
+  const fs::path failed = target.string() + fmt::format(".failed.{}", ::getpid());
+  fs::rename(target, failed, error);
+  if (!error) fs::rename(made, target, error);
+  fs::remove_all(failed);
+  if (error && !fs::exists(target / marker)) {
+    throw fs::filesystem_error("install_directory", made, target, error);
+  }
+  fs::remove_all(made);
 }
 
 std::vector<RunKey> campaign_runs(const CampaignSpec& spec) {

@@ -257,7 +257,8 @@ class CampaignExecution {
 
   // The limit load of the sample's initial platen contacts, once per sample, made beside it in
   // the sample's private directory and moved into the run directory before the sample (whose
-  // arrival marks both done). A failure leaves the limit's logs and no result.json.
+  // arrival marks both done). A failure leaves the limit's logs and no result.json. Two ranks
+  // may make it at once; install_directory keeps one.
   void initial_limit(const fs::path& tmp, const fs::path& run_dir) {
     const fs::path limit_dir = tmp / kInitialLimitDirectory;
     fs::create_directories(limit_dir);
@@ -265,8 +266,7 @@ class CampaignExecution {
                     limit_dir.string()},
                    limit_dir / "stdout.log", limit_dir / "stderr.log",
                    spec_.sample.timeout_seconds);
-    fs::remove_all(run_dir / kInitialLimitDirectory);
-    fs::rename(limit_dir, run_dir / kInitialLimitDirectory);
+    install_directory(limit_dir, run_dir / kInitialLimitDirectory, "result.json");
   }
 
   const CampaignSpec& spec_;

@@ -46,6 +46,13 @@ std::vector<Job> campaign_jobs(const CampaignSpec& spec);
 inline constexpr const char* kRunLimitDirectory = "limit";
 inline constexpr const char* kInitialLimitDirectory = "limit_initial";
 
+// Moves `made`, a directory this process built privately, to `target`. Ranks of one campaign
+// may build the same directory from the same sample at once (the initial limit load); their
+// bytes are equal, so the first to arrive stays and a later one is dropped. A target without
+// `marker` (the logs of a failed attempt) gives way to a made one that has it.
+void install_directory(const std::filesystem::path& made, const std::filesystem::path& target,
+                       const std::string& marker);
+
 // Marker of a finished job, written atomically as the job's last file.
 inline constexpr const char* kDoneMarker = "done.json";
 
