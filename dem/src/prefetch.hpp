@@ -1,8 +1,8 @@
 // A cache line asked for ahead of a write. On x86 with PREFETCHW (AMD since the K8, Intel since
 // Broadwell; cpuid says so, once per process) the line arrives owned, so the first write does
 // not pay a second trip to the core that wrote it last; elsewhere the compiler's prefetch. Used
-// where the DEM writes lines another core's sweep has just left in its cache (sweep_chunks.cpp,
-// simulation.cpp).
+// where the DEM writes lines another core's sweep has just left in its cache (the bodies a
+// chunk shares with another, sweep_chunks.cpp).
 #pragma once
 
 #if defined(__x86_64__)

@@ -10,7 +10,6 @@
 #include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/meshes/geometry.hpp"
-#include "prefetch.hpp"
 #include "sweep_layout.hpp"
 
 namespace cellbreak::dem {
@@ -18,9 +17,6 @@ namespace cellbreak::dem {
 using meshes::Vec2;
 
 namespace {
-
-// How many records ahead store_record asks for the place of the next ones.
-constexpr std::size_t kStoreAhead = 8;
 
 bool key_less(int a0, int b0, int fa0, int fb0, int a1, int b1, int fa1, int fb1) {
   return std::tie(a0, b0, fa0, fb0) < std::tie(a1, b1, fa1, fb1);
@@ -141,16 +137,6 @@ bool Simulation::pair_has_live_bond(int i, int j) const {
 }
 
 void Simulation::store_record(Interaction& k, std::size_t r) {
-  // With two threads or more, the place of a record a few ahead, asked for writing: the
-  // records are written in build order to scattered places, lines that the last step's sweep
-  // left in another core's cache, and a store that waits for its line holds up the ones behind
-  // it (on one thread the lines are this core's, and the prefetches only cost).
-  if (pool_->threads() > 1 && r + kStoreAhead < record_position_.size()) {
-    const char* ahead = reinterpret_cast<const char*>(&records_[record_position_[r + kStoreAhead]]);
-    for (std::size_t line = 0; line < sizeof(Interaction); line += 64) {
-      prefetch_for_write(ahead + line);
-    }
-  }
   k.sa = slot_[k.a];
   k.sb = slot_[k.b];
   k.part = record_part(part_of_[k.a], part_of_[k.b], settings_.sweep_parts);
@@ -330,12 +316,8 @@ void Simulation::apply_free_velocities(double t_theta) {
 NlgsStats Simulation::solve_records() {
   // The sweep bodies in slot order, the warm start applied to them, NLGS, and back.
   const int nb = bodies_.size();
-  sweep_bodies_.resize(sweep_slots_);       // the empty slots stay zero: no record touches them
-  const bool ahead = pool_->threads() > 1;  // as in store_record: lines the sweep left elsewhere
+  sweep_bodies_.resize(sweep_slots_);  // the empty slots stay zero: no record touches them
   for (int i = 0; i < nb; ++i) {
-    if (ahead && i + static_cast<int>(kStoreAhead) < nb) {
-      prefetch_for_write(&sweep_bodies_[slot_[i + kStoreAhead]]);
-    }
     sweep_bodies_[slot_[i]] = {bodies_.vx[i],         bodies_.vy[i],
                                bodies_.omega[i],      bodies_.inv_mass_x[i],
                                bodies_.inv_mass_y[i], bodies_.inv_inertia[i]};
