@@ -180,19 +180,8 @@ json step_to_json(const StepCommand& s) {
       {"executable", s.executable}, {"args", s.args}, {"timeout_seconds", s.timeout_seconds}};
 }
 
-}  // namespace
-
-CampaignSpec campaign_from_json(const json& j, const std::string& source) {
-  StrictObject o(j, "", source);
-  if (o.text("format", "") != kCampaignFormat) {
-    o.fail("format", fmt::format("must be \"{}\"", kCampaignFormat));
-  }
-  if (o.integer("version", 0, kVersion, true) != kCampaignVersion) {
-    o.fail("version", fmt::format("must be {}", kCampaignVersion));
-  }
-  CampaignSpec c;
-  c.name = o.text("name", "campaign");
-  if (c.name.empty()) o.fail("name", "must not be empty");
+// The samples: the (eta, configuration, theta) grid, their size, seed and generator settings.
+void read_sample_grid(StrictObject& o, CampaignSpec& c, const std::string& source) {
   c.eta = o.numbers("eta", true);
   if (c.eta.empty()) o.fail("eta", "must not be empty");
   for (std::size_t i = 0; i < c.eta.size(); ++i) {
@@ -211,6 +200,19 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     if (!(c.eta[i] > c.eta[i - 1])) o.fail("eta", "must increase strictly");
   }
   c.n_reference = o.integer("n_reference", 100, ranges::n_reference, true);
+  if (o.has("seed")) {
+    const json& s = o.at("seed");
+    if (!s.is_number_unsigned()) o.fail("seed", "must be a non-negative integer");
+    c.seed = s.get<std::uint64_t>();
+  }
+  c.diameter = o.quantity("diameter", c.diameter, ranges::diameter);
+  c.lloyd_iterations = o.integer("lloyd_iterations", c.lloyd_iterations, ranges::lloyd_iterations);
+  c.boundary_segments =
+      o.integer("boundary_segments", c.boundary_segments, ranges::boundary_segments);
+}
+
+// The methods, in the fixed order dem, fem.
+void read_methods(StrictObject& o, CampaignSpec& c) {
   c.methods = o.texts("methods");
   if (c.methods.empty()) o.fail("methods", "must name at least one of dem, fem");
   {
@@ -228,15 +230,10 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     }
     c.methods = ordered;
   }
-  if (o.has("seed")) {
-    const json& s = o.at("seed");
-    if (!s.is_number_unsigned()) o.fail("seed", "must be a non-negative integer");
-    c.seed = s.get<std::uint64_t>();
-  }
-  c.diameter = o.quantity("diameter", c.diameter, ranges::diameter);
-  c.lloyd_iterations = o.integer("lloyd_iterations", c.lloyd_iterations, ranges::lloyd_iterations);
-  c.boundary_segments =
-      o.integer("boundary_segments", c.boundary_segments, ranges::boundary_segments);
+}
+
+// The samples' material and loading, and the commands that run each step.
+void read_material_and_loading(StrictObject& o, CampaignSpec& c, const std::string& source) {
   if (o.has("material")) {
     StrictObject m(o.at("material"), "material", source);
     auto& mat = c.material;
@@ -266,6 +263,10 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     if (s.has("fem")) c.fem = read_step(s.at("fem"), s.child("fem"), source);
     s.finish();
   }
+}
+
+// What the FEM runs beyond the primary run: the E/Cn sweep, rigid grains, the subset.
+void read_fem_jobs(StrictObject& o, CampaignSpec& c, const std::string& source) {
   c.fem_young_over_cn = o.numbers("fem_young_over_cn", false);
   for (std::size_t i = 0; i < c.fem_young_over_cn.size(); ++i) {
     meshes::require_in_range(c.fem_young_over_cn[i], kYoungOverCn, source,
@@ -286,6 +287,10 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
       o.fail("fem_rigid", "the campaign runs no fem");
   }
   if (o.has("fem_subset")) c.fem_subset = read_fem_subset(o.at("fem_subset"), c, source);
+}
+
+// What the report computes and judges with (no run depends on them).
+void read_analysis_and_tolerances(StrictObject& o, CampaignSpec& c, const std::string& source) {
   if (o.has("analysis")) {
     StrictObject a(o.at("analysis"), "analysis", source);
     // The range of `compare --bin-width`, and 180 / width a whole number of bins.
@@ -306,6 +311,26 @@ CampaignSpec campaign_from_json(const json& j, const std::string& source) {
     tol.hiramatsu_eta1 = t.quantity("hiramatsu_eta1", tol.hiramatsu_eta1, kHiramatsu);
     t.finish();
   }
+}
+
+}  // namespace
+
+CampaignSpec campaign_from_json(const json& j, const std::string& source) {
+  StrictObject o(j, "", source);
+  if (o.text("format", "") != kCampaignFormat) {
+    o.fail("format", fmt::format("must be \"{}\"", kCampaignFormat));
+  }
+  if (o.integer("version", 0, kVersion, true) != kCampaignVersion) {
+    o.fail("version", fmt::format("must be {}", kCampaignVersion));
+  }
+  CampaignSpec c;
+  c.name = o.text("name", "campaign");
+  if (c.name.empty()) o.fail("name", "must not be empty");
+  read_sample_grid(o, c, source);
+  read_methods(o, c);
+  read_material_and_loading(o, c, source);
+  read_fem_jobs(o, c, source);
+  read_analysis_and_tolerances(o, c, source);
   o.finish();
   return c;
 }

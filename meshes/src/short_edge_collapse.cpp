@@ -107,11 +107,10 @@ bool has_edge(const std::vector<int>& cell, int a, int b) {
   return false;
 }
 
-}  // namespace
-
-CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
-  CollapseReport report;
-  // Unique edges and their mean length.
+// The edges shorter than `fraction` of the mean edge length, shortest first (ties by
+// vertex), and that threshold; nothing when the cells have no edge.
+std::optional<std::vector<ShortEdge>> short_edges_of(const Tessellation& t, double fraction,
+                                                     double& threshold) {
   std::map<std::pair<int, int>, double> edges;
   for (const auto& cell : t.cells) {
     for (std::size_t k = 0; k < cell.size(); ++k) {
@@ -122,11 +121,11 @@ CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
       edges.emplace(std::pair{std::min(u, v), std::max(u, v)}, length);
     }
   }
-  if (edges.empty()) return report;
+  threshold = 0.0;
+  if (edges.empty()) return std::nullopt;
   double total = 0.0;
   for (const auto& [key, length] : edges) total += length;
-  const double threshold = fraction * total / static_cast<double>(edges.size());
-
+  threshold = fraction * total / static_cast<double>(edges.size());
   std::vector<ShortEdge> short_edges;
   for (const auto& [key, length] : edges) {
     if (length < threshold) short_edges.push_back({length, key.first, key.second});
@@ -134,6 +133,39 @@ CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
   std::sort(short_edges.begin(), short_edges.end(), [](const ShortEdge& x, const ShortEdge& y) {
     return std::tie(x.length, x.a, x.b) < std::tie(y.length, y.a, y.b);
   });
+  return short_edges;
+}
+
+// Drops the vertices no cell uses, the others keeping their order.
+void renumber_used_vertices(Tessellation& t) {
+  std::vector<int> renumber(t.vertices.size(), -1);
+  Tessellation compact;
+  compact.segments = t.segments;
+  std::vector<bool> used(t.vertices.size(), false);
+  for (const auto& cell : t.cells) {
+    for (int v : cell) used[static_cast<std::size_t>(v)] = true;
+  }
+  for (std::size_t v = 0; v < t.vertices.size(); ++v) {
+    if (!used[v]) continue;
+    renumber[v] = static_cast<int>(compact.vertices.size());
+    compact.vertices.push_back(t.vertices[v]);
+    compact.kinds.push_back(t.kinds[v]);
+    compact.segment.push_back(t.segment[v]);
+  }
+  for (auto& cell : t.cells) {
+    for (int& v : cell) v = renumber[static_cast<std::size_t>(v)];
+  }
+  compact.cells = std::move(t.cells);
+  t = std::move(compact);
+}
+
+}  // namespace
+
+CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
+  CollapseReport report;
+  double threshold = 0.0;
+  const std::optional<std::vector<ShortEdge>> short_edges = short_edges_of(t, fraction, threshold);
+  if (!short_edges) return report;
 
   std::vector<std::vector<int>> vertex_cells(t.vertices.size());
   for (std::size_t c = 0; c < t.cells.size(); ++c) {
@@ -143,7 +175,7 @@ CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
   std::vector<bool> alive(t.vertices.size(), true);
 
   std::vector<Vec2> polygon;
-  for (const ShortEdge& edge : short_edges) {
+  for (const ShortEdge& edge : *short_edges) {
     const int a = edge.a;
     const int b = edge.b;
     const auto ua = static_cast<std::size_t>(a);
@@ -193,26 +225,7 @@ CollapseReport collapse_short_edges(Tessellation& t, double fraction) {
     ++report.collapsed;
   }
 
-  // Renumber the vertices still used, in their original order.
-  std::vector<int> renumber(t.vertices.size(), -1);
-  Tessellation compact;
-  compact.segments = t.segments;
-  std::vector<bool> used(t.vertices.size(), false);
-  for (const auto& cell : t.cells) {
-    for (int v : cell) used[static_cast<std::size_t>(v)] = true;
-  }
-  for (std::size_t v = 0; v < t.vertices.size(); ++v) {
-    if (!used[v]) continue;
-    renumber[v] = static_cast<int>(compact.vertices.size());
-    compact.vertices.push_back(t.vertices[v]);
-    compact.kinds.push_back(t.kinds[v]);
-    compact.segment.push_back(t.segment[v]);
-  }
-  for (auto& cell : t.cells) {
-    for (int& v : cell) v = renumber[static_cast<std::size_t>(v)];
-  }
-  compact.cells = std::move(t.cells);
-  t = std::move(compact);
+  renumber_used_vertices(t);
   return report;
 }
 
