@@ -67,6 +67,52 @@ const CachedRun& run_cached(const std::string& key, const BrazilianSettings& set
   return it->second;
 }
 
+// Every .vtp of a DEM run's vtk/ directory named by its dem.pvd, with its arrays, and the
+// .pvd through VTK's XML parser: one DataSet per .vtp, every file present.
+void expect_complete_paraview_series(const fs::path& vtk, const meshes::Sample& sample) {
+  const std::string pvd = testing::file_text(vtk / "dem.pvd");
+  ASSERT_NE(pvd.find("Collection"), std::string::npos);
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(vtk)) {
+    if (entry.path().extension() != ".vtp") continue;
+    ++files;
+    const std::string name = entry.path().filename().string();
+    EXPECT_NE(pvd.find(name), std::string::npos) << name << " not in dem.pvd";
+    vtkNew<vtkXMLPolyDataReader> reader;
+    reader->SetFileName(entry.path().c_str());
+    reader->Update();
+    vtkPolyData* data = reader->GetOutput();
+    ASSERT_NE(data, nullptr);
+    EXPECT_GT(data->GetNumberOfCells(), 0) << name;
+    vtkCellData* cd = data->GetCellData();
+    if (name.rfind("cells_", 0) == 0) {
+      EXPECT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(sample.cells.size()));
+      for (const char* a : {"id", "fragment_id", "velocity"}) EXPECT_TRUE(cd->HasArray(a)) << a;
+    } else if (name.rfind("bonds_", 0) == 0) {
+      EXPECT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(sample.bonds.size()));
+      for (const char* a : {"f_n", "f_t", "state"}) EXPECT_TRUE(cd->HasArray(a)) << a;
+    } else {
+      for (const char* a : {"state", "w/Gc", "f_n", "f_t"}) EXPECT_TRUE(cd->HasArray(a)) << a;
+    }
+  }
+  EXPECT_GE(files, 6);  // at least one frame and the peak frame, three files each
+  EXPECT_EQ(files % 3, 0);
+  // The .pvd through VTK's XML parser: one DataSet per .vtp, every file present.
+  vtkNew<vtkXMLDataParser> parser;
+  const std::string pvd_path = (vtk / "dem.pvd").string();
+  parser->SetFileName(pvd_path.c_str());
+  ASSERT_EQ(parser->Parse(), 1);
+  vtkXMLDataElement* collection = parser->GetRootElement()->FindNestedElementWithName("Collection");
+  ASSERT_NE(collection, nullptr);
+  EXPECT_EQ(collection->GetNumberOfNestedElements(), files);
+  for (int k = 0; k < collection->GetNumberOfNestedElements(); ++k) {
+    const char* file = collection->GetNestedElement(k)->GetAttribute("file");
+    ASSERT_NE(file, nullptr);
+    EXPECT_TRUE(fs::exists(vtk / file)) << file;
+    EXPECT_NE(collection->GetNestedElement(k)->GetAttribute("timestep"), nullptr);
+  }
+}
+
 // One run to failure (with files) checked for strength, crack location, energy balance
 // and ParaView files, then a second identical run for determinism: ctest runs each test
 // in its own process, so the checks share these two runs rather than repeat them.
@@ -128,48 +174,7 @@ TEST(Brazilian, PlateauRunToFailureEta1N100) {
   EXPECT_GT(e.bond_dissipation, 0.0);
   EXPECT_NEAR(out / e.platen_work, 1.0, 0.01);
 
-  // Every .vtp named by the .pvd exists and has its arrays.
-  const std::string pvd = testing::file_text(base / "a" / "vtk" / "dem.pvd");
-  ASSERT_NE(pvd.find("Collection"), std::string::npos);
-  int files = 0;
-  for (const auto& entry : fs::directory_iterator(base / "a" / "vtk")) {
-    if (entry.path().extension() != ".vtp") continue;
-    ++files;
-    const std::string name = entry.path().filename().string();
-    EXPECT_NE(pvd.find(name), std::string::npos) << name << " not in dem.pvd";
-    vtkNew<vtkXMLPolyDataReader> reader;
-    reader->SetFileName(entry.path().c_str());
-    reader->Update();
-    vtkPolyData* data = reader->GetOutput();
-    ASSERT_NE(data, nullptr);
-    EXPECT_GT(data->GetNumberOfCells(), 0) << name;
-    vtkCellData* cd = data->GetCellData();
-    if (name.rfind("cells_", 0) == 0) {
-      EXPECT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(sample_n100().cells.size()));
-      for (const char* a : {"id", "fragment_id", "velocity"}) EXPECT_TRUE(cd->HasArray(a)) << a;
-    } else if (name.rfind("bonds_", 0) == 0) {
-      EXPECT_EQ(data->GetNumberOfCells(), static_cast<vtkIdType>(sample_n100().bonds.size()));
-      for (const char* a : {"f_n", "f_t", "state"}) EXPECT_TRUE(cd->HasArray(a)) << a;
-    } else {
-      for (const char* a : {"state", "w/Gc", "f_n", "f_t"}) EXPECT_TRUE(cd->HasArray(a)) << a;
-    }
-  }
-  EXPECT_GE(files, 6);  // at least one frame and the peak frame, three files each
-  EXPECT_EQ(files % 3, 0);
-  // The .pvd through VTK's XML parser: one DataSet per .vtp, every file present.
-  vtkNew<vtkXMLDataParser> parser;
-  const std::string pvd_path = (base / "a" / "vtk" / "dem.pvd").string();
-  parser->SetFileName(pvd_path.c_str());
-  ASSERT_EQ(parser->Parse(), 1);
-  vtkXMLDataElement* collection = parser->GetRootElement()->FindNestedElementWithName("Collection");
-  ASSERT_NE(collection, nullptr);
-  EXPECT_EQ(collection->GetNumberOfNestedElements(), files);
-  for (int k = 0; k < collection->GetNumberOfNestedElements(); ++k) {
-    const char* file = collection->GetNestedElement(k)->GetAttribute("file");
-    ASSERT_NE(file, nullptr);
-    EXPECT_TRUE(fs::exists(base / "a" / "vtk" / file)) << file;
-    EXPECT_NE(collection->GetNestedElement(k)->GetAttribute("timestep"), nullptr);
-  }
+  expect_complete_paraview_series(base / "a" / "vtk", sample);
 
   // Determinism: the same input again gives the same bytes.
   run_brazilian_test(sample, "generated", s, base / "b");
