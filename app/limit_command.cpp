@@ -35,6 +35,7 @@ struct LimitOptions {
   double platen_friction = -1;
   std::string output;
   std::string lp = "barrier";
+  std::string bond_states = "intact";
   bool overwrite = false;
   bool dry_run = false;
 };
@@ -55,6 +56,11 @@ int run_limit(const LimitOptions& o) {
   }
   problem.algorithm =
       o.lp == "barrier" ? limit::LpAlgorithm::kBarrier : limit::LpAlgorithm::kDualSimplex;
+  if (o.bond_states != "intact" && o.bond_states != "intact-or-broken") {
+    throw InputError("--bond-states: expected 'intact' or 'intact-or-broken' (got '" +
+                     o.bond_states + "')");
+  }
+  problem.broken_friction = o.bond_states == "intact-or-broken";
   problem.platen_friction =
       o.platen_friction >= 0 ? o.platen_friction : sample.loading.platen_friction;
   limit::ContactOrigin origin;
@@ -111,6 +117,11 @@ void add_limit_command(CLI::App& app, int& status) {
   cmd->add_option("--lp", o->lp,
                   "LP algorithm: barrier (interior point; fast, exact to 1e-9 Cn d) or "
                   "dual-simplex (the reference path)")
+      ->capture_default_str();
+  cmd->add_option("--bond-states", o->bond_states,
+                  "intact (the law's caps: exact when no bond breaks before the limit) or "
+                  "intact-or-broken (each point may also be a broken Coulomb contact: an upper "
+                  "bound whatever breaks)")
       ->capture_default_str();
   cmd->add_option("-o,--output", o->output, "Output directory")->required();
   cmd->add_flag("--overwrite", o->overwrite, "Replace another run's files in the directory");

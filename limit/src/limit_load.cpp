@@ -24,7 +24,7 @@ struct PointForceColumns {
   Vec2 point;
   int first = 0;  // its columns are first .. first + count - 1
   int count = 0;
-  std::array<Vec2, 2> direction{};
+  std::array<Vec2, 4> direction{};
   Vec2 constant;
 };
 
@@ -56,10 +56,15 @@ class StaticLpBuilder {
     }
   }
 
-  void add_bond_points() {
+  // `broken_friction`: two more columns per point, the edges n +- mu t of the broken state's
+  // Coulomb cone (apex at zero force), added to the intact law's columns: the sum of the two
+  // sets is their convex hull, since both hold zero and the cone's rays are recession
+  // directions of the sum. Plateau: |f_t| <= cap_t + mu (f_n + cap_n), f_n >= -cap_n.
+  void add_bond_points(bool broken_friction) {
     const meshes::Material& m = sample_.material;
     const bool mohr = m.law == "mohr-brittle";
     const double slope = m.ct / m.cn;
+    const double mu = m.mu;
     for (const meshes::Bond& b : sample_.bonds) {
       const Vec2 n = b.normal;
       const Vec2 t{-n.y, n.x};
@@ -70,11 +75,17 @@ class StaticLpBuilder {
         f.point = sample_.vertices[static_cast<std::size_t>(v)];
         const double cap_n = m.cn * 0.5 * b.length / force_scale_;
         const double cap_t = m.ct * 0.5 * b.length / force_scale_;
+        const Column friction_up{n + mu * t, 0.0, bound_};
+        const Column friction_down{n - mu * t, 0.0, bound_};
         if (mohr) {
           f.constant = -cap_n * n;
-          add_columns(f, {{n + slope * t, 0.0, bound_}, {n - slope * t, 0.0, bound_}});
+          const Column up{n + slope * t, 0.0, bound_}, down{n - slope * t, 0.0, bound_};
+          broken_friction ? add_columns(f, {up, down, friction_up, friction_down})
+                          : add_columns(f, {up, down});
         } else {
-          add_columns(f, {{n, -cap_n, bound_}, {t, -cap_t, cap_t}});
+          const Column normal{n, -cap_n, bound_}, shear{t, -cap_t, cap_t};
+          broken_friction ? add_columns(f, {normal, shear, friction_up, friction_down})
+                          : add_columns(f, {normal, shear});
         }
         out_.bonds.push_back(f);
       }
@@ -141,7 +152,7 @@ class StaticLpBuilder {
     double lower, upper;
   };
 
-  // At most two columns per point (their directions are kept for reading the force back).
+  // At most four columns per point (their directions are kept for reading the force back).
   void add_columns(PointForceColumns& f, std::initializer_list<Column> columns) {
     f.first = out_.lp.columns();
     f.count = 0;
@@ -185,7 +196,7 @@ bool at_compression_bound(const StaticLp& s, const std::vector<double>& x) {
 StaticLp build_static_lp(const meshes::Sample& sample, const LimitProblem& problem,
                          double compression_bound = kInfinity) {
   StaticLpBuilder builder(sample, sample.material.cn * sample.diameter, compression_bound);
-  builder.add_bond_points();
+  builder.add_bond_points(problem.broken_friction);
   builder.add_contacts(problem);
   builder.add_load_factor(problem);
   return builder.take();

@@ -53,6 +53,7 @@ meshes::LimitResult make_limit_result(const meshes::Sample& sample, const std::s
   r.nonzeros = solution.nonzeros;
   r.iterations = solution.iterations;
   r.platen_friction = problem.platen_friction;
+  r.broken_friction = problem.broken_friction;
   r.timings["lp_seconds"] = solution.seconds;
   r.pvd = "vtk/limit.pvd";
   return r;

@@ -43,6 +43,7 @@ std::string limit_result_to_json_text(const LimitResult& r) {
   lp["nonzeros"] = r.nonzeros;
   lp["iterations"] = r.iterations;
   lp["platen_friction"] = r.platen_friction;
+  lp["broken_friction"] = r.broken_friction;
   doc["lp"] = std::move(lp);
   Ordered m;
   m["opening_points"] = r.opening_points;
@@ -93,6 +94,7 @@ LimitResult limit_result_from_json_text(const std::string& text, const std::stri
   r.nonzeros = static_cast<int>(lp.integer("nonzeros"));
   r.iterations = static_cast<int>(lp.integer("iterations"));
   r.platen_friction = lp.non_negative("platen_friction");
+  r.broken_friction = lp.has("broken_friction") && lp.boolean("broken_friction");
   const Object m = root.object("mechanism");
   r.opening_points = static_cast<int>(m.integer("opening_points"));
   r.sliding_points = static_cast<int>(m.integer("sliding_points"));

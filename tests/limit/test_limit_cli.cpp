@@ -2,10 +2,12 @@
 // against the limit load of the contacts it recorded at Fc and of the initial contacts, and the
 // bad-input contract (exit 2, one line, nothing written).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <nlohmann/json.hpp>
@@ -24,12 +26,24 @@ using testing::one_line;
 using testing::ProcessOutcome;
 using testing::run_process;
 
+// Per process: ctest runs the tests of this file in parallel, each making its own test run.
 fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / "cellbreak_limit_cli" / name;
+  const fs::path dir =
+      fs::temp_directory_path() / ("cellbreak_limit_cli_" + std::to_string(::getpid())) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
 }
+
+// The process's scratch directory goes at the end unless a test failed (then it is evidence).
+class ScratchCleanup : public ::testing::Environment {
+ public:
+  void TearDown() override {
+    if (!::testing::UnitTest::GetInstance()->Failed()) fs::remove_all(scratch("x").parent_path());
+  }
+};
+[[maybe_unused]] const auto* const kCleanup = ::testing::AddGlobalTestEnvironment(
+    std::make_unique<ScratchCleanup>().release());  // gtest owns it
 
 ProcessOutcome cellbreak(std::vector<std::string> args, const fs::path& dir,
                          double timeout = 120.0) {
@@ -68,6 +82,9 @@ const TestRun& test_run() {
 // allow CLP's feasibility tolerance, 1e-9 of Cn d.
 constexpr double kLimitWithDemContacts = 1.4379779337;  // sigma_c / Cn
 constexpr double kLimitWithInitialContacts = 1.2176265508;
+// With the broken state's friction joined in (--bond-states intact-or-broken): the two paths
+// measured 2.6722663354 and 2.6722663357 (the interior point stops at its gap).
+constexpr double kLimitAnyStateWithInitialContacts = 2.6722663356;
 
 struct LimitOfRun {
   meshes::Result dem;
@@ -146,6 +163,26 @@ TEST(LimitCli, DemConvergesToTheLimitLoadAsTheEquilibriumWindowCloses) {
   EXPECT_LE(ratio, 1.005);
 }
 
+// The bound whatever breaks: each bond point may also be a broken Coulomb contact (mu 0.4 of
+// the default material). On the test disk it stays finite and is far above the intact limit
+// (measured 2.67227 against 1.21763 with the two initial contacts).
+TEST(LimitCli, BondStatesIntactOrBrokenBoundsTheIntactLimitFromAbove) {
+  ASSERT_FALSE(cellbreak_executable().empty());
+  const TestRun& run = test_run();
+  const fs::path any = run.dir / "limit_any_state";
+  const ProcessOutcome o =
+      cellbreak({"limit", run.sample, "--bond-states", "intact-or-broken", "-o", any}, run.dir);
+  ASSERT_EQ(o.exit_code, 0) << o.err;
+  const meshes::LimitResult r = meshes::read_limit_result(any / "result.json");
+  EXPECT_TRUE(r.broken_friction);
+  ASSERT_EQ(r.status, "optimal");
+  std::printf("[ figures  ] intact-or-broken limit sigma_c/Cn %.5f (intact %.5f)\n",
+              r.sigma_c_over_cn, kLimitWithInitialContacts);
+  EXPECT_GT(r.sigma_c_over_cn, kLimitWithInitialContacts);
+  EXPECT_NEAR(r.sigma_c_over_cn, kLimitAnyStateWithInitialContacts, 1e-6);
+  EXPECT_NEAR(r.dissipation / r.force, 1.0, 1e-6);
+}
+
 TEST(LimitCli, BadInputIsOneLineAndExitTwo) {
   ASSERT_FALSE(cellbreak_executable().empty());
   const TestRun& run = test_run();
@@ -185,13 +222,14 @@ TEST(LimitCli, BadInputIsOneLineAndExitTwo) {
            {{"limit", p_one, "-o", dir / "o6"}, "bond"},
            {{"limit", run.sample, "--contact-gap", "-1", "-o", dir / "o4"}, "--contact-gap"},
            {{"limit", run.sample, "--contacts", run.dem, "--contact-gap", "1e-6", "-o", dir / "o5"},
-            "--contact"}}) {
+            "--contact"},
+           {{"limit", run.sample, "--bond-states", "broken", "-o", dir / "o7"}, "--bond-states"}}) {
     const ProcessOutcome o = cellbreak(args, dir);
     EXPECT_EQ(o.exit_code, 2) << what << ": " << o.err;
     EXPECT_TRUE(one_line(o.err)) << o.err;
     EXPECT_NE(o.err.find(what), std::string::npos) << o.err;
   }
-  for (const char* out : {"o1", "o2", "o3", "o4", "o5", "o6"})
+  for (const char* out : {"o1", "o2", "o3", "o4", "o5", "o6", "o7"})
     EXPECT_FALSE(fs::exists(dir / out)) << out;
 }
 

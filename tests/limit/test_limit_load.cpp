@@ -108,6 +108,52 @@ TEST(LimitLoad, OneBondShearedWithoutMomentCarriesCtTimesItsLength) {
   EXPECT_NEAR(dissipation(s) / s.load, 1.0, kExact);
 }
 
+// The bond pressed and sheared at once: on cell 1 the load (-k, 1) per unit factor at the bond's
+// middle (compression k, shear 1). Intact plateau caps: the shear cap alone, Ct l, whatever k.
+// With the broken state's friction joined in, each point carries |f_t| <= Ct l/2 + mu (f_n + Cn
+// l/2), so lambda = Ct l + mu (k lambda + Cn l): lambda = (Ct + mu Cn) l / (1 - mu k), unbounded
+// from mu k = 1 (friction locks).
+LimitSolution pressed_and_sheared(double k, const meshes::Material& m, bool broken_friction) {
+  const double side = 5e-3;
+  meshes::Sample s = testing::strip_sample({side, side}, side);
+  s.material = m;
+  LimitProblem p;
+  p.platen_load = false;
+  p.broken_friction = broken_friction;
+  p.cell_loads = {{1, {0.0, 0.0}, -k, 1.0, 0.0}, {0, {0.0, 0.0}, k, -1.0, 0.0}};
+  return solve_both(s, p, "pressed and sheared");
+}
+
+TEST(LimitLoad, BrokenFrictionJoinsTheCoulombConeToTheIntactCaps) {
+  const double side = 5e-3;
+  meshes::Material m = plateau_material(0.5);
+  m.mu = 0.4;
+  for (const double k : {0.0, 1.0, 2.0}) {
+    const LimitSolution intact = pressed_and_sheared(k, m, false);
+    ASSERT_EQ(intact.status, LimitStatus::kOptimal);
+    EXPECT_NEAR(intact.load / (m.ct * side), 1.0, kExact) << k;
+    const LimitSolution any = pressed_and_sheared(k, m, true);
+    ASSERT_EQ(any.status, LimitStatus::kOptimal);
+    EXPECT_NEAR(any.load / ((m.ct + m.mu * m.cn) * side / (1.0 - m.mu * k)), 1.0, kExact) << k;
+    EXPECT_NEAR(dissipation(any) / any.load, 1.0, kExact) << k;
+  }
+  EXPECT_EQ(pressed_and_sheared(1.0 / m.mu + 0.5, m, true).status, LimitStatus::kUnbounded);
+  // mohr-brittle (cone of slope s = Ct/Cn from the tensile cap): with mu > s the broken cone
+  // widens it to slope mu from the same apex, lambda = mu Cn l / (1 - mu k); with mu <= s it
+  // lies inside and changes nothing.
+  m.law = "mohr-brittle";
+  m.ct = 0.2 * m.cn;
+  const double k = 1.0;
+  const LimitSolution intact = pressed_and_sheared(k, m, false);
+  ASSERT_EQ(intact.status, LimitStatus::kOptimal);
+  EXPECT_NEAR(intact.load / (0.2 * m.cn * side / (1.0 - 0.2 * k)), 1.0, kExact);
+  const LimitSolution any = pressed_and_sheared(k, m, true);
+  ASSERT_EQ(any.status, LimitStatus::kOptimal);
+  EXPECT_NEAR(any.load / (m.mu * m.cn * side / (1.0 - m.mu * k)), 1.0, kExact);
+  m.mu = 0.1;
+  EXPECT_NEAR(pressed_and_sheared(k, m, true).load / intact.load, 1.0, kExact);
+}
+
 // Rungs 1 and 2: the column of three squares, end cells loaded at their centroids.
 LimitSolution column(double side, const meshes::Material& m, bool shear) {
   const meshes::Sample s = testing::dem_column_sample(side, m);

@@ -39,6 +39,12 @@ struct LimitProblem {
   bool platen_load = true;             // the top platen carries the load factor (downwards, in N)
   std::vector<CellLoad> cell_loads;
   double platen_friction = 0.0;  // Coulomb at the platen contacts, >= 0
+  // Each bond point may also be in the broken state, a Coulomb contact with the material's mu:
+  // its admissible forces are the intact law's joined with the friction cone (their convex
+  // hull, the Minkowski sum of the two sets), so the load is an upper bound on what any
+  // rupture history can carry, where the intact caps alone are exact only for a run that
+  // breaks no bond before its limit (docs/limit.md, "Broken bonds").
+  bool broken_friction = false;
   LpAlgorithm algorithm = LpAlgorithm::kBarrier;
 };
 

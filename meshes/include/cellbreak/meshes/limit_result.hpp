@@ -43,6 +43,9 @@ struct LimitResult {
   int nonzeros = 0;
   int iterations = 0;
   double platen_friction = 0.0;
+  // The bond points may also carry the broken state's Coulomb friction (an upper bound on any
+  // rupture history); false: the intact law's caps (absent from older files: false).
+  bool broken_friction = false;
   // The collapse mechanism: points at a cap that move, split by their larger rate.
   int opening_points = 0;
   int sliding_points = 0;
