@@ -55,6 +55,11 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
     for (const auto& bond : result.bonds) r.bond_states.push_back(bond.state);
     r.limit = load_run_limit(dir, run_directory(root, job.run), r.analysis.sigma_yy_over_cn,
                              r.analysis.peak_found);
+    for (const auto& bond : result.bonds) {
+      if (bond.broke_at_load >= 0.0 && bond.broke_at_load <= result.peak.force) {
+        ++r.limit.bonds_broken_before_fc;
+      }
+    }
     r.ok = true;
   } catch (const std::exception& e) {
     r.error = e.what();

@@ -99,9 +99,14 @@ void add_limit_referee(CampaignSummary& s) {
     p.eta = r.job.run.eta;
     p.theta_deg = r.job.run.theta_deg;
     p.above[method] += 0;
+    p.above_after_rupture[method] += 0;
     if (r.limit.fc_over_limit > 1.0 + limit_excess_tolerance(method)) {
-      ++p.above[method];
-      above_runs[method].push_back(r.label);
+      if (r.limit.bonds_broken_before_fc > 0) {
+        ++p.above_after_rupture[method];
+      } else {
+        ++p.above[method];
+        above_runs[method].push_back(r.label);
+      }
     }
   }
   for (auto& [key, p] : points) {
@@ -128,7 +133,8 @@ void add_limit_referee(CampaignSummary& s) {
   }
   for (const std::string& method : s.spec.methods) {
     const int above = static_cast<int>(above_runs[method].size());
-    Verdict v = verdict(fmt::format("runs above their limit load by more than {:g} %",
+    Verdict v = verdict(fmt::format("runs that broke no bond before Fc above their limit load by "
+                                    "more than {:g} %",
                                     100.0 * limit_excess_tolerance(method)),
                         method, above, 0.0, 0.0);
     v.in_verdict = false;

@@ -175,7 +175,7 @@ std::string limit_referee_table(const CampaignSummary& s) {
   for (const std::string& m : s.spec.methods) {
     h += fmt::format(
         "<th>{0} Fc/F_limit (own contacts)</th><th>{0} Fc/F_limit (initial contacts)</th>"
-        "<th>{0} runs above (tolerance {1:g} %)</th>",
+        "<th>{0} runs above (tolerance {1:g} %; after bonds broke before Fc)</th>",
         m, 100.0 * limit_excess_tolerance(m));
   }
   h += "<th>farther from its limit load</th></tr>\n";
@@ -194,8 +194,9 @@ std::string limit_referee_table(const CampaignSummary& s) {
         h += "<td>&ndash;</td><td>&ndash;</td><td>&ndash;</td>";
         continue;
       }
-      h += fmt::format("<td>{}</td><td>{}</td><td>{}</td>", mean_std(own->second),
-                       mean_std(p.fc_over_initial_limit.at(m)), p.above.at(m));
+      h += fmt::format("<td>{}</td><td>{}</td><td>{}; {}</td>", mean_std(own->second),
+                       mean_std(p.fc_over_initial_limit.at(m)), p.above.at(m),
+                       p.above_after_rupture.at(m));
     }
     h += fmt::format("<td>{}</td></tr>\n", p.farther.empty() ? "&ndash;" : p.farther);
   }

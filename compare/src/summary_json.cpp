@@ -80,7 +80,8 @@ json to_json(const LoadedRun& r) {
                   {"initial_sigma_yy_over_cn", number_or_null(l.initial_sigma_yy_over_cn)},
                   {"initial_contacts", l.initial_contacts},
                   {"fc_over_limit", number_or_null(l.fc_over_limit)},
-                  {"fc_over_initial_limit", number_or_null(l.fc_over_initial_limit)}};
+                  {"fc_over_initial_limit", number_or_null(l.fc_over_initial_limit)},
+                  {"bonds_broken_before_fc", l.bonds_broken_before_fc}};
   }
   return j;
 }
@@ -101,7 +102,8 @@ json to_json(const LimitRefereePoint& p) {
   for (const auto& [method, stats] : p.fc_over_limit) {
     j[method] = {{"fc_over_limit", to_json(stats)},
                  {"fc_over_initial_limit", to_json(p.fc_over_initial_limit.at(method))},
-                 {"above", p.above.at(method)}};
+                 {"above", p.above.at(method)},
+                 {"above_after_rupture", p.above_after_rupture.at(method)}};
   }
   return j;
 }
@@ -110,7 +112,7 @@ json to_json(const LimitRefereePoint& p) {
 json limit_counts_json(const CampaignSummary& s) {
   json j = json::object();
   for (const std::string& method : s.spec.methods) {
-    int with_limit = 0, without_limit = 0, above = 0, unbounded = 0;
+    int with_limit = 0, without_limit = 0, above = 0, above_after_rupture = 0, unbounded = 0;
     for (const LoadedRun& r : s.runs) {
       if (r.job.method != method || !refereed(r, s.spec)) continue;
       with_limit += std::isfinite(r.limit.fc_over_limit) ? 1 : 0;
@@ -119,11 +121,15 @@ json limit_counts_json(const CampaignSummary& s) {
     }
     for (const LimitRefereePoint& p : s.limit_referee) {
       if (auto it = p.above.find(method); it != p.above.end()) above += it->second;
+      if (auto it = p.above_after_rupture.find(method); it != p.above_after_rupture.end()) {
+        above_after_rupture += it->second;
+      }
     }
     j[method] = {{"runs_with_limit", with_limit},
                  {"runs_without_limit", without_limit},
                  {"unbounded", unbounded},
                  {"above_limit", above},
+                 {"above_limit_after_rupture", above_after_rupture},
                  {"tolerance", limit_excess_tolerance(method)}};
   }
   return j;

@@ -84,7 +84,8 @@ TEST(LimitReferee, AMissingLimitSaysWhy) {
   EXPECT_TRUE(std::isnan(l.fc_over_initial_limit));
 }
 
-CampaignSummary referee_summary(double dem_ratio, double fem_ratio) {
+// `defect_broke`: bonds the 5 % run broke before its Fc.
+CampaignSummary referee_summary(double dem_ratio, double fem_ratio, int defect_broke = 0) {
   CampaignSummary s;
   s.spec.eta = {1};
   s.spec.theta_deg = {0, 90};
@@ -101,6 +102,7 @@ CampaignSummary referee_summary(double dem_ratio, double fem_ratio) {
     const bool defect =
         job.method == "dem" && job.run.theta_deg == 90 && job.run.configuration == 1;
     r.limit.fc_over_limit = defect ? 1.05 : (job.method == "dem" ? dem_ratio : fem_ratio);
+    if (defect) r.limit.bonds_broken_before_fc = defect_broke;
     r.limit.fc_over_initial_limit = 1.2;
     s.runs.push_back(r);
   }
@@ -139,6 +141,26 @@ TEST(LimitReferee, NamesTheMethodFartherFromItsLimitAndCountsTheRunsAbove) {
   EXPECT_EQ(j["counts"]["limit"]["dem"]["runs_with_limit"], 4);
   EXPECT_EQ(j["counts"]["limit"]["dem"]["above_limit"], 1);
   EXPECT_DOUBLE_EQ(j["counts"]["limit"]["dem"]["tolerance"].get<double>(), 0.03);
+}
+
+// The limit is exact only for a run that breaks no bond first (a broken bond's friction can carry
+// more than the caps): a run above it after bonds broke is listed apart and fails no check.
+TEST(LimitReferee, ARunAboveItsLimitAfterBondsBrokeIsListedApart) {
+  const CampaignSummary s = referee_summary(1.01, 0.9, 61);
+  const LimitRefereePoint& p90 = s.limit_referee[1];
+  EXPECT_EQ(p90.above.at("dem"), 0);
+  EXPECT_EQ(p90.above_after_rupture.at("dem"), 1);
+  EXPECT_EQ(p90.above_after_rupture.at("fem"), 0);
+  for (const Verdict& v : s.verdicts) {
+    if (v.check.find("above their limit load") != std::string::npos) {
+      EXPECT_TRUE(v.passed);
+    }
+  }
+  const nlohmann::json j = summary_to_json(s);
+  EXPECT_EQ(j["limit_referee"][1]["dem"]["above_after_rupture"], 1);
+  EXPECT_EQ(j["counts"]["limit"]["dem"]["above_limit"], 0);
+  EXPECT_EQ(j["counts"]["limit"]["dem"]["above_limit_after_rupture"], 1);
+  EXPECT_EQ(j["runs"].size(), s.runs.size());
 }
 
 TEST(LimitReferee, ADemCloserToItsLimitLeavesTheFemFarther) {

@@ -48,6 +48,10 @@ struct RunLimit {
   int initial_contacts = 0;
   double fc_over_limit = kMissing;  // the run's Fc over its own limit load (runs with a failure)
   double fc_over_initial_limit = kMissing;
+  // Bonds the run broke up to its Fc (broke_at_load <= Fc): the limit is exact only for a run
+  // that breaks none first, since a broken bond's friction can carry more than the caps
+  // (docs/limit.md, "Broken bonds").
+  int bonds_broken_before_fc = 0;
 };
 
 // One job of the campaign as found on disk.
@@ -170,7 +174,10 @@ struct LimitRefereePoint {
   std::map<std::string, Stats> fc_over_limit;  // by method
   std::map<std::string, Stats> fc_over_initial_limit;
   std::map<std::string, int> above;  // runs above their own limit beyond the tolerance
-  std::string farther;               // "dem", "fem", or "" when a method has no ratio
+  // Of those, the runs that broke bonds before their Fc: above a limit that does not apply to
+  // them, listed apart and not counted against the method.
+  std::map<std::string, int> above_after_rupture;
+  std::string farther;  // "dem", "fem", or "" when a method has no ratio
 };
 
 struct ThetaCDifference {
