@@ -177,55 +177,6 @@ PlotFigure strength_ratio_figure(const CampaignSummary& s) {
   return f;
 }
 
-// The headline: FEM/DEM against E/Cn (log axis), one line per (eta, theta), and each limit
-// E/Cn -> inf drawn with its uncertainty at 10 x the stiffest E/Cn (infinity has no place
-// on a log axis).
-PlotFigure ratio_limit_figure(const CampaignSummary& s) {
-  PlotFigure f{"strength_ratio_vs_young_over_cn",
-               "FEM/DEM ratio; limit E/Cn -> inf +- u at 10 x max E/Cn",
-               "E/Cn (log)",
-               "sigma_yy(FEM) / sigma_yy(DEM)",
-               true,
-               {}};
-  double stiffest = 0, softest = 1e300;
-  for (double v : s.spec.fem_young_over_cn) {
-    stiffest = std::max(stiffest, v);
-    softest = std::min(softest, v);
-  }
-  const double at_infinity = 10 * stiffest;
-  for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
-    const std::string label = fmt::format("eta {} theta {}", l.eta, l.theta_deg);
-    // gnuplot joins the points in the order given: in stiffness order.
-    std::vector<std::pair<double, double>> points;
-    for (const SweepPoint& p : s.fem_sweep) {
-      if (p.eta == l.eta && p.theta_deg == l.theta_deg)
-        points.push_back({p.young_over_cn, p.ratio});
-    }
-    std::sort(points.begin(), points.end());
-    PlotSeries line{label, "linespoints", {}, {}, {}, {}, {}};
-    for (const auto& [x, y] : points) {
-      line.x.push_back(x);
-      line.y.push_back(y);
-    }
-    f.series.push_back(line);
-    if (!l.fit.has_limit()) continue;
-    const double u = l.fit.has_uncertainty() ? l.fit.uncertainty : 0.0;
-    f.series.push_back({label + " limit",
-                        "yrange",
-                        {at_infinity},
-                        {l.fit.limit},
-                        {},
-                        {l.fit.limit - u},
-                        {l.fit.limit + u}});
-  }
-  const double t = s.spec.tolerances.strength_ratio;
-  f.series.push_back(
-      {"1 + tolerance", "lines", {softest, at_infinity}, {1 + t, 1 + t}, {}, {}, {}});
-  f.series.push_back(
-      {"1 - tolerance", "lines", {softest, at_infinity}, {1 - t, 1 - t}, {}, {}, {}});
-  return f;
-}
-
 // The referee: each method's Fc over the limit load of its own platen contacts against theta
 // (mean +- std over configurations), per eta; 1 and each method's tolerance above it.
 PlotFigure limit_ratio_figure(const CampaignSummary& s) {
@@ -354,6 +305,62 @@ void add_per_theta_figures(const CampaignSummary& s, std::vector<PlotFigure>& fi
 }
 
 }  // namespace
+
+// The headline: FEM/DEM against E/Cn (log axis), one line per (eta, theta). With rigid grains
+// (fem_rigid) each line ends on its rigid-grain point, E/Cn = inf drawn at 10 x the stiffest
+// E/Cn (infinity has no place on a log axis), with the DEM at 1; otherwise each limit of the fit
+// E/Cn -> inf is drawn there with its uncertainty.
+PlotFigure ratio_limit_figure(const CampaignSummary& s) {
+  const bool rigid = !s.fem_rigid.empty();
+  PlotFigure f{"strength_ratio_vs_young_over_cn",
+               rigid ? "FEM/DEM ratio against E/Cn; rigid grains (E/Cn = inf) at 10 x max E/Cn"
+                     : "FEM/DEM ratio; limit E/Cn -> inf +- u at 10 x max E/Cn",
+               "E/Cn (log)",
+               "sigma_yy(FEM) / sigma_yy(DEM)",
+               true,
+               {}};
+  double stiffest = 0, softest = 1e300;
+  for (double v : s.spec.fem_young_over_cn) {
+    stiffest = std::max(stiffest, v);
+    softest = std::min(softest, v);
+  }
+  const double at_infinity = 10 * stiffest;
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
+    const std::string label = fmt::format("eta {} theta {}", l.eta, l.theta_deg);
+    // gnuplot joins the points in the order given: in stiffness order.
+    std::vector<std::pair<double, double>> points;
+    for (const SweepPoint& p : s.fem_sweep) {
+      if (p.eta == l.eta && p.theta_deg == l.theta_deg)
+        points.push_back({p.young_over_cn, p.ratio});
+    }
+    std::sort(points.begin(), points.end());
+    for (const SweepPoint& p : s.fem_rigid) {
+      if (p.eta == l.eta && p.theta_deg == l.theta_deg) points.push_back({at_infinity, p.ratio});
+    }
+    PlotSeries line{label, "linespoints", {}, {}, {}, {}, {}};
+    for (const auto& [x, y] : points) {
+      line.x.push_back(x);
+      line.y.push_back(y);
+    }
+    f.series.push_back(line);
+    if (rigid || !l.fit.has_limit()) continue;
+    const double u = l.fit.has_uncertainty() ? l.fit.uncertainty : 0.0;
+    f.series.push_back({label + " limit",
+                        "yrange",
+                        {at_infinity},
+                        {l.fit.limit},
+                        {},
+                        {l.fit.limit - u},
+                        {l.fit.limit + u}});
+  }
+  const double t = s.spec.tolerances.strength_ratio;
+  if (rigid) f.series.push_back({"DEM", "lines", {softest, at_infinity}, {1, 1}, {}, {}, {}});
+  f.series.push_back(
+      {"1 + tolerance", "lines", {softest, at_infinity}, {1 + t, 1 + t}, {}, {}, {}});
+  f.series.push_back(
+      {"1 - tolerance", "lines", {softest, at_infinity}, {1 - t, 1 - t}, {}, {}, {}});
+  return f;
+}
 
 std::vector<PlotFigure> report_figures(const CampaignSummary& s) {
   std::vector<PlotFigure> figs;

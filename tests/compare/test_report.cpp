@@ -336,3 +336,51 @@ TEST_F(Report, RendersInHeadlessChromium) {
 
 }  // namespace
 }  // namespace cellbreak::compare
+
+namespace cellbreak::compare {
+namespace {
+
+// The headline figure with rigid grains: each (eta, theta) line runs through the sweep in
+// stiffness order and ends on its rigid-grain point at 10 x the stiffest E/Cn, beside the DEM at
+// 1; the fitted limit is not drawn (the rigid grains are the limit).
+TEST(HeadlineFigure, TheSweepApproachesTheRigidGrainPointAtTheRightEdge) {
+  CampaignSummary s;
+  s.spec.fem_young_over_cn = {5e4, 5e3};
+  s.spec.tolerances.strength_ratio = 0.04;
+  StrengthRatioLimit l;
+  l.eta = 3;
+  l.theta_deg = 60;
+  l.fit.limit = 0.95;
+  l.fit.points = 2;
+  s.strength_ratio_limit = {l};
+  SweepPoint soft, stiff, rigid;
+  soft.eta = stiff.eta = rigid.eta = 3;
+  soft.theta_deg = stiff.theta_deg = rigid.theta_deg = 60;
+  soft.young_over_cn = 5e3;
+  soft.ratio = 0.7;
+  stiff.young_over_cn = 5e4;
+  stiff.ratio = 0.9;
+  rigid.ratio = 0.99;
+  s.fem_sweep = {stiff, soft};
+  s.fem_rigid = {rigid};
+  const PlotFigure f = ratio_limit_figure(s);
+  EXPECT_TRUE(f.log_x);
+  ASSERT_EQ(f.series.size(), 4u);  // the line, the DEM, the two tolerance lines
+  const PlotSeries& line = f.series[0];
+  EXPECT_EQ(line.title, "eta 3 theta 60");
+  EXPECT_EQ(line.x, (std::vector<double>{5e3, 5e4, 5e5}));
+  EXPECT_EQ(line.y, (std::vector<double>{0.7, 0.9, 0.99}));
+  EXPECT_EQ(f.series[1].title, "DEM");
+  EXPECT_EQ(f.series[1].y, (std::vector<double>{1, 1}));
+  EXPECT_EQ(f.series[2].y.front(), 1.04);
+  // Without rigid grains: the fitted limit at the right edge instead.
+  s.fem_rigid.clear();
+  const PlotFigure g = ratio_limit_figure(s);
+  ASSERT_EQ(g.series.size(), 4u);  // the line, its limit, the two tolerance lines
+  EXPECT_EQ(g.series[0].x, (std::vector<double>{5e3, 5e4}));
+  EXPECT_EQ(g.series[1].style, "yrange");
+  EXPECT_EQ(g.series[1].x, (std::vector<double>{5e5}));
+}
+
+}  // namespace
+}  // namespace cellbreak::compare

@@ -15,6 +15,11 @@ namespace cellbreak::compare {
 
 std::vector<PlotFigure> report_figures(const CampaignSummary& summary);
 
+// The headline figure of a campaign with an E/Cn sweep: FEM/DEM against E/Cn on a log axis,
+// one line per (eta, theta) ending on its rigid-grain point (fem_rigid) at 10 x the stiffest
+// E/Cn beside the DEM at 1, or on the sweep's fitted limit there.
+PlotFigure ratio_limit_figure(const CampaignSummary& summary);
+
 // The names of report_figures(summary), in order.
 std::vector<std::string> report_figure_names(const CampaignSummary& summary);
 
