@@ -77,6 +77,10 @@ void add_fem_command(CLI::App& app, int& status) {
                   "Grains: elastic (plane stress, E of the sample) or rigid (a rigid motion each: "
                   "the limit E/Cn -> infinity)")
       ->capture_default_str();
+  cmd->add_option("--rigid-assembly", p.rigid_assembly,
+                  "Rigid grains: reduced (the terms assembled on the grains' unknowns) or "
+                  "projected (in the full dof space, then projected: the reference)")
+      ->capture_default_str();
   add_quantity(cmd, "--interface-stiffness", p.interface_stiffness,
                "Interface penalty K in Pa/m (0: alpha E / dcl with elastic grains, 1e4 Cn^2/Gc "
                "with rigid grains)",

@@ -20,6 +20,9 @@ add_library(cellbreak_fem
   src/platen_contact.cpp
   src/linear_system.cpp
   src/rigid_grains.cpp
+  src/rigid_points.cpp
+  src/reduced_system.cpp
+  src/sparse_lu.cpp
   src/root_solver.cpp
   src/solution_output.cpp
   src/cohesive_model.cpp
@@ -38,6 +41,11 @@ target_compile_definitions(cellbreak_fem PRIVATE ${DEAL_II_USER_DEFINITIONS})
 target_link_libraries(cellbreak_fem
   PUBLIC cellbreak_fem_parameters cellbreak_meshes nlohmann_json::nlohmann_json
   PRIVATE ${DEAL_II_LIBRARIES_RELEASE} fmt::fmt)
+# KLU (SuiteSparse, beside the UMFPACK deal.II links) for the rigid grains' reduced tangent.
+find_path(CELLBREAK_KLU_INCLUDE klu.h PATH_SUFFIXES suitesparse REQUIRED)
+find_library(CELLBREAK_KLU_LIBRARY klu REQUIRED)
+target_include_directories(cellbreak_fem SYSTEM PRIVATE ${CELLBREAK_KLU_INCLUDE})
+target_link_libraries(cellbreak_fem PRIVATE ${CELLBREAK_KLU_LIBRARY})
 set_target_properties(cellbreak_fem PROPERTIES POSITION_INDEPENDENT_CODE ON)
 cellbreak_warnings(cellbreak_fem)
 

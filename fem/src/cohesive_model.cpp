@@ -57,8 +57,12 @@ CohesiveModel::Impl::Impl(const ModelSetup& setup)
   grid.stiffness = grid_quantum(rigid ? modulus : parameters.alpha * material.young);
   grounding = 1e-9 * modulus;
   if (rigid) {
-    rigid_grains = std::make_unique<RigidGrains>(discretisation, setup.cell_size);
-    system.use_rigid_grains(rigid_grains.get());
+    rigid_grains =
+        std::make_unique<RigidGrains>(discretisation, setup.cell_size, system.dof_order());
+    if (setup.parameters.rigid_assembly == "reduced")
+      reduced = std::make_unique<ReducedSystem>(*rigid_grains, comm);
+    else
+      system.use_rigid_grains(rigid_grains.get());
   }
   strength = setup.force_strength > 0.0 ? setup.force_strength : material.cn;
   force_scale = strength * setup.cell_size;
@@ -78,9 +82,18 @@ void CohesiveModel::Impl::setup_system(const ModelSetup& setup) {
   platens = std::make_unique<PlatenContact>(std::move(boundaries.outer),
                                             std::move(boundaries.outer_weight), extremes.top,
                                             extremes.bottom, law.stiffness, symmetric_tangent);
+  if (reduced) {
+    rigid_interface = rigid_interface_points(discretisation, *rigid_grains, interfaces->pairs());
+    rigid_platen = rigid_platen_points(discretisation, *rigid_grains, platens->faces());
+  }
   u.reinit(discretisation.dof_handler.n_dofs());
   u_committed.reinit(discretisation.dof_handler.n_dofs());
+  rebuild_system();
+}
+
+void CohesiveModel::Impl::rebuild_system() {
   system.rebuild(interfaces->pairs());
+  if (reduced) reduced->rebuild(interfaces->pairs(), system.constraints());
 }
 
 // With reuse the tangent is assembled whole once (and after a rebuild), then only updated
@@ -90,23 +103,45 @@ void CohesiveModel::Impl::assemble_system(bool with_matrix) {
   using Tangent = LinearSystem::Tangent;
   const auto start = Clock::now();
   grid.force = grid_quantum(force_scale);
-  system.begin_assembly(!with_matrix ? Tangent::kKeep : reuse ? Tangent::kUpdate : Tangent::kFull);
+  const Tangent mode = !with_matrix ? Tangent::kKeep : reuse ? Tangent::kUpdate : Tangent::kFull;
   const double ratio = last_step_size > 0.0 ? step_size / last_step_size : 0.0;
-  if (!rigid) bulk.assemble(discretisation, u, grid, system);
-  interfaces->assemble(discretisation, u, ratio, grid, system);
-  if (platen_loading) platens->assemble(discretisation, u, lambda, ratio, implex, grid, system);
-  system.finish_assembly(on_grid(grounding, grid.stiffness));
+  if (reduced) {
+    assemble_reduced(mode, ratio);
+  } else {
+    system.begin_assembly(mode);
+    if (!rigid) bulk.assemble(discretisation, u, grid, system);
+    interfaces->assemble(discretisation, u, ratio, grid, system);
+    if (platen_loading) platens->assemble(discretisation, u, lambda, ratio, implex, grid, system);
+    system.finish_assembly(on_grid(grounding, grid.stiffness));
+    statistics.tangent_assemblies = system.full_assemblies();
+    statistics.tangent_updates = system.tangent_updates();
+  }
   ++statistics.residual_assemblies;
-  statistics.tangent_assemblies = system.full_assemblies();
-  statistics.tangent_updates = system.tangent_updates();
   statistics.assembly_seconds += seconds_since(start);
+}
+
+// Rigid grains' reduced path: the same terms on the grains' unknowns, taken from u (which is
+// P x, or a held grain's translation).
+void CohesiveModel::Impl::assemble_reduced(LinearSystem::Tangent mode, double ratio) {
+  const std::vector<double> x = restrict_to_grains(*rigid_grains, u, system.dof_order());
+  reduced->begin_assembly(mode);
+  interfaces->assemble(rigid_interface, x, ratio, grid, *reduced);
+  if (platen_loading) platens->assemble(rigid_platen, x, lambda, ratio, implex, grid, *reduced);
+  reduced->finish_assembly(on_grid(grounding, grid.stiffness), grid.stiffness);
+  statistics.tangent_assemblies = reduced->full_assemblies();
+  statistics.tangent_updates = reduced->tangent_updates();
 }
 
 void CohesiveModel::Impl::solve(const Vector<double>& rhs, Vector<double>& solution) {
   const auto start = Clock::now();
-  statistics.linear_iterations += system.solve(rhs, solution, modulus);
+  if (reduced) {
+    statistics.linear_iterations += reduced->solve(rhs, solution, modulus);
+    statistics.factorizations = reduced->factorizations();
+  } else {
+    statistics.linear_iterations += system.solve(rhs, solution, modulus);
+    statistics.factorizations = system.factorizations();
+  }
   ++statistics.linear_solves;
-  statistics.factorizations = system.factorizations();
   statistics.solve_seconds += seconds_since(start);
 }
 
@@ -135,10 +170,10 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max
   const auto left = extremes.left_dof, right = extremes.right_dof;
   for (int it = 0; it < 4 * parameters.max_newton; ++it) {
     assemble_system(true);
-    report.residual = system.residual_norm();
+    report.residual = residual_norm();
     report.iterations = solves;
     if (!std::isfinite(report.residual)) {
-      system.invalidate_tangent();  // it may hold non-finite entries: assemble it whole next
+      invalidate_tangent();  // it may hold non-finite entries: assemble it whole next
       return report;
     }
     const double gap = lateral ? u[right] - u[left] + control_weight * lambda - expansion : 0.0;
@@ -158,12 +193,12 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max
     previous = report.residual;
     halvings = 0;
     fraction = 1.0;
-    Vector<double> rhs(system.residual());
+    Vector<double> rhs(residual());
     rhs *= -1.0;
     solve(rhs, step);
     step_lambda = 0.0;
     if (lateral) {
-      solve(system.residual_lambda(), b);
+      solve(residual_lambda(), b);
       const double cb = b[right] - b[left] - control_weight;
       if (cb == 0.0 || !std::isfinite(cb)) return report;
       step_lambda = (step[right] - step[left] + gap) / cb;
@@ -225,7 +260,7 @@ void CohesiveModel::use_platens(double friction) {
   m.system.constraints().clear();
   m.system.constraints().close();
   m.force_scale = m.strength * m.platens->height();
-  m.system.rebuild(m.interfaces->pairs());
+  m.rebuild_system();
 }
 
 void CohesiveModel::use_edges(double y_fixed, double y_driven, meshes::Vec2 direction) {
@@ -282,7 +317,7 @@ void CohesiveModel::use_edges(double y_fixed, double y_driven, meshes::Vec2 dire
     }
   }
   constraints.close();
-  m.system.rebuild(m.interfaces->pairs());
+  m.rebuild_system();
 }
 
 void CohesiveModel::set_edge_direction(meshes::Vec2 direction) {

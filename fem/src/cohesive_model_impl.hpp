@@ -20,7 +20,9 @@
 #include "interface_assembler.hpp"
 #include "linear_system.hpp"
 #include "platen_contact.hpp"
+#include "reduced_system.hpp"
 #include "rigid_grains.hpp"
+#include "rigid_points.hpp"
 
 namespace cellbreak::fem {
 
@@ -31,8 +33,24 @@ struct CohesiveModel::Impl {
   explicit Impl(const ModelSetup& setup);
 
   void setup_system(const ModelSetup& setup);
+  void rebuild_system();  // after the constraints changed
   void assemble_system(bool with_matrix);
+  void assemble_reduced(LinearSystem::Tangent mode, double ratio);
   void solve(const Vector<double>& rhs, Vector<double>& solution);
+  // The system Newton works on: the reduced one (rigid grains' reduced path) or the global.
+  const Vector<double>& residual() const {
+    return reduced ? reduced->residual() : system.residual();
+  }
+  const Vector<double>& residual_lambda() const {
+    return reduced ? reduced->residual_lambda() : system.residual_lambda();
+  }
+  double residual_norm() const {
+    return reduced ? reduced->residual_norm() : system.residual_norm();
+  }
+  void invalidate_tangent() {
+    system.invalidate_tangent();
+    if (reduced) reduced->invalidate_tangent();
+  }
   NewtonReport newton(bool lateral, double expansion, int max_solves, bool accept_start);
   NewtonReport load_step(bool lateral, double expansion);
   void apply_edge_values();
@@ -57,6 +75,11 @@ struct CohesiveModel::Impl {
 
   Discretisation discretisation;
   std::unique_ptr<RigidGrains> rigid_grains;
+  // Rigid grains' reduced path (--rigid-assembly reduced): the points in the grains' motions
+  // and the system on the grains' unknowns; null on the projected path and for elastic grains.
+  std::unique_ptr<ReducedSystem> reduced;
+  RigidInterfacePoints rigid_interface;
+  RigidPlatenPoints rigid_platen;
   BulkElasticity bulk;
   std::unique_ptr<InterfaceTerms> interfaces;
   std::unique_ptr<PlatenContact> platens;  // also holds the outer faces for edge loading

@@ -22,6 +22,8 @@ void validate(const FemParameters& p) {
   require(std::isfinite(p.alpha) && p.alpha >= 1.0, "--alpha must be >= 1");
   require(p.grains == "elastic" || p.grains == "rigid",
           "--grains must be elastic or rigid, got '" + p.grains + "'");
+  require(p.rigid_assembly == "reduced" || p.rigid_assembly == "projected",
+          "--rigid-assembly must be reduced or projected, got '" + p.rigid_assembly + "'");
   require(std::isfinite(p.interface_stiffness) && p.interface_stiffness >= 0.0 &&
               p.interface_stiffness <= 1e30,
           "--interface-stiffness must be in [0, 1e30] Pa/m (0: the default)");
@@ -69,6 +71,7 @@ nlohmann::json to_json(const FemParameters& p) {
       {"degree", p.degree},
       {"alpha", p.alpha},
       {"grains", p.grains},
+      {"rigid_assembly", p.rigid_assembly},
       {"interface_stiffness_setting", p.interface_stiffness},
       {"drop_fraction", p.drop_fraction},
       {"viscosity", p.viscosity},

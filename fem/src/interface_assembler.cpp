@@ -18,24 +18,15 @@ using namespace dealii;
 
 namespace {
 
-// The contribution of one point q (side 1's point q1) of a pair: traction and tangent of the
-// law in the local frame (n, t) turned into the global frame, against the jump's shape
-// functions B_i = (-N_i on side 0, N_i on side 1). The residual and the tangent are added
-// apart (a tangent update recomputes only the latter); each entry sums its points in the
-// same order either way.
+// The contribution of one point: traction and tangent of the law in the local frame (n, t)
+// turned into the global frame, against the jump's shape functions B_i for the pair's 2 n
+// unknowns (a kinematics below fills them). The residual and the tangent are added apart (a
+// tangent update recomputes only the latter); each entry sums its points in the same order
+// either way.
 struct PointContribution {
-  const FEFaceValues<2>& side0;
-  const FEFaceValues<2>& side1;
-  unsigned int n = 0;                         // dofs per cell
-  std::vector<std::array<double, 2>>& shape;  // 2 n jump shape values (x, y), workspace
+  unsigned int n = 0;                        // unknowns per side
+  std::vector<std::array<double, 2>> shape;  // 2 n jump shape values (x, y), workspace
 
-  void shapes(unsigned int q, unsigned int q1) {
-    for (unsigned int i = 0; i < n; ++i)
-      for (unsigned int c = 0; c < 2; ++c) {
-        shape[i][c] = -side0.shape_value_component(i, q, c);
-        shape[n + i][c] = side1.shape_value_component(i, q1, c);
-      }
-  }
   void add_residual(const InterfaceResponse& response, const Tensor<1, 2>& normal, double jxw,
                     Vector<double>& r) const {
     const double nx = normal[0], ny = normal[1];
@@ -63,6 +54,96 @@ struct PointContribution {
         k(i, j) += v * jxw;
       }
   }
+};
+
+// The full dof space through deal.II's face values (elastic grains; rigid grains' projected
+// path): the points' displacements from u, B_i = (-N_i on side 0, N_i on side 1).
+struct FaceValuesKinematics {
+  FaceValuesKinematics(const Discretisation& d, const Vector<double>& u_)
+      : u(u_),
+        n(d.fe.n_dofs_per_cell()),
+        side0(d.mapping, d.fe, d.face_quadrature, update_values),
+        side1(d.mapping, d.fe, d.face_quadrature, update_values),
+        values0(d.face_quadrature.size(), Vector<double>(2)),
+        values1(d.face_quadrature.size(), Vector<double>(2)),
+        dofs(n) {}
+  void reinit(const FacePair& pair, std::size_t /*p*/) {
+    side0.reinit(pair.cell0, pair.face0);
+    side1.reinit(pair.cell1, pair.face1);
+    side0.get_function_values(u, values0);
+    side1.get_function_values(u, values1);
+  }
+  void indices(const FacePair& pair, std::vector<types::global_dof_index>& both) {
+    pair.cell0->get_dof_indices(dofs);
+    std::copy(dofs.begin(), dofs.end(), both.begin());
+    pair.cell1->get_dof_indices(dofs);
+    std::copy(dofs.begin(), dofs.end(), both.begin() + n);
+  }
+  void shapes(std::size_t /*k*/, unsigned int q, unsigned int q1, PointContribution& point) const {
+    for (unsigned int i = 0; i < n; ++i)
+      for (unsigned int c = 0; c < 2; ++c) {
+        point.shape[i][c] = -side0.shape_value_component(i, q, c);
+        point.shape[n + i][c] = side1.shape_value_component(i, q1, c);
+      }
+  }
+
+  const Vector<double>& u;
+  const unsigned int n;
+  FEFaceValues<2> side0;
+  FEFaceValues<2> side1;
+  std::vector<Vector<double>> values0;
+  std::vector<Vector<double>> values1;
+  std::vector<types::global_dof_index> dofs;
+};
+
+// Rigid grains' reduced path: the points' displacements from the two grains' unknowns x, and
+// B = (-(1, 0), -(0, 1), -lever0 on side 0; (1, 0), (0, 1), lever1 on side 1), P^T of the
+// face values' B exactly.
+struct RigidKinematics {
+  RigidKinematics(const RigidInterfacePoints& points_, const std::vector<double>& x_,
+                  unsigned int nq_)
+      : points(points_),
+        x(x_),
+        nq(nq_),
+        values0(nq, Vector<double>(2)),
+        values1(nq, Vector<double>(2)) {}
+  void reinit(const FacePair& pair, std::size_t p) {
+    for (unsigned int q = 0; q < nq; ++q) {
+      const std::size_t k = p * nq + q;
+      const auto u0 = rigid_displacement(x, points.grain0[k], points.lever0[k]);
+      const auto u1 = rigid_displacement(x, points.grain1[k], points.lever1[k]);
+      auto& v1 = values1[pair.match[q]];
+      values0[q][0] = u0[0];
+      values0[q][1] = u0[1];
+      v1[0] = u1[0];
+      v1[1] = u1[1];
+    }
+  }
+  void indices(const FacePair& pair, std::vector<types::global_dof_index>& both) const {
+    const unsigned int g0 = pair.cell0->material_id(), g1 = pair.cell1->material_id();
+    for (unsigned int i = 0; i < 3; ++i) {
+      both[i] = 3 * g0 + i;
+      both[3 + i] = 3 * g1 + i;
+    }
+  }
+  void shapes(std::size_t k, unsigned int /*q*/, unsigned int /*q1*/,
+              PointContribution& point) const {
+    const Lever& l0 = points.lever0[k];
+    const Lever& l1 = points.lever1[k];
+    point.shape[0] = {-1.0, 0.0};
+    point.shape[1] = {0.0, -1.0};
+    point.shape[2] = {-l0[0], -l0[1]};
+    point.shape[3] = {1.0, 0.0};
+    point.shape[4] = {0.0, 1.0};
+    point.shape[5] = {l1[0], l1[1]};
+  }
+
+  const RigidInterfacePoints& points;
+  const std::vector<double>& x;
+  const unsigned int nq;
+  const unsigned int n = 3;
+  std::vector<Vector<double>> values0;
+  std::vector<Vector<double>> values1;
 };
 
 }  // namespace
@@ -123,33 +204,40 @@ void InterfaceTerms::set_implicit_intact(bool on) {
         !committed_[k].broken && !trial_[k].state.broken && trial_[k].state.w <= w1;
 }
 
+void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, double ratio,
+                              const AssemblyGrid& grid, LinearSystem& system) {
+  FaceValuesKinematics kinematics(d, u);
+  assemble_pairs(kinematics, ratio, grid, system);
+}
+
+void InterfaceTerms::assemble(const RigidInterfacePoints& rigid, const std::vector<double>& x,
+                              double ratio, const AssemblyGrid& grid, ReducedSystem& system) {
+  RigidKinematics kinematics(rigid, x, points_.per_pair);
+  assemble_pairs(kinematics, ratio, grid, system);
+}
+
 // Full tangent: every pair's local matrix. Update: only the pairs with a point whose tangent
 // differs from the one in the matrix add (new - old); both are on the grid, so the matrix
 // is then exactly the one a full assembly would give.
-void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, double ratio,
-                              const AssemblyGrid& grid, LinearSystem& system) {
-  const unsigned int n = d.fe.n_dofs_per_cell();
+template <typename Kinematics, typename System>
+void InterfaceTerms::assemble_pairs(Kinematics& kinematics, double ratio, const AssemblyGrid& grid,
+                                    System& system) {
+  const unsigned int n = kinematics.n;
   const unsigned int nq = points_.per_pair;
   const bool full = system.with_matrix();
   const bool update = system.updates_matrix();
-  FEFaceValues<2> side0(d.mapping, d.fe, d.face_quadrature, update_values);
-  FEFaceValues<2> side1(d.mapping, d.fe, d.face_quadrature, update_values);
-  std::vector<Vector<double>> values0(nq, Vector<double>(2));
-  std::vector<Vector<double>> values1(nq, Vector<double>(2));
-  std::vector<std::array<double, 2>> shape(2 * n);
-  std::vector<types::global_dof_index> dofs(n);
+  PointContribution point{n, std::vector<std::array<double, 2>>(2 * n)};
   std::vector<types::global_dof_index> both(2 * n);
   FullMatrix<double> pair_k(2 * n, 2 * n);
   FullMatrix<double> old_k(2 * n, 2 * n);
   Vector<double> pair_r(2 * n);
   std::vector<PointTangent> old(nq);
-  PointContribution point{side0, side1, n, shape};
   const auto pair_tangent = [&](std::size_t p, const PointTangent* tangents,
                                 FullMatrix<double>& k) {
     k = 0.0;
     for (unsigned int q = 0; q < nq; ++q) {
       const std::size_t i = p * nq + q;
-      point.shapes(q, pairs_[p].match[q]);
+      kinematics.shapes(i, q, pairs_[p].match[q], point);
       point.add_tangent(tangents[q], points_.normal[i], points_.weight[i], k);
     }
     round_to_grid(k, grid.stiffness);
@@ -157,11 +245,8 @@ void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, 
   bool any_change = false;
   for (std::size_t p = 0; p < pairs_.size(); ++p) {
     const auto& pair = pairs_[p];
-    side0.reinit(pair.cell0, pair.face0);
-    side1.reinit(pair.cell1, pair.face1);
-    side0.get_function_values(u, values0);
-    side1.get_function_values(u, values1);
-    evaluate_points(p, values0, values1, ratio);
+    kinematics.reinit(pair, p);
+    evaluate_points(p, kinematics.values0, kinematics.values1, ratio);
     bool changed = false;
     if (full || update)
       for (unsigned int q = 0; q < nq; ++q) {
@@ -176,16 +261,13 @@ void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, 
     pair_r = 0.0;
     for (unsigned int q = 0; q < nq; ++q) {
       const std::size_t k = p * nq + q;
-      point.shapes(q, pair.match[q]);
+      kinematics.shapes(k, q, pair.match[q], point);
       point.add_residual(trial_[k], points_.normal[k], points_.weight[k], pair_r);
       if (full) point.add_tangent(in_matrix_[k], points_.normal[k], points_.weight[k], pair_k);
     }
     round_to_grid(pair_r, grid.force);
     if (full) round_to_grid(pair_k, grid.stiffness);
-    pair.cell0->get_dof_indices(dofs);
-    std::copy(dofs.begin(), dofs.end(), both.begin());
-    pair.cell1->get_dof_indices(dofs);
-    std::copy(dofs.begin(), dofs.end(), both.begin() + n);
+    kinematics.indices(pair, both);
     system.add(pair_k, pair_r, both);
     if (update && changed) {
       pair_tangent(p, &in_matrix_[p * nq], pair_k);

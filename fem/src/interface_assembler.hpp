@@ -19,6 +19,8 @@
 #include "discretisation.hpp"
 #include "face_pairs.hpp"
 #include "linear_system.hpp"
+#include "reduced_system.hpp"
+#include "rigid_points.hpp"
 
 namespace cellbreak::fem {
 
@@ -57,6 +59,10 @@ class InterfaceTerms {
   // changed since the last assembly with a matrix add to it.
   void assemble(const Discretisation& d, const dealii::Vector<double>& u, double ratio,
                 const AssemblyGrid& grid, LinearSystem& system);
+  // Rigid grains, the reduced path: the same points, law and local terms on the grains'
+  // unknowns x (the points' grains and levers in `rigid`), 6 x 6 per pair.
+  void assemble(const RigidInterfacePoints& rigid, const std::vector<double>& x, double ratio,
+                const AssemblyGrid& grid, ReducedSystem& system);
   // Accepts the trial state; adds the step's viscous work (J) to `viscous`.
   void commit(double& viscous);
   void restore(const std::vector<InterfacePointState>& committed,
@@ -79,6 +85,12 @@ class InterfaceTerms {
   void evaluate_points(std::size_t p, const std::vector<dealii::Vector<double>>& side0,
                        const std::vector<dealii::Vector<double>>& side1, double ratio);
   PointTangent tangent_of(const InterfaceResponse& response) const;
+  // The one loop of both assemblies: Kinematics gives the points' displacements, the jump's
+  // shape functions and the unknowns' indices (interface_assembler.cpp), System is
+  // LinearSystem or ReducedSystem.
+  template <typename Kinematics, typename System>
+  void assemble_pairs(Kinematics& kinematics, double ratio, const AssemblyGrid& grid,
+                      System& system);
   template <typename GroupOf>
   std::vector<InterfaceTally> tally(std::size_t n_groups, GroupOf group_of) const;
 

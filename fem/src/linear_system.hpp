@@ -85,6 +85,8 @@ class LinearSystem {
   // Rigid grains: the norm of P^T r (the equilibrium of each grain's forces and moment).
   double residual_norm() const;
 
+  // The partition-independent dof order (root_solver.hpp).
+  const std::vector<dealii::types::global_dof_index>& dof_order() const { return dof_order_; }
   long full_assemblies() const { return full_assemblies_; }
   long tangent_updates() const { return tangent_updates_; }  // kUpdate assemblies with a change
   long factorizations() const { return solver_.factorizations(); }

@@ -83,6 +83,67 @@ bool platen_point(const PlatenLaw& law, int side, double gap, double ux,
   return true;
 }
 
+// The full dof space through deal.II's face values (elastic grains; rigid grains' projected
+// path): the points' displacements and heights, the shape functions N_i of the cell's dofs.
+struct FaceValuesKinematics {
+  FaceValuesKinematics(const Discretisation& d, const Vector<double>& u_)
+      : u(u_),
+        n(d.fe.n_dofs_per_cell()),
+        boundary(d.mapping, d.fe, d.face_quadrature, update_values | update_quadrature_points),
+        values(d.face_quadrature.size(), Vector<double>(2)),
+        dofs(n) {}
+  void reinit(const OuterFace& face, std::size_t /*f*/) {
+    boundary.reinit(face.cell, face.face);
+    boundary.get_function_values(u, values);
+  }
+  double height(unsigned int q) const { return boundary.quadrature_point(q)[1]; }
+  double shape(unsigned int i, unsigned int q, unsigned int c) const {
+    return boundary.shape_value_component(i, q, c);
+  }
+  const std::vector<types::global_dof_index>& indices(const OuterFace& face) {
+    face.cell->get_dof_indices(dofs);
+    return dofs;
+  }
+
+  const Vector<double>& u;
+  const unsigned int n;
+  FEFaceValues<2> boundary;
+  std::vector<Vector<double>> values;
+  std::vector<types::global_dof_index> dofs;
+};
+
+// Rigid grains' reduced path: the points' displacements from the grain's unknowns x, and the
+// shape functions (1, 0), (0, 1), lever of its three unknowns (P^T of the face values' N).
+struct RigidKinematics {
+  RigidKinematics(const RigidPlatenPoints& points_, const std::vector<double>& x_, unsigned int nq_)
+      : points(points_), x(x_), nq(nq_), values(nq, Vector<double>(2)), dofs(3) {}
+  void reinit(const OuterFace& /*face*/, std::size_t f) {
+    first = f * nq;
+    for (unsigned int q = 0; q < nq; ++q) {
+      const auto v = rigid_displacement(x, points.grain[first + q], points.lever[first + q]);
+      values[q][0] = v[0];
+      values[q][1] = v[1];
+    }
+  }
+  double height(unsigned int q) const { return points.height[first + q]; }
+  double shape(unsigned int i, unsigned int q, unsigned int c) const {
+    return i < 2 ? (i == c ? 1.0 : 0.0) : points.lever[first + q][c];
+  }
+  const std::vector<types::global_dof_index>& indices(const OuterFace& face) {
+    const unsigned int g = face.cell->material_id();
+    for (unsigned int i = 0; i < 3; ++i) dofs[i] = 3 * g + i;
+    return dofs;
+  }
+
+  const RigidPlatenPoints& points;
+  const std::vector<double>& x;
+  const unsigned int nq;
+  const unsigned int n = 3;
+  std::size_t first = 0;  // the face's first point
+  std::vector<Vector<double>> values;
+  std::vector<types::global_dof_index> dofs;
+};
+
 }  // namespace
 
 PlatenContact::PlatenContact(std::vector<OuterFace> outer, std::vector<double> weight, double top,
@@ -98,28 +159,38 @@ PlatenContact::PlatenContact(std::vector<OuterFace> outer, std::vector<double> w
       trial_(weight_.size()),
       in_matrix_(weight_.size()) {}
 
-// Full tangent: every face's local matrix. Update: only the faces with a point whose
-// derivatives differ from those in the matrix add (new - old), exact on the grid (see
-// InterfaceTerms::assemble).
 void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, double lambda,
                              double ratio, bool implex, const AssemblyGrid& grid,
                              LinearSystem& system) {
-  const unsigned int n = d.fe.n_dofs_per_cell();
-  const unsigned int nq = d.face_quadrature.size();
+  FaceValuesKinematics kinematics(d, u);
+  assemble_faces(kinematics, lambda, ratio, implex, grid, system);
+}
+
+void PlatenContact::assemble(const RigidPlatenPoints& rigid, const std::vector<double>& x,
+                             double lambda, double ratio, bool implex, const AssemblyGrid& grid,
+                             ReducedSystem& system) {
+  RigidKinematics kinematics(rigid, x, rigid.per_face);
+  assemble_faces(kinematics, lambda, ratio, implex, grid, system);
+}
+
+// Full tangent: every face's local matrix. Update: only the faces with a point whose
+// derivatives differ from those in the matrix add (new - old), exact on the grid (see
+// InterfaceTerms::assemble_pairs).
+template <typename Kinematics, typename System>
+void PlatenContact::assemble_faces(Kinematics& kinematics, double lambda, double ratio, bool implex,
+                                   const AssemblyGrid& grid, System& system) {
+  const unsigned int n = kinematics.n;
+  const unsigned int nq = static_cast<unsigned int>(kinematics.values.size());
   const bool full = system.with_matrix();
   const bool update = system.updates_matrix();
   const bool friction_implex = implex && ratio > 0.0;
   const PlatenLaw law{penalty_, friction_, symmetric_tangent_};
-  FEFaceValues<2> boundary(d.mapping, d.fe, d.face_quadrature,
-                           update_values | update_quadrature_points);
-  std::vector<Vector<double>> values(nq, Vector<double>(2));
-  std::vector<types::global_dof_index> dofs(n);
   Vector<double> face_r(n);
   Vector<double> face_rl(n);
   FullMatrix<double> face_k(n, n);
   FullMatrix<double> old_k(n, n);
   std::vector<PlatenTangent> old(nq);
-  // The face's tangent from its points' derivatives (boundary reinit'ed on face f).
+  // The face's tangent from its points' derivatives (kinematics reinit'ed on face f).
   const auto face_tangent = [&](std::size_t f, const PlatenTangent* tangents,
                                 FullMatrix<double>& k) {
     k = 0.0;
@@ -128,11 +199,11 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
       if (t == PlatenTangent{}) continue;  // carries nothing
       const double jxw = weight_[f * nq + q];
       for (unsigned int i = 0; i < n; ++i) {
-        const double nix = boundary.shape_value_component(i, q, 0);
-        const double niy = boundary.shape_value_component(i, q, 1);
+        const double nix = kinematics.shape(i, q, 0);
+        const double niy = kinematics.shape(i, q, 1);
         for (unsigned int j = 0; j < n; ++j) {
-          const double njx = boundary.shape_value_component(j, q, 0);
-          const double njy = boundary.shape_value_component(j, q, 1);
+          const double njx = kinematics.shape(j, q, 0);
+          const double njy = kinematics.shape(j, q, 1);
           k(i, j) -= (nix * (t[0] * njx + t[1] * njy) + niy * t[2] * njy) * jxw;
         }
       }
@@ -145,8 +216,8 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
   bool any_change = false;
   for (std::size_t f = 0; f < outer_.size(); ++f) {
     const auto& face = outer_[f];
-    boundary.reinit(face.cell, face.face);
-    boundary.get_function_values(u, values);
+    kinematics.reinit(face, f);
+    const auto& values = kinematics.values;
     const bool mine = face.cell->is_locally_owned();
     bool any = false;
     bool changed = false;
@@ -154,7 +225,7 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
     face_rl = 0.0;
     for (unsigned int q = 0; q < nq; ++q) {
       const std::size_t k = f * nq + q;
-      const double y = boundary.quadrature_point(q)[1] + values[q][1];
+      const double y = kinematics.height(q) + values[q][1];
       const double gap = face.platen > 0 ? top - y : y - bottom_;
       PlatenForce force;
       const bool carries = platen_point(law, face.platen, gap, values[q][0], committed_[k],
@@ -171,15 +242,15 @@ void PlatenContact::assemble(const Discretisation& d, const Vector<double>& u, d
       (face.platen > 0 ? top_force_ : bottom_force_) += point.pressure * jxw;
       if (!mine) continue;
       for (unsigned int i = 0; i < n; ++i) {
-        const double nix = boundary.shape_value_component(i, q, 0);
-        const double niy = boundary.shape_value_component(i, q, 1);
+        const double nix = kinematics.shape(i, q, 0);
+        const double niy = kinematics.shape(i, q, 1);
         face_r[i] -= (nix * point.shear + niy * force.fy) * jxw;
         face_rl[i] -= (nix * force.dfx_dl + niy * force.dfy_dl) * jxw;
       }
     }
     any_change = any_change || changed;
     if (!mine) continue;
-    face.cell->get_dof_indices(dofs);
+    const auto& dofs = kinematics.indices(face);
     if (any) {
       round_to_grid(face_r, grid.force);
       round_to_grid(face_rl, grid.stiffness);  // N per m of platen displacement

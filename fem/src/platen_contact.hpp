@@ -15,6 +15,8 @@
 #include "discretisation.hpp"
 #include "face_pairs.hpp"
 #include "linear_system.hpp"
+#include "reduced_system.hpp"
+#include "rigid_points.hpp"
 
 namespace cellbreak::fem {
 
@@ -44,6 +46,9 @@ class PlatenContact {
   // faces whose points' derivatives changed since the last assembly with a matrix.
   void assemble(const Discretisation& d, const dealii::Vector<double>& u, double lambda,
                 double ratio, bool implex, const AssemblyGrid& grid, LinearSystem& system);
+  // Rigid grains, the reduced path: the same points and law on the grains' unknowns x.
+  void assemble(const RigidPlatenPoints& rigid, const std::vector<double>& x, double lambda,
+                double ratio, bool implex, const AssemblyGrid& grid, ReducedSystem& system);
   std::array<double, 2> forces() const { return {top_force_, bottom_force_}; }  // N
   // Accepts the trial state; adds the step's frictional work (J) to `work`.
   void commit(double& work);
@@ -56,6 +61,11 @@ class PlatenContact {
   void restore_slips(const std::vector<double>& slips);
 
  private:
+  // The one loop of both assemblies (see InterfaceTerms::assemble_pairs).
+  template <typename Kinematics, typename System>
+  void assemble_faces(Kinematics& kinematics, double lambda, double ratio, bool implex,
+                      const AssemblyGrid& grid, System& system);
+
   std::vector<OuterFace> outer_;
   std::vector<double> weight_;  // JxW, face * n_face_points + q
   double top_ = 0.0;

@@ -12,7 +12,9 @@ using namespace dealii;
 
 // The reference point of a grain is the mean of its x-dof support points (any point gives
 // the same rigid motions; the mean keeps the levers of order one).
-RigidGrains::RigidGrains(const Discretisation& d, double length) {
+RigidGrains::RigidGrains(const Discretisation& d, double length_,
+                         const std::vector<types::global_dof_index>& order)
+    : length(length_) {
   const auto n = d.dof_handler.n_dofs();
   const auto& fe = d.fe;
   grain.assign(n, 0);
@@ -34,16 +36,24 @@ RigidGrains::RigidGrains(const Discretisation& d, double length) {
   }
   std::vector<Point<2>> sum(n_grains);
   std::vector<double> count(n_grains, 0.0);
-  for (types::global_dof_index k = 0; k < n; ++k)
+  for (const auto k : order)
     if (component[k] == 0) {
       sum[grain[k]] += where[k];
       count[grain[k]] += 1.0;
     }
-  for (unsigned int g = 0; g < n_grains; ++g)
+  centre.resize(n_grains);
+  for (unsigned int g = 0; g < n_grains; ++g) {
     if (count[g] == 0.0) throw std::logic_error("fem: a grain without nodes");
-  for (types::global_dof_index k = 0; k < n; ++k) {
-    const Point<2> c = sum[grain[k]] / count[grain[k]];
-    lever[k] = component[k] == 0 ? -(where[k][1] - c[1]) / length : (where[k][0] - c[0]) / length;
+    centre[g] = sum[g] / count[g];
+  }
+  for (types::global_dof_index k = 0; k < n; ++k)
+    lever[k] = lever_at(grain[k], where[k])[component[k]];
+  gram.assign(n_grains, std::array<double, 5>{});
+  for (const auto k : order) {
+    auto& s = gram[grain[k]];
+    s[component[k]] += 1.0;
+    s[2 + component[k]] += lever[k];
+    s[4] += lever[k] * lever[k];
   }
 }
 
@@ -60,6 +70,23 @@ std::vector<double> project(const RigidGrains& rigid, const Vector<double>& v,
 void expand(const RigidGrains& rigid, const std::vector<double>& x, Vector<double>& v) {
   for (types::global_dof_index d = 0; d < v.size(); ++d)
     v[d] = x[rigid.translation(d)] + rigid.lever[d] * x[rigid.rotation(d)];
+}
+
+std::vector<double> restrict_to_grains(const RigidGrains& rigid, const Vector<double>& u,
+                                       const std::vector<types::global_dof_index>& order) {
+  const unsigned int ng = rigid.n_grains;
+  const std::vector<double> b = project(rigid, u, order);
+  std::vector<double> x(3 * ng, 0.0);
+  for (unsigned int g = 0; g < ng; ++g) {
+    const auto [nx, ny, sx, sy, s2] = rigid.gram[g];
+    const double bx = b[3 * g], by = b[3 * g + 1], bt = b[3 * g + 2];
+    // Eliminate the translations: (s2 - sx^2/nx - sy^2/ny) theta = bt - sx bx/nx - sy by/ny.
+    const double theta = (bt - sx * bx / nx - sy * by / ny) / (s2 - sx * sx / nx - sy * sy / ny);
+    x[3 * g] = (bx - sx * theta) / nx;
+    x[3 * g + 1] = (by - sy * theta) / ny;
+    x[3 * g + 2] = theta;
+  }
+  return x;
 }
 
 }  // namespace cellbreak::fem

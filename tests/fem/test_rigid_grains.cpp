@@ -123,6 +123,43 @@ fs::path fresh_directory(const std::string& name) {
   return testing::fresh_directory("cellbreak_rigid_test_", name);
 }
 
+// The reduced path (the terms assembled on the grains' unknowns) against its reference, the
+// projected path (assembled in the full dof space through deal.II's face values, then
+// projected), on the test sample at n = 160 through the peak: the same curve to round-off
+// until the first rupture (measured: 1.4e-9 relative, the Newton tolerance's scale; the
+// first bond breaks at row 450, after the peak), the same steps, and the same peak
+// (measured: the same to every printed digit, 0 relative, at the same step).
+TEST(RigidGrains, ReducedPathFollowsTheProjectedReference) {
+  const fs::path dir = fresh_directory("reduced");
+  const auto& sample = testing::generated_sample(100, 1.0);
+  FemParameters p = rigid("implex-corrected");
+  p.steps_to_peak = 160;
+  const meshes::Result reduced = run_brazilian(sample, p, dir / "reduced", "generated");
+  p.rigid_assembly = "projected";
+  const meshes::Result projected = run_brazilian(sample, p, dir / "projected", "generated");
+  const auto a = cellbreak::testing::read_csv_rows(dir / "reduced" / "curve.csv");
+  const auto b = cellbreak::testing::read_csv_rows(dir / "projected" / "curve.csv");
+  ASSERT_EQ(a.size(), b.size());
+  double largest = 0.0;  // force, platen displacement, platen work before the first rupture
+  std::size_t intact = 0;
+  for (; intact < a.size() && a[intact][4] == 0.0 && b[intact][4] == 0.0; ++intact)
+    for (const std::size_t c : {1u, 2u, 6u})
+      if (b[intact][c] != 0.0)
+        largest = std::max(largest, std::abs(a[intact][c] / b[intact][c] - 1));
+  const double peak = reduced.peak.force / projected.peak.force - 1;
+  std::printf(
+      "[ figures  ] rigid grains, reduced vs projected: %zu rows before the first rupture "
+      "within %.2e, peak %+.2e (steps %d, %d)\n",
+      intact, largest, peak, reduced.peak.step, projected.peak.step);
+  EXPECT_GT(intact, 300u);  // measured 450
+  EXPECT_LT(largest, 1e-8);
+  EXPECT_EQ(reduced.peak.step, projected.peak.step);
+  EXPECT_LT(std::abs(peak), 1e-9);
+  EXPECT_EQ(reduced.solver_statistics.at("load_steps").get<int>(),
+            projected.solver_statistics.at("load_steps").get<int>());
+  EXPECT_EQ(reduced.solver_settings.at("rigid_assembly").get<std::string>(), "reduced");
+}
+
 // The projection and its solve are made on rank 0 in the canonical dof order, so 2 ranks
 // repeat the serial curve bit for bit (the first 120 load steps: the first yields and
 // ruptures, the corrector's cuts; the whole run is checked in docs/fem.md).

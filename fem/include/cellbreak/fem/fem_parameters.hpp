@@ -17,6 +17,9 @@ struct FemParameters {
   // "elastic" (every grain a plane-stress continuum) or "rigid" (every grain's displacement a
   // rigid motion: the E/Cn -> infinity member of the model; docs/fem.md "Rigid grains").
   std::string grains = "elastic";
+  // Rigid grains: "reduced" (the terms assembled on the grains' unknowns) or "projected" (in
+  // the full dof space, then projected: the reference the reduced path is tested against).
+  std::string rigid_assembly = "reduced";
   // Interface penalty K, Pa/m; 0: the default, alpha E / dcl for elastic grains and
   // 1e4 Cn^2 / Gc for rigid grains (the opening at the cap Cn/K is 1e-4 delta_c).
   double interface_stiffness = 0.0;
