@@ -8,6 +8,8 @@ packages=(
   cmake ninja-build g++ ccache pkg-config clang-format
   # FEM (pulls PETSc, Trilinos, p4est, OpenMPI, TBB)
   libdeal.ii-dev
+  # KLU, the rigid grains' reduced solve (deal.II pulls it too; named because fem/ links it)
+  libsuitesparse-dev
   # geometry, linear algebra, output, CLI, files, logging
   libcgal-dev libeigen3-dev libvtk9-dev libcli11-dev nlohmann-json3-dev
   libspdlog-dev libfmt-dev
