@@ -10,6 +10,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
@@ -117,7 +118,8 @@ std::string text_of(const fs::path& file) {
 }
 
 TEST(CohesiveModel, SolutionVtuHasFragmentIdsAndNoDate) {
-  const fs::path dir = fs::temp_directory_path() / "cellbreak_fem_test_vtu";
+  const fs::path dir =
+      fs::temp_directory_path() / ("cellbreak_fem_test_vtu_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   CohesiveModel model(two_grains());

@@ -10,6 +10,7 @@
 #include <string>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include "../meshes/generated_samples.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
@@ -31,7 +32,8 @@ std::string text_of(const fs::path& file) {
 // column, 17 significant digits) with and without reuse, the same Fc and Newton iterations.
 TEST(FactorizationReuse, RepeatsTheRunWithoutReuseBitForBitThroughThePeak) {
   const auto& sample = testing::generated_sample(100, 1.0);
-  const fs::path root = fs::temp_directory_path() / "cellbreak_fem_test_reuse";
+  const fs::path root =
+      fs::temp_directory_path() / ("cellbreak_fem_test_reuse_" + std::to_string(::getpid()));
   fs::remove_all(root);
   meshes::Result result[2];
   for (int on = 0; on < 2; ++on) {
@@ -73,6 +75,7 @@ TEST(FactorizationReuse, RepeatsTheRunWithoutReuseBitForBitThroughThePeak) {
   const long updates = s_on.at("tangent_updates").get<long>();
   EXPECT_EQ(s_on.at("tangent_assemblies").get<long>(), 1);
   EXPECT_LE(s_on.at("factorizations").get<long>(), updates + 1);
+  if (!HasFailure()) fs::remove_all(root);
   // Under IMPL-EX the matrix changes only when an interface point breaks open or closes
   // again, or a boundary point touches or leaves a platen (its friction spring follows a
   // step later); on this run that gives 0.574 factorisations per step (251 in 437), against

@@ -5,6 +5,7 @@
 // (Fc = 5/3 Ct d); each within 1 % of the hand value (the chord at 640 load steps to the
 // estimated peak: at the default 320 IMPL-EX's transient at first yield adds 1.2 %).
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -90,7 +91,8 @@ double last_force(const std::filesystem::path& curve) {
 TEST(LadderFem, DiamondCutByAChordFailsAtItsShearCap) {
   const meshes::Sample s = testing::diamond_chord_sample();
   const double hand = testing::diamond_chord_strength(s);  // 5/3 Ct d
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cellbreak_ladder_fem";
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("cellbreak_ladder_fem_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   FemParameters p;
   p.steps_to_peak = 640;
