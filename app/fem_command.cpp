@@ -31,6 +31,7 @@ constexpr QuantityRange kStepsToPeak{.lo = 2.0, .hi = 1e6, .integer = true};
 constexpr QuantityRange kStepGrowth{1.0, 10.0};
 constexpr QuantityRange kStepReject{1.0, 100.0};
 constexpr QuantityRange kImplexTolerance{0.0, 1e6};
+constexpr QuantityRange kIntegrationBound{.lo = 0.0, .hi = 1e6, .lo_open = true};
 constexpr QuantityRange kMaxSteps{.lo = 1.0, .hi = 1e7, .integer = true};
 constexpr QuantityRange kMaxCuts{.lo = 0.0, .hi = 40.0, .integer = true};
 constexpr QuantityRange kMaxNewton{.lo = 1.0, .hi = 1000.0, .integer = true};
@@ -119,6 +120,11 @@ void add_fem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--implex-tolerance", p.implex_tolerance,
                "IMPL-EX error per step (length-weighted) <= this times F_estimate/n (0: no bound)",
                kImplexTolerance)
+      ->capture_default_str();
+  add_quantity(cmd, "--integration-bound", p.integration_bound,
+               "Bound on the run's integration error (the law's defect relative to the force, "
+               "worst step up to the peak); above it the run says so",
+               kIntegrationBound)
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", p.max_steps, "Load-step budget", kMaxSteps)
       ->capture_default_str();

@@ -26,6 +26,7 @@ add_library(cellbreak_fem
   src/cohesive_model_state.cpp
   src/fem_runs.cpp
   src/step_control.cpp
+  src/integration_error.cpp
   src/brazilian_run.cpp
 )
 target_include_directories(cellbreak_fem PUBLIC include PRIVATE src)

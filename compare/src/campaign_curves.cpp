@@ -36,10 +36,11 @@ bool is_point_run(const LoadedRun& r, const std::string& method, double eta, dou
 }
 
 ThetaPoint theta_point(const std::vector<const RunAnalysis*>& failed, double theta,
-                       int without_failure) {
+                       int without_failure, int unconverged) {
   ThetaPoint p;
   p.theta_deg = theta;
   p.runs_without_failure = without_failure;
+  p.runs_unconverged = unconverged;
   std::vector<double> values;
   for (const PointQuantity& q : point_quantities()) {
     values.clear();
@@ -69,20 +70,26 @@ MethodCurve method_curve(const CampaignSpec& spec, const std::vector<LoadedRun>&
   for (std::size_t k = 0; k < thetas.size(); ++k) {
     const double theta = thetas[k];
     std::vector<const RunAnalysis*> failed;
-    int without_failure = 0;
+    int without_failure = 0, unconverged = 0;
     for (const LoadedRun& r : runs) {
       if (!is_point_run(r, method, eta, theta)) continue;
-      // A run that never failed has no strength, only a lower bound: counted, not averaged.
+      // A run that never failed has no strength, only a lower bound; a FEM run over its
+      // integration bound has one that is not converged: both counted, not averaged.
       if (!r.analysis.peak_found) {
         ++without_failure;
+        continue;
+      }
+      if (!r.analysis.integration_converged) {
+        ++unconverged;
         continue;
       }
       failed.push_back(&r.analysis);
       table[r.job.run.configuration][k] = r.analysis.sigma_yy_over_cn;
       sigma_c.push_back(r.analysis.sigma_c_over_cn);
     }
-    m.curve.push_back(theta_point(failed, theta, without_failure));
+    m.curve.push_back(theta_point(failed, theta, without_failure, unconverged));
     m.runs_without_failure += without_failure;
+    m.runs_unconverged += unconverged;
   }
   m.theta_c = critical_angle_with_bootstrap(thetas, table);
   m.weibull = weibull_summary(table);
@@ -225,7 +232,7 @@ namespace {
 template <class FemJob>
 SweepPoint sweep_point(const std::vector<LoadedRun>& runs, double v, double eta, double theta,
                        int configurations, FemJob fem_job) {
-  SweepPoint p{v, eta, theta, {}, {}, 0, 0, kMissing};
+  SweepPoint p{v, eta, theta, {}, {}, 0, 0, kMissing, 0};
   std::vector<double> s, dem;
   for (const LoadedRun& r : runs) {
     if (r.job.run.eta != eta || r.job.run.theta_deg != theta ||
@@ -241,6 +248,8 @@ SweepPoint sweep_point(const std::vector<LoadedRun>& runs, double v, double eta,
       ++p.missing;
     } else if (!r.analysis.peak_found) {
       ++p.runs_without_failure;  // a lower bound only: as in the curves, not averaged
+    } else if (!r.analysis.integration_converged) {
+      ++p.runs_unconverged;  // over its integration bound: as in the curves
     } else {
       s.push_back(r.analysis.sigma_yy_over_cn);
     }

@@ -16,7 +16,7 @@ double dem_mean_strength(const CampaignSummary& s, double eta, double theta, int
   std::vector<double> v;
   for (const LoadedRun& r : s.runs) {
     if (r.ok && r.job.method == "dem" && r.job.run.eta == eta && r.job.run.theta_deg == theta &&
-        r.job.run.configuration < configurations && r.analysis.peak_found) {
+        r.job.run.configuration < configurations && r.analysis.has_strength()) {
       v.push_back(r.analysis.sigma_yy_over_cn);
     }
   }
@@ -173,6 +173,16 @@ void add_verdicts(CampaignSummary& s) {
     if (count > 0) {
       s.verdicts.push_back(verdict("every run failed within its budget", method, count, 0, 0));
     }
+  }
+  // A FEM run over its integration bound (result.json "integration") has a strength that is
+  // not step-converged: left out of the means and ratios above, counted here.
+  int unconverged = 0;
+  for (const LoadedRun& r : s.runs) {
+    if (r.ok && r.analysis.peak_found && !r.analysis.integration_converged) ++unconverged;
+  }
+  if (unconverged > 0) {
+    s.verdicts.push_back(
+        verdict("every FEM run within its integration error bound", "fem", unconverged, 0, 0));
   }
   if (s.failed > 0) s.verdicts.push_back(verdict("every run finished", "campaign", s.failed, 0, 0));
   s.all_passed = !s.verdicts.empty();

@@ -138,6 +138,7 @@ std::string sweep_cell(const SweepPoint* p, double value) {
   if (p == nullptr) return "<td>&ndash;</td>";
   std::string cell = number(value, 4);
   if (p->runs_without_failure > 0) cell += fmt::format(" ({} no failure)", p->runs_without_failure);
+  if (p->runs_unconverged > 0) cell += fmt::format(" ({} unconverged)", p->runs_unconverged);
   if (p->missing > 0) cell += fmt::format(" ({} missing)", p->missing);
   return "<td>" + cell + "</td>";
 }
@@ -330,6 +331,13 @@ std::string runs_table(const CampaignSummary& s, const std::string& force_curve_
       continue;
     }
     const RunAnalysis& a = r.analysis;
+    // A FEM run over its integration bound: its strength is not in any mean or ratio.
+    const std::string failure =
+        escape(r.criterion + " (" + r.stop_reason + ")") +
+        (a.integration_converged
+             ? std::string()
+             : fmt::format("; integration unconverged: error {} &gt; bound {}, not counted",
+                           number(a.integration_error, 3), number(a.integration_bound, 3)));
     std::string files =
         fmt::format("{} {}", link(fmt::format("../{}/result.json", r.label), "result"),
                     link(fmt::format("angular/{}.csv", flat_name(r.label)), "angular"));
@@ -341,9 +349,8 @@ std::string runs_table(const CampaignSummary& s, const std::string& force_curve_
         "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
         "</tr>\n",
-        escape(r.label), escape(r.criterion + " (" + r.stop_reason + ")"),
-        number(a.sigma_yy_over_cn), number(a.sigma_c_over_cn), number(a.coordination),
-        number(a.anisotropies.contacts.a), number(a.anisotropies.length.a),
+        escape(r.label), failure, number(a.sigma_yy_over_cn), number(a.sigma_c_over_cn),
+        number(a.coordination), number(a.anisotropies.contacts.a), number(a.anisotropies.length.a),
         number(a.anisotropies.normal_force.a), number(a.anisotropies.tangential_force.a),
         number(a.model.anisotropy_term), number(a.sigma_th_yy_over_cn),
         number(a.sigma_exact_yy_over_cn), number(a.fragmentation_energy_over_gc_b),

@@ -120,7 +120,9 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
   h += "<h2 id=\"runs\">Runs</h2>\n<p>Binned angular distributions of every run: "
        "<code>angular/&lt;run&gt;.csv</code>; F(t): both methods' force curves of the sample. "
        "Failure: the criterion that detected it (none: the step budget was reached) and the "
-       "stop reason.</p>\n" +
+       "stop reason; a FEM run whose integration error is over its bound (result.json "
+       "<code>integration</code>) is marked unconverged and left out of every mean and "
+       "ratio.</p>\n" +
        html::runs_table(s, kForceCurveDir, dir);
   h += failed_runs(s);
   h += "</body></html>\n";

@@ -296,7 +296,7 @@ void run_rows(const CampaignSummary& s, RowBuilder& b) {
                            const std::function<double(const RunAnalysis&)>& f) {
     std::vector<double> v;
     for (const LoadedRun& r : s.runs) {
-      if (r.ok && r.job.method == method && r.job.primary && r.analysis.peak_found) {
+      if (r.ok && r.job.method == method && r.job.primary && r.analysis.has_strength()) {
         v.push_back(f(r.analysis));
       }
     }

@@ -12,6 +12,10 @@ RunAnalysis analyse_run(const meshes::Result& result, double bin_width_deg) {
   a.theta_deg = result.sample.theta_deg;
   a.configuration = result.sample.configuration;
   a.peak_found = result.peak.criterion != meshes::FailureCriterion::kNone;
+  a.integration_measured = result.integration.measured;
+  a.integration_converged = !result.integration.measured || result.integration.converged;
+  a.integration_error = result.integration.error;
+  a.integration_bound = result.integration.bound;
   a.sigma_yy_over_cn = result.peak.sigma_yy_over_cn;
   a.sigma_c_over_cn = result.peak.sigma_c_over_cn;
   a.n_cells = result.sample.n_cells;
@@ -51,6 +55,10 @@ nlohmann::json run_analysis_to_json(const RunAnalysis& a, bool with_distribution
   j["theta_deg"] = a.theta_deg;
   j["configuration"] = a.configuration;
   j["peak_found"] = a.peak_found;
+  j["integration"] = a.integration_measured ? nlohmann::json{{"converged", a.integration_converged},
+                                                             {"error", a.integration_error},
+                                                             {"bound", a.integration_bound}}
+                                            : nlohmann::json();
   j["sigma_yy_over_cn"] = a.sigma_yy_over_cn;
   j["sigma_c_over_cn"] = a.sigma_c_over_cn;
   j["n_cells"] = a.n_cells;

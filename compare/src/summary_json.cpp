@@ -36,7 +36,9 @@ json to_json(const WeibullSummary& w) {
 }
 
 json to_json(const ThetaPoint& p) {
-  json j{{"theta_deg", p.theta_deg}, {"runs_without_failure", p.runs_without_failure}};
+  json j{{"theta_deg", p.theta_deg},
+         {"runs_without_failure", p.runs_without_failure},
+         {"runs_unconverged", p.runs_unconverged}};
   for (const PointQuantity& q : point_quantities()) j[q.key] = to_json(p.*q.stats);
   for (const PointDirection& q : point_directions()) j[q.key] = number_or_null(p.*q.mean_deg);
   return j;
@@ -47,6 +49,7 @@ json to_json(const MethodCurve& m) {
   for (const ThetaPoint& p : m.curve) curve.push_back(to_json(p));
   return {{"curve", curve},
           {"runs_without_failure", m.runs_without_failure},
+          {"runs_unconverged", m.runs_unconverged},
           {"theta_c",
            {{"value", number_or_null(m.theta_c.theta_c)},
             {"low", number_or_null(m.theta_c.low)},
@@ -92,6 +95,7 @@ json to_json(const SweepPoint& p) {
           {"sigma_yy_over_cn", to_json(p.sigma_yy_over_cn)},
           {"dem_sigma_yy_over_cn", to_json(p.dem_sigma_yy_over_cn)},
           {"runs_without_failure", p.runs_without_failure},
+          {"runs_unconverged", p.runs_unconverged},
           {"missing", p.missing},
           {"ratio", number_or_null(p.ratio)}};
 }

@@ -22,6 +22,7 @@
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
 #include "cohesive_model.hpp"
+#include "integration_error.hpp"
 #include "step_control.hpp"
 
 namespace cellbreak::fem {
@@ -217,7 +218,14 @@ class BrazilianRun {
     i.force = model_.platen_forces()[0] - rows_.back().force_top;
     i.dissipation = m.dissipation;
     i.implex_error = m.implex_error;
-    step_log_.push_back({i, m.implex_error_max, m.max_plastic_increment});
+    const double force = model_.platen_forces()[0];
+    const CurveRow& last = rows_.back();
+    const StepIntegrationError integration{
+        .defect = m.integration_defect,
+        .work = m.integration_work,
+        .force = force,
+        .platen_work = 0.5 * (force + last.force_top) * (model_.lambda() - last.lambda)};
+    step_log_.push_back({i, m.implex_error_max, m.max_plastic_increment, integration});
     return i;
   }
 
@@ -363,7 +371,26 @@ class BrazilianRun {
          std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count()}};
     result.curve_csv = "curve.csv";
     result.pvd = "vtk/fem.pvd";
+    fill_integration(result);
     return result;
+  }
+
+  // The integration's own error up to the peak against its bound (integration_error.hpp);
+  // the details beside IMPL-EX's error in solver_statistics.
+  void fill_integration(meshes::Result& result) const {
+    std::vector<StepIntegrationError> steps;
+    for (const auto& entry : step_log_) steps.push_back(entry.integration);
+    const IntegrationSummary s =
+        summarise_integration(steps, peak_step_, parameters_.integration_bound);
+    result.integration = {.measured = true,
+                          .measure =
+                              "max(integral of |T_used - T_law| at the peak step / Fc, "
+                              "|work of T_used - T_law to the peak| / platen work to the "
+                              "peak)",
+                          .error = s.error,
+                          .bound = s.bound,
+                          .converged = s.converged};
+    result.solver_statistics["integration_error"] = to_json(s);
   }
 
   nlohmann::json limited_by_json() const {
@@ -437,6 +464,7 @@ class BrazilianRun {
     StepIndicators indicators;
     double implex_error_max = 0.0;  // Pa, worst point
     double plastic = 0.0;           // m, largest plastic increment at a point
+    StepIntegrationError integration;
   };
   std::vector<StepLogEntry> step_log_ = std::vector<StepLogEntry>(1);  // per committed step
   int step_ = 0;

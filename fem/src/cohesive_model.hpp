@@ -68,6 +68,13 @@ struct InterfaceStepMeasure {
   double implex_error = 0.0;
   double implex_error_max = 0.0;
   int broken_points = 0;  // points broken in this step
+  // The integration's own error in the trial kept (docs/fem.md "Integration error"): over
+  // every point whose traction in the equilibrium is not the implicit law's (IMPL-EX points,
+  // broken points' IMPL-EX friction, the corrector's points left on IMPL-EX), the integral
+  // of |T_used - T_law| (N/m) and the work of that difference over the step's jump
+  // increment, signed (J/m). Zero where the law is integrated implicitly.
+  double integration_defect = 0.0;
+  double integration_work = 0.0;
 };
 
 struct SolverStatistics {

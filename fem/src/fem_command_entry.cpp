@@ -29,6 +29,11 @@ int run_and_report(const MpiSession& mpi, const meshes::Sample& sample,
                 meshes::to_string(result.stop_reason), result.peak.force,
                 result.peak.sigma_c_over_cn, result.peak.step,
                 (std::filesystem::path(output) / "result.json").c_str());
+    if (result.integration.measured && !result.integration.converged)
+      std::fprintf(stderr,
+                   "cellbreak: fem: %s: the integration error %.3g is over its bound %.3g "
+                   "(result.json integration): its strength is not counted as converged\n",
+                   sample_path.c_str(), result.integration.error, result.integration.bound);
     if (failed) {
       const bool newton = result.stop_reason == meshes::StopReason::kNewtonFailed;
       std::fprintf(stderr, "cellbreak: fem: %s: %s; the result holds the last converged state\n",

@@ -48,6 +48,9 @@ void validate(const FemParameters& p) {
   require(
       std::isfinite(p.implex_tolerance) && p.implex_tolerance >= 0.0 && p.implex_tolerance <= 1e6,
       "--implex-tolerance must be in [0, 1e6]");
+  require(
+      std::isfinite(p.integration_bound) && p.integration_bound > 0.0 && p.integration_bound <= 1e6,
+      "--integration-bound must be in (0, 1e6]");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
   require(p.max_newton >= 1, "--max-newton must be >= 1");
@@ -81,6 +84,7 @@ nlohmann::json to_json(const FemParameters& p) {
       {"step_growth", p.step_growth},
       {"step_reject", p.step_reject},
       {"implex_tolerance", p.implex_tolerance},
+      {"integration_bound", p.integration_bound},
       {"max_steps", p.max_steps},
       {"max_cuts", p.max_cuts},
       {"max_newton", p.max_newton},

@@ -321,6 +321,7 @@ InterfaceStepMeasure InterfaceTerms::step_measure() const {
     const auto& c = committed_[k];
     const double weight = points_.weight[k];
     m.dissipation += (r.state.w - c.w) * weight;
+    add_integration_error(k, m);
     if (c.broken) continue;
     if (r.state.broken) {
       ++m.broken_points;
@@ -337,6 +338,21 @@ InterfaceStepMeasure InterfaceTerms::step_measure() const {
     m.implex_error_max = std::max(m.implex_error_max, error);
   }
   return m;
+}
+
+// T_used against T_law at the same jump: the traction that is in equilibrium against the
+// one the implicit return mapping gives (the state committed is always the latter).
+void InterfaceTerms::add_integration_error(std::size_t k, InterfaceStepMeasure& m) const {
+  if (!implex_ || (implicit_intact_ && implicit_point_[k])) return;
+  const auto& r = trial_[k];
+  const auto& c = committed_[k];
+  const InterfaceResponse implicit =
+      evaluate_interface_point(law_, c, r.state.jump_n, r.state.jump_t);
+  const double d_sigma = r.sigma - implicit.sigma, d_tau = r.tau - implicit.tau;
+  const double weight = points_.weight[k];
+  m.integration_defect += std::hypot(d_sigma, d_tau) * weight;
+  m.integration_work +=
+      (d_sigma * (r.state.jump_n - c.jump_n) + d_tau * (r.state.jump_t - c.jump_t)) * weight;
 }
 
 }  // namespace cellbreak::fem

@@ -79,6 +79,7 @@ class InterfaceTerms {
   void evaluate_points(std::size_t p, const std::vector<dealii::Vector<double>>& side0,
                        const std::vector<dealii::Vector<double>>& side1, double ratio);
   PointTangent tangent_of(const InterfaceResponse& response) const;
+  void add_integration_error(std::size_t k, InterfaceStepMeasure& m) const;
   template <typename GroupOf>
   std::vector<InterfaceTally> tally(std::size_t n_groups, GroupOf group_of) const;
 

@@ -114,6 +114,14 @@ std::string result_to_json_text(const Result& r) {
   }
   doc["bonds"] = std::move(bonds);
   doc["platen_contacts"] = platen_contacts_json(r.platen_contacts);
+  if (r.integration.measured) {
+    Ordered i;
+    i["measure"] = r.integration.measure;
+    i["error"] = r.integration.error;
+    i["bound"] = r.integration.bound;
+    i["converged"] = r.integration.converged;
+    doc["integration"] = std::move(i);
+  }
   doc["curve_csv"] = r.curve_csv;
   doc["pvd"] = r.pvd;
   return json_format::dump(doc);
@@ -211,6 +219,15 @@ Result result_from_json_text(const std::string& text, const std::string& source)
   }
   if (version >= 3)
     r.platen_contacts = read_platen_contacts(root, "platen_contacts", r.sample.n_cells);
+  // Optional (an addition within version 3: older files and DEM files have none).
+  if (doc.contains("integration")) {
+    const Object i = root.object("integration");
+    r.integration.measured = true;
+    r.integration.measure = i.string("measure");
+    r.integration.error = i.number("error");
+    r.integration.bound = i.number("bound");
+    r.integration.converged = i.boolean("converged");
+  }
   r.curve_csv = root.string("curve_csv");
   r.pvd = root.string("pvd");
   return r;

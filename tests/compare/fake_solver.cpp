@@ -3,9 +3,11 @@
 // curve.csv, an interfaces .vtp and a .pvd, all deterministic functions of the sample.
 // Usage: compare_fake_solver METHOD SAMPLE -o DIR [--strength-factor F] [--sleep S]
 //        [--fail-if-theta T] [--compliance-slope A] [--no-failure-if-ecn V]
+//        [--unconverged-if-ecn U]
 // The outputs are those of synthetic_result.hpp, with the strength factor F + A Cn/E (the
 // sample's E and Cn: a FEM departing linearly from the rigid limit F); at E/Cn = V the run
-// has no failure (criterion none).
+// has no failure (criterion none); with U every run records a measured integration check,
+// over its bound at E/Cn = U and within it elsewhere.
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +31,7 @@ int main(int argc, char** argv) {
   const std::string method = argv[1];
   const fs::path sample_path = argv[2], dir = argv[4];
   double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0, slope = 0.0, no_failure_ecn = -1.0;
+  double unconverged_ecn = -1.0;
   for (int i = 5; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const double value = std::atof(argv[i + 1]);
@@ -42,6 +45,8 @@ int main(int argc, char** argv) {
       slope = value;
     else if (key == "--no-failure-if-ecn")
       no_failure_ecn = value;
+    else if (key == "--unconverged-if-ecn")
+      unconverged_ecn = value;
   }
   try {
     const Sample sample = read_sample(sample_path);
@@ -53,8 +58,11 @@ int main(int argc, char** argv) {
     std::this_thread::sleep_for(std::chrono::duration<double>(sleep_s));
     const double young_over_cn = sample.material.young / sample.material.cn;
     const bool failed = std::abs(young_over_cn - no_failure_ecn) > 1e-9 * young_over_cn;
-    cellbreak::compare::testing::write_synthetic_run(sample, sample_path, method,
-                                                     factor + slope / young_over_cn, dir, failed);
+    const bool unconverged = std::abs(young_over_cn - unconverged_ecn) <= 1e-9 * young_over_cn;
+    const std::string integration =
+        unconverged_ecn < 0 ? "" : (unconverged ? "unconverged" : "converged");
+    cellbreak::compare::testing::write_synthetic_run(
+        sample, sample_path, method, factor + slope / young_over_cn, dir, failed, integration);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fake solver: %s\n", e.what());
     return 1;

@@ -50,11 +50,12 @@ inline std::string synthetic_curve_csv(const std::string& method, double peak_fo
 
 // Writes DIR/result.json and its companions for `sample` (read from `sample_path`).
 // Without `failed`, the run reached its step budget undetected (criterion none): its peak is
-// only a lower bound.
+// only a lower bound. With `integration` ("converged" or "unconverged") the result carries a
+// measured integration check (error 0.005 or 0.05 against a bound of 0.01), else none.
 inline void write_synthetic_run(const meshes::Sample& sample,
                                 const std::filesystem::path& sample_path, const std::string& method,
-                                double factor, const std::filesystem::path& dir,
-                                bool failed = true) {
+                                double factor, const std::filesystem::path& dir, bool failed = true,
+                                const std::string& integration = "") {
   using namespace cellbreak::meshes;
   const auto& g = sample.generation;
   const double s = synthetic_strength(g.eta_target, g.theta_deg, g.configuration, factor);
@@ -112,6 +113,14 @@ inline void write_synthetic_run(const meshes::Sample& sample,
   write_file_atomically(dir / "curve.csv", synthetic_curve_csv(method, r.peak.force));
   r.curve_csv = "curve.csv";
   r.pvd = "vtk/run.pvd";
+  if (!integration.empty()) {
+    const bool converged = integration == "converged";
+    r.integration = {.measured = true,
+                     .measure = "synthetic",
+                     .error = converged ? 0.005 : 0.05,
+                     .bound = 0.01,
+                     .converged = converged};
+  }
   write_result(r, dir / "result.json");
 }
 

@@ -372,5 +372,58 @@ TEST_F(Campaign, HeadlineVerdictAndExitStatusAreOnTheRigidLimit) {
   EXPECT_FALSE(budget["verdict_passed"].get<bool>());
 }
 
+// A FEM run over its integration error bound (result.json "integration", docs/fem.md
+// "Integration error") has a strength that is not step-converged: the campaign leaves it out of
+// the sweep point, the limit and the means, lists it (summary.json runs_unconverged, the run's
+// analysis, the report's runs table) and does not pass its verdict.
+TEST_F(Campaign, FemRunOverItsIntegrationBoundIsLeftOutOfTheVerdict) {
+  const fs::path dir = fresh_dir("integration");
+  json j = tiny_campaign();
+  j["eta"] = {2};
+  j["theta_deg"] = {0};
+  j["fem_young_over_cn"] = {5000, 50000, 500000};
+  j["commands"]["fem"]["args"] = {"--compliance-slope", "-2000", "--unconverged-if-ecn", "500000"};
+  const fs::path file = write_campaign(dir / "in", j);
+  const fs::path out = dir / "out";
+  const auto o = run_cellbreak({"campaign", file.string(), "-o", out.string()}, dir / "log");
+  const json s = json::parse(read_text(out / "report" / "summary.json"));
+  EXPECT_EQ(o.exit_code, 1);
+  const json& stiff = s["fem_sweep"][2];
+  EXPECT_EQ(stiff["young_over_cn"], 500000);
+  EXPECT_EQ(stiff["runs_unconverged"], 1);
+  EXPECT_EQ(stiff["runs_without_failure"], 0);
+  EXPECT_TRUE(stiff["ratio"].is_null());
+  EXPECT_EQ(s["fem_sweep"][0]["runs_unconverged"], 0);
+  EXPECT_EQ(s["strength_ratio_limit"][0]["fit"]["points"], 2);
+  EXPECT_NEAR(s["strength_ratio_limit"][0]["fit"]["limit"].get<double>(), 1.0, 1e-9);
+  EXPECT_TRUE(s["headline"]["passed"].get<bool>());
+  EXPECT_FALSE(s["verdict_passed"].get<bool>());
+  int listed = 0;
+  for (const json& v : s["verdicts"]) {
+    if (v["check"] == "every FEM run within its integration error bound") {
+      EXPECT_EQ(v["value"], 1);
+      EXPECT_FALSE(v["passed"].get<bool>());
+      ++listed;
+    }
+  }
+  EXPECT_EQ(listed, 1);
+  int unconverged_runs = 0;
+  for (const json& r : s["runs"]) {
+    const json& i = r["analysis"]["integration"];
+    if (r["method"] == "dem") {
+      EXPECT_TRUE(i.is_null());
+    } else if (!i["converged"].get<bool>()) {
+      EXPECT_EQ(r["young_over_cn"], 500000);
+      EXPECT_NEAR(i["error"].get<double>(), 0.05, 1e-12);
+      ++unconverged_runs;
+    }
+  }
+  EXPECT_EQ(unconverged_runs, 1);
+  const std::string html = read_text(out / "report" / "index.html");
+  EXPECT_NE(html.find("integration unconverged: error 0.05 &gt; bound 0.01, not counted"),
+            std::string::npos);
+  EXPECT_NE(html.find("(1 unconverged)"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace cellbreak::compare

@@ -76,6 +76,8 @@ struct LoadedRun {
 struct ThetaPoint {
   double theta_deg = 0;
   int runs_without_failure = 0;  // counted, not averaged: a lower bound only
+  // FEM runs with a failure whose integration error is over their bound: counted, not averaged.
+  int runs_unconverged = 0;
   Stats sigma_yy_over_cn, sigma_c_over_cn, z_star;
   Stats a_c, a_l, a_fn, a_ft, anisotropy_term;
   Stats sigma_th_yy_over_cn, sigma_exact_yy_over_cn, fragmentation_energy_over_gc_b;
@@ -115,6 +117,7 @@ struct MethodCurve {
   // The point at theta, nullptr when the curve has none.
   const ThetaPoint* at(double theta_deg) const;
   int runs_without_failure = 0;
+  int runs_unconverged = 0;  // over their integration bound (ThetaPoint)
   CriticalAngleEstimate theta_c;
   WeibullSummary weibull;
   Stats hiramatsu_sigma_c_over_cn;
@@ -140,6 +143,7 @@ struct SweepPoint {
   int runs_without_failure = 0;  // criterion none: a lower bound, counted, not averaged
   int missing = 0;               // jobs not finished or not analysed
   double ratio = kMissing;       // mean sigma_yy over the DEM's (add_cross_method_metrics)
+  int runs_unconverged = 0;      // over their integration bound: counted, not averaged
 };
 
 struct StrengthRatio {

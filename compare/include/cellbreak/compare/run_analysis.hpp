@@ -18,7 +18,15 @@ struct RunAnalysis {
   double theta_deg = 0;
   int configuration = 0;
   bool peak_found = false;  // peak.criterion != none: a strength, not a lower bound
-  double cn = 0;            // Pa
+  // The FEM's check of its own integration (result.json "integration"; absent: not measured,
+  // counted as converged). A run over its bound has a strength nobody should average.
+  bool integration_measured = false;
+  bool integration_converged = true;
+  double integration_error = 0;
+  double integration_bound = 0;
+  // A strength a campaign may use: a failure, integrated within the run's bound.
+  bool has_strength() const { return peak_found && integration_converged; }
+  double cn = 0;  // Pa
   double sigma_yy_over_cn = 0;
   double sigma_c_over_cn = 0;
   int n_cells = 0;

@@ -46,7 +46,11 @@ struct FemParameters {
   int steps_to_peak = 320;
   double step_growth = 2.0;
   double step_reject = 2.0;
-  double implex_tolerance = 0.0;   // IMPL-EX error target, in units of F_estimate/n (0: none)
+  double implex_tolerance = 0.0;  // IMPL-EX error target, in units of F_estimate/n (0: none)
+  // The bound on the run's integration error (docs/fem.md "Integration error"): the largest
+  // defect of the law's integration up to the peak, relative to the force; above it the run
+  // says so (stderr, result.json "integration") and a campaign leaves it out of its verdict.
+  double integration_bound = 0.01;
   int max_steps = 3000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt

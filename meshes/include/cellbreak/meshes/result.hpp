@@ -116,6 +116,17 @@ struct SampleSummary {
   std::string fingerprint;           // sample_fingerprint.hpp: same sample, same text
 };
 
+// The FEM's check of its own integration of the bond law (docs/fem.md, "Integration
+// error"): `error` is the run's figure up to the peak, `converged` is error <= bound. Absent
+// (measured false) in DEM files and in FEM files written before it existed: no check.
+struct IntegrationCheck {
+  bool measured = false;
+  std::string measure;  // what `error` is, in words
+  double error = 0;
+  double bound = 0;
+  bool converged = true;
+};
+
 struct Result {
   std::string method;  // "dem" or "fem"
   std::string law;     // bond law used
@@ -132,8 +143,9 @@ struct Result {
   // Platen contacts active at the Fc state, bottom first, then by vertex (version 3; a
   // version-2 file has none).
   std::vector<PlatenContact> platen_contacts;
-  std::string curve_csv;  // relative to the result file's directory
-  std::string pvd;        // likewise
+  IntegrationCheck integration;  // written only when measured
+  std::string curve_csv;         // relative to the result file's directory
+  std::string pvd;               // likewise
 };
 
 inline constexpr const char* kResultFormat = "cellbreak-result";

@@ -1,0 +1,128 @@
+// The FEM's measure of its own integration error (docs/fem.md "Integration error",
+// fem/src/integration_error.hpp): the gathering of the step figures up to the peak, IMPL-EX's
+// error on the ladder's chord rung (a closed form: the plateau 5/3 Ct d) against the step
+// size, the corrector's on the same rung, and a run over its bound saying so on stderr and in
+// result.json.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "../meshes/generated_samples.hpp"
+#include "../support/ladder_fem.hpp"
+#include "../support/ladder_samples.hpp"
+#include "../support/shell_command.hpp"
+#include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/meshes/result_io.hpp"
+#include "cellbreak/meshes/sample_io.hpp"
+#include "integration_error.hpp"
+
+namespace cellbreak::fem {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(IntegrationError, PeakStepDefectAndWorkToThePeakMakeTheRunsFigure) {
+  std::vector<StepIntegrationError> steps(6);
+  steps[2] = {.defect = 3.0, .work = 0.5, .force = 100.0, .platen_work = 10.0};
+  steps[3] = {.defect = 1.0, .work = -1.5, .force = 200.0, .platen_work = 30.0};
+  steps[4] = {.defect = 50.0, .work = 9.0, .force = 150.0, .platen_work = 5.0};  // past peak
+  IntegrationSummary s = summarise_integration(steps, 3, 0.01);
+  EXPECT_DOUBLE_EQ(s.peak_defect, 1.0 / 200.0);
+  EXPECT_DOUBLE_EQ(s.work_fraction, -1.0 / 40.0);  // (0.5 - 1.5) / (10 + 30)
+  EXPECT_DOUBLE_EQ(s.error, 1.0 / 40.0);
+  EXPECT_FALSE(s.converged);
+  EXPECT_DOUBLE_EQ(s.largest_step_defect, 0.03);
+  EXPECT_EQ(s.largest_step, 2);
+  s = summarise_integration(steps, 3, 0.03);
+  EXPECT_TRUE(s.converged);
+  // No load step before the peak (the probe is the peak): nothing to measure.
+  s = summarise_integration(steps, 1, 0.01);
+  EXPECT_EQ(s.error, 0.0);
+  EXPECT_TRUE(s.converged);
+}
+
+meshes::Result chord_run(const std::string& integration, int steps_to_peak) {
+  FemParameters p;
+  p.integration = integration;
+  p.steps_to_peak = steps_to_peak;
+  p.output_every = 0;
+  return testing::fem_brazilian_rung(testing::diamond_chord_sample(), 5e5, p);
+}
+
+void print(const char* what, const meshes::Result& r, double hand) {
+  const auto& i = r.solver_statistics.at("integration_error");
+  std::printf(
+      "[ figures  ] %s: Fc = %.6f x (5/3) Ct d, error %.4g (peak defect %.4g, work fraction "
+      "%.4g, largest step %.4g), converged %d\n",
+      what, r.peak.force / hand, r.integration.error, i.at("peak_defect").get<double>(),
+      i.at("work_fraction").get<double>(), i.at("largest_step_defect").get<double>(),
+      static_cast<int>(r.integration.converged));
+}
+
+// The rung's plateau is the hand value; IMPL-EX overshoots it at first full yield by the
+// plastic part of one step's increment, so its error is first order in the step: halving
+// the step halves it. Measured (docs/measurements.md, 2026-12-24 "FEM integration error"):
+// error 0.5099 / 0.2402 / 0.1006 at n = 160 / 320 / 640 (ratios 2.12, 2.39; Fc 12.4 %, 5.7 %,
+// 3.6 % above the plateau); [1.6, 3] is first order with room for the step at which the
+// plateau is reached, and fails a zeroth- (1) or second-order (4) error.
+TEST(IntegrationError, ImplexErrorOnTheLadderChordIsFirstOrderInTheStep) {
+  const meshes::Sample s = testing::diamond_chord_sample();
+  const double hand = testing::diamond_chord_strength(s);
+  double errors[3] = {};
+  const int n[3] = {160, 320, 640};
+  for (int k = 0; k < 3; ++k) {
+    const meshes::Result r = chord_run("implex", n[k]);
+    print(("IMPL-EX, n = " + std::to_string(n[k])).c_str(), r, hand);
+    ASSERT_TRUE(r.integration.measured);
+    errors[k] = r.integration.error;
+    EXPECT_GT(errors[k], 0.0);
+  }
+  for (int k = 0; k < 2; ++k) {
+    EXPECT_GE(errors[k] / errors[k + 1], 1.6) << n[k];
+    EXPECT_LE(errors[k] / errors[k + 1], 3.0) << n[k];
+  }
+  // The corrector integrates the plateau implicitly: at most the points it leaves on IMPL-EX
+  // (none reach the drop before the peak here), far inside the bound.
+  const meshes::Result c = chord_run("implex-corrected", 320);
+  print("corrected, n = 320", c, hand);
+  EXPECT_TRUE(c.integration.converged);
+  EXPECT_LT(c.integration.error, 0.01 * errors[1]);
+}
+
+// A run over its bound says so: one line on stderr naming the error and the bound, and
+// result.json's "integration" (read back) not converged; the run itself is not a failure.
+TEST(IntegrationError, RunOverItsBoundSaysSoOnStderrAndInTheResult) {
+  const char* exe = std::getenv("CELLBREAK_EXE");
+  ASSERT_NE(exe, nullptr);
+  const fs::path dir = testing::fresh_directory("cellbreak_fem_test_", "integration_bound");
+  meshes::write_sample(testing::generated_sample(100, 1.0), dir / "s.json");
+  const std::string base = std::string(exe) + " fem " + (dir / "s.json").string() +
+                           " --max-steps 80 --output-every 0 -o ";
+  const testing::Command over =
+      testing::run(base + (dir / "over").string() + " --integration-bound 1e-6");
+  EXPECT_EQ(over.status, 0) << over.output;
+  const std::string line = "the integration error ";
+  EXPECT_NE(over.output.find(line), std::string::npos) << over.output;
+  EXPECT_NE(over.output.find("over its bound 1e-06"), std::string::npos) << over.output;
+  const meshes::Result r = meshes::read_result(dir / "over" / "result.json");
+  ASSERT_TRUE(r.integration.measured);
+  EXPECT_FALSE(r.integration.converged);
+  EXPECT_GT(r.integration.error, 1e-6);
+  EXPECT_EQ(r.integration.bound, 1e-6);
+  // The same run against a bound above its error: silent, converged.
+  const std::string wide = " --integration-bound " + std::to_string(2 * r.integration.error);
+  const testing::Command within = testing::run(base + (dir / "within").string() + wide);
+  EXPECT_EQ(within.status, 0) << within.output;
+  EXPECT_EQ(within.output.find(line), std::string::npos) << within.output;
+  const meshes::Result w = meshes::read_result(dir / "within" / "result.json");
+  EXPECT_TRUE(w.integration.converged);
+  EXPECT_EQ(w.integration.error, r.integration.error);
+}
+
+}  // namespace
+}  // namespace cellbreak::fem
