@@ -347,6 +347,7 @@ class BrazilianRun {
                        {"newton_iterations", newton_total},
                        {"newton_iterations_per_step", newton_per_step_},
                        {"step_cuts", step_cuts_},
+                       {"newton_floor_accepts", stats.newton_floor_accepts},
                        {"rejected_steps", rejected_steps_},
                        {"steps_limited_by", limited_by_json()},
                        {"implex_error", implex_error_json()},

@@ -121,14 +121,18 @@ void CohesiveModel::Impl::apply_edge_values() {
 // step that raises the residual norm is halved (up to four times) before the next solve.
 // Lateral control borders the system with the constraint on the lateral expansion.
 // accept_start: the starting iterate may already be the solution (the corrector starts from
-// a converged state); otherwise at least one solve is made.
+// a converged state); otherwise at least one solve is made. The residual has a round-off
+// floor that grows with the stiffness (E/Cn = 5e6: about 5e-4 N/m, the default tolerance
+// 1e-9 Cn d; docs/fem.md "Known limits"): an iterate within kFloorFactor tolerances whose
+// last solve did not halve the residual has stagnated on it and is accepted.
 NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max_solves,
                                          bool accept_start) {
+  constexpr double kFloorFactor = 10.0;
   NewtonReport report;
   Vector<double> step;
   Vector<double> b;
   double step_lambda = 0.0;
-  double previous = std::numeric_limits<double>::max();
+  double previous = std::numeric_limits<double>::max();  // the residual the last solve met
   double fraction = 1.0;
   int halvings = 0;
   int solves = 0;
@@ -142,9 +146,13 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max
       return report;
     }
     const double gap = lateral ? u[right] - u[left] + control_weight * lambda - expansion : 0.0;
-    if ((solves > 0 || accept_start) && residual_ok(report.residual) &&
+    const bool stagnated =
+        solves > 0 && report.residual > 0.5 * previous &&
+        report.residual <= kFloorFactor * parameters.newton_tolerance * force_scale;
+    if ((solves > 0 || accept_start) && (residual_ok(report.residual) || stagnated) &&
         std::abs(gap) <= 1e-9 * std::abs(expansion) + 1e-300) {
       report.converged = true;
+      if (!residual_ok(report.residual)) ++statistics.newton_floor_accepts;
       return report;
     }
     if (solves > 0 && report.residual > previous && halvings < 4) {

@@ -80,13 +80,14 @@ struct InterfaceStepMeasure {
 struct SolverStatistics {
   long linear_solves = 0;
   long linear_iterations = 0;
-  long residual_assemblies = 0;  // every assembly (the residual always)
-  long tangent_assemblies = 0;   // full assemblies of the tangent
-  long tangent_updates = 0;      // updates of the kept tangent where some point changed
-  long factorizations = 0;       // MUMPS factorisations (cg-amg: AMG hierarchies)
-  long corrector_runs = 0;       // implex-corrected: correctors started (predictor converged)
-  long corrector_solves = 0;     // their linear solves (0 when the predictor was implicit)
-  long corrector_failures = 0;   // correctors that did not converge
+  long residual_assemblies = 0;   // every assembly (the residual always)
+  long tangent_assemblies = 0;    // full assemblies of the tangent
+  long tangent_updates = 0;       // updates of the kept tangent where some point changed
+  long factorizations = 0;        // MUMPS factorisations (cg-amg: AMG hierarchies)
+  long corrector_runs = 0;        // implex-corrected: correctors started (predictor converged)
+  long corrector_solves = 0;      // their linear solves (0 when the predictor was implicit)
+  long corrector_failures = 0;    // correctors that did not converge
+  long newton_floor_accepts = 0;  // Newton solves accepted on the residual's round-off floor
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
 };
