@@ -125,5 +125,37 @@ TEST(IntegrationError, RunOverItsBoundSaysSoOnStderrAndInTheResult) {
   EXPECT_EQ(w.integration.error, r.integration.error);
 }
 
+// The corrected integration at E/Cn = 5e6 on the eta = 1, N0 = 100 test sample: before the
+// Newton floor (docs/fem.md "Known limits") its correctors stagnated at a residual just above
+// the tolerance from sigma_c/Cn 1.163 on and the run ended newton-failed. Now it reaches the
+// failure criterion within its integration bound, step-converged against the n = 320
+// figure (kStiff320, measured: docs/measurements.md 2026-12-24; a 320-step run takes several
+// minutes here, so the test runs n = 160 against it, as ImplexCorrected does at 5e5), and
+// within 2 % of the rigid grains (E/Cn = inf, n = 160), the limit the elastic strength rises
+// to.
+constexpr double kStiff320 = 1.4366;  // n = 320 (n = 160: 1.4366 as well, 1.8e-5 apart)
+TEST(IntegrationError, CorrectedRunAtFiveMillionIsStepConvergedAndNearTheRigidGrains) {
+  meshes::Sample sample = testing::generated_sample(100, 1.0);
+  sample.material.young = 5e6 * sample.material.cn;
+  FemParameters p;
+  p.integration = "implex-corrected";
+  p.steps_to_peak = 160;
+  p.output_every = 0;
+  const meshes::Result r = run_brazilian(sample, p, {}, "generated");
+  FemParameters rigid = p;
+  rigid.grains = "rigid";
+  const meshes::Result g = run_brazilian(sample, rigid, {}, "generated");
+  std::printf(
+      "[ figures  ] E/Cn 5e6, n = 160: %s, sigma_c/Cn %.4f at step %d, error %.4g; rigid "
+      "grains %.4f; elastic / rigid %.4f\n",
+      meshes::to_string(r.stop_reason), r.peak.sigma_c_over_cn, r.peak.step, r.integration.error,
+      g.peak.sigma_c_over_cn, r.peak.sigma_c_over_cn / g.peak.sigma_c_over_cn);
+  EXPECT_EQ(r.stop_reason, meshes::StopReason::kFailed);
+  EXPECT_NE(r.peak.criterion, meshes::FailureCriterion::kNone);
+  EXPECT_TRUE(r.integration.converged) << r.integration.error;
+  EXPECT_NEAR(r.peak.sigma_c_over_cn / kStiff320, 1.0, 0.01);
+  EXPECT_NEAR(r.peak.sigma_c_over_cn / g.peak.sigma_c_over_cn, 1.0, 0.02);
+}
+
 }  // namespace
 }  // namespace cellbreak::fem
