@@ -68,18 +68,26 @@ struct InterfaceStepMeasure {
   double implex_error = 0.0;
   double implex_error_max = 0.0;
   int broken_points = 0;  // points broken in this step
+  // The integration's own error in the trial kept (docs/fem.md "Integration error"): over
+  // every point whose traction in the equilibrium is not the implicit law's (IMPL-EX points,
+  // broken points' IMPL-EX friction, the corrector's points left on IMPL-EX), the integral
+  // of |T_used - T_law| (N/m) and the work of that difference over the step's jump
+  // increment, signed (J/m). Zero where the law is integrated implicitly.
+  double integration_defect = 0.0;
+  double integration_work = 0.0;
 };
 
 struct SolverStatistics {
   long linear_solves = 0;
   long linear_iterations = 0;
-  long residual_assemblies = 0;  // every assembly (the residual always)
-  long tangent_assemblies = 0;   // full assemblies of the tangent
-  long tangent_updates = 0;      // updates of the kept tangent where some point changed
-  long factorizations = 0;       // MUMPS factorisations (cg-amg: AMG hierarchies)
-  long corrector_runs = 0;       // implex-corrected: correctors started (predictor converged)
-  long corrector_solves = 0;     // their linear solves (0 when the predictor was implicit)
-  long corrector_failures = 0;   // correctors that did not converge
+  long residual_assemblies = 0;   // every assembly (the residual always)
+  long tangent_assemblies = 0;    // full assemblies of the tangent
+  long tangent_updates = 0;       // updates of the kept tangent where some point changed
+  long factorizations = 0;        // MUMPS factorisations (cg-amg: AMG hierarchies)
+  long corrector_runs = 0;        // implex-corrected: correctors started (predictor converged)
+  long corrector_solves = 0;      // their linear solves (0 when the predictor was implicit)
+  long corrector_failures = 0;    // correctors that did not converge
+  long newton_floor_accepts = 0;  // Newton solves accepted on the residual's round-off floor
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
 };

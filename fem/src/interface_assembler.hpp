@@ -91,6 +91,7 @@ class InterfaceTerms {
   template <typename Kinematics, typename System>
   void assemble_pairs(Kinematics& kinematics, double ratio, const AssemblyGrid& grid,
                       System& system);
+  void add_integration_error(std::size_t k, InterfaceStepMeasure& m) const;
   template <typename GroupOf>
   std::vector<InterfaceTally> tally(std::size_t n_groups, GroupOf group_of) const;
 
