@@ -59,15 +59,8 @@ bool first_rank() {
   return true;
 }
 
-}  // namespace
-
-void add_fem_command(CLI::App& app, int& status) {
-  auto options = std::make_shared<FemOptions>();
-  fem::FemParameters& p = options->parameters;
-  CLI::App* cmd = app.add_subcommand(
-      "fem", "Brazilian test by the deal.II cohesive-zone model: result.json, curve.csv, vtk/");
-  cmd->add_option("sample", options->sample, "sample.json (from `cellbreak sample`)")->required();
-  cmd->add_option("-o,--output", options->output, "Output directory")->capture_default_str();
+// The model: mesh, grains, interface law and its integration, linear solver.
+void add_model_options(CLI::App* cmd, fem::FemParameters& p) {
   add_quantity(cmd, "--refine", p.refine, "Global refinements of the quad mesh", kRefine)
       ->capture_default_str();
   add_quantity(cmd, "--degree", p.degree, "Polynomial degree p of FE_Q(p)", kDegree)
@@ -109,6 +102,10 @@ void add_fem_command(CLI::App& app, int& status) {
   cmd->add_option("--reuse-factorization", p.reuse_factorization,
                   "Keep the tangent's factorisation until the tangent changes: on or off")
       ->capture_default_str();
+}
+
+// The load-step control and Newton.
+void add_step_options(CLI::App* cmd, fem::FemParameters& p) {
   add_quantity(cmd, "--steps-to-peak", p.steps_to_peak,
                "Step resolution n: per step a force change <= F_estimate/n, a dissipation <= "
                "Gc d/n (and with --implex-tolerance t an IMPL-EX error <= t F_estimate/n)",
@@ -139,6 +136,10 @@ void add_fem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--newton-tolerance", p.newton_tolerance, "Residual tolerance / (Cn d)",
                kNewtonTolerance)
       ->capture_default_str();
+}
+
+// The failure criterion, what runs after it, and the VTK output.
+void add_failure_and_output_options(CLI::App* cmd, fem::FemParameters& p) {
   add_quantity(cmd, "--split-fraction", p.split_fraction,
                "Failure: two cohesive fragments of at least this fraction of the disk area",
                kSplitFraction)
@@ -152,6 +153,20 @@ void add_fem_command(CLI::App& app, int& status) {
   add_quantity(cmd, "--output-every", p.output_every,
                "VTK output every this many steps (0: peak and end)", kOutputEvery)
       ->capture_default_str();
+}
+
+}  // namespace
+
+void add_fem_command(CLI::App& app, int& status) {
+  auto options = std::make_shared<FemOptions>();
+  fem::FemParameters& p = options->parameters;
+  CLI::App* cmd = app.add_subcommand(
+      "fem", "Brazilian test by the deal.II cohesive-zone model: result.json, curve.csv, vtk/");
+  cmd->add_option("sample", options->sample, "sample.json (from `cellbreak sample`)")->required();
+  cmd->add_option("-o,--output", options->output, "Output directory")->capture_default_str();
+  add_model_options(cmd, p);
+  add_step_options(cmd, p);
+  add_failure_and_output_options(cmd, p);
   cmd->add_flag("--overwrite", options->overwrite,
                 "Replace the result of another run in the output directory");
   cmd->add_flag("--dry-run", options->dry_run,

@@ -127,20 +127,10 @@ std::string result_to_json_text(const Result& r) {
   return json_format::dump(doc);
 }
 
-Result result_from_json_text(const std::string& text, const std::string& source) {
-  const nlohmann::json doc = json_format::parse(text, source);
-  const Object root(doc, source, "");
-  const std::int64_t version =
-      json_format::require_format(root, kResultFormat, kResultOldestVersion, kResultVersion);
-  Result r;
-  r.method = root.string("method");
-  if (r.method != "dem" && r.method != "fem") root.fail("method", "expected 'dem' or 'fem'");
-  r.law = root.string("law");
-  r.stop_reason = stop_reason_from_string(root.string("stop_reason"), source + ": stop_reason");
-  r.solver_settings = root.object("solver_settings").value();
-  r.solver_statistics = root.object("solver_statistics").value();
-  r.timings = root.object("timings").value();
+namespace {
 
+// result.json's sample block: what the run was of.
+void read_sample_block(const Object& root, const std::string& source, Result& r) {
   const Object s = root.object("sample");
   r.sample.path = s.string("path");
   r.sample.diameter = s.positive("diameter");
@@ -166,7 +156,10 @@ Result result_from_json_text(const std::string& text, const std::string& source)
   if (static_cast<int>(r.sample.cell_centroids.size()) != r.sample.n_cells) {
     s.fail("cell_centroids", "expected n_cells entries");
   }
+}
 
+// The peak block (the Fc state and the failure criterion).
+void read_peak_block(const Object& root, const std::string& source, Result& r) {
   const Object p = root.object("peak");
   r.peak.found = p.boolean("found");
   r.peak.criterion =
@@ -191,9 +184,10 @@ Result result_from_json_text(const std::string& text, const std::string& source)
   r.peak.sigma_c = p.number("sigma_c");
   r.peak.sigma_yy_over_cn = p.number("sigma_yy_over_cn");
   r.peak.sigma_c_over_cn = p.number("sigma_c_over_cn");
-  r.energies = read_energies(root.object("energies"));
-  r.energies_at_peak = read_energies(root.object("energies_at_peak"));
+}
 
+// The bonds at the end of the run, against the sample's cells.
+void read_bonds_block(const Object& root, const std::string& source, Result& r) {
   const auto& bonds = root.array("bonds");
   r.bonds.reserve(bonds.size());
   for (std::size_t k = 0; k < bonds.size(); ++k) {
@@ -217,6 +211,30 @@ Result result_from_json_text(const std::string& text, const std::string& source)
     b.break_mode = jb.string("break_mode");
     r.bonds.push_back(std::move(b));
   }
+}
+
+}  // namespace
+
+Result result_from_json_text(const std::string& text, const std::string& source) {
+  const nlohmann::json doc = json_format::parse(text, source);
+  const Object root(doc, source, "");
+  const std::int64_t version =
+      json_format::require_format(root, kResultFormat, kResultOldestVersion, kResultVersion);
+  Result r;
+  r.method = root.string("method");
+  if (r.method != "dem" && r.method != "fem") root.fail("method", "expected 'dem' or 'fem'");
+  r.law = root.string("law");
+  r.stop_reason = stop_reason_from_string(root.string("stop_reason"), source + ": stop_reason");
+  r.solver_settings = root.object("solver_settings").value();
+  r.solver_statistics = root.object("solver_statistics").value();
+  r.timings = root.object("timings").value();
+
+  read_sample_block(root, source, r);
+  read_peak_block(root, source, r);
+  r.energies = read_energies(root.object("energies"));
+  r.energies_at_peak = read_energies(root.object("energies_at_peak"));
+
+  read_bonds_block(root, source, r);
   if (version >= 3)
     r.platen_contacts = read_platen_contacts(root, "platen_contacts", r.sample.n_cells);
   // Optional (an addition within version 3: older files and DEM files have none).
