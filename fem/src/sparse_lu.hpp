@@ -4,7 +4,7 @@
 // fresh factorisation while its pivots hold. KLU and not UMFPACK: at these sizes (a few
 // thousand unknowns) UMFPACK's dense frontal kernels on the reference BLAS, with a fresh
 // analysis per factorisation (deal.II's wrapper), cost several times KLU's left-looking
-// refactorisation (docs/measurements.md, 2026-12-24, "FEM: rigid grains on the reduced path").
+// refactorisation (docs/measurements.md, "FEM: rigid grains on the reduced path").
 #pragma once
 
 #include <cstdint>

@@ -66,7 +66,7 @@ void print(const char* what, const meshes::Result& r, double hand) {
 
 // The rung's plateau is the hand value; IMPL-EX overshoots it at first full yield by the
 // plastic part of one step's increment, so its error is first order in the step: halving
-// the step halves it. Measured (docs/measurements.md, 2026-12-24 "FEM integration error"):
+// the step halves it. Measured (docs/measurements.md, "FEM integration error"):
 // error 0.5099 / 0.2402 / 0.1006 at n = 160 / 320 / 640 (ratios 2.12, 2.39; Fc 12.4 %, 5.7 %,
 // 3.6 % above the plateau); [1.6, 3] is first order with room for the step at which the
 // plateau is reached, and fails a zeroth- (1) or second-order (4) error.
