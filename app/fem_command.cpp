@@ -127,6 +127,10 @@ void add_step_options(CLI::App* cmd, fem::FemParameters& p) {
                "worst step up to the peak); above it the run says so",
                kIntegrationBound)
       ->capture_default_str();
+  cmd->add_option("--integration-control", p.integration_control,
+                  "Redo smaller a step that could be the peak whose integration defect exceeds "
+                  "half the bound: auto (on with rigid grains and implex-corrected), on or off")
+      ->capture_default_str();
   add_quantity(cmd, "--max-steps", p.max_steps, "Load-step budget", kMaxSteps)
       ->capture_default_str();
   add_quantity(cmd, "--max-cuts", p.max_cuts, "Successive step halvings before giving up", kMaxCuts)

@@ -31,6 +31,9 @@ namespace {
 // implex-corrected: halvings of a step whose implicit corrector does not converge before the
 // IMPL-EX predictor's state is kept for it.
 constexpr int kCorrectorCuts = 3;
+// The integration-defect target per step, a fraction of --integration-bound: a step is kept
+// up to step_reject (2) times its target, so a kept candidate peak is within the bound.
+constexpr double kDefectTargetFraction = 0.5;
 
 struct CurveRow {
   int step = 0;
@@ -84,7 +87,10 @@ class BrazilianRun {
         setup_(model_setup_for(sample, parameters)),
         targets_(step_targets(parameters.steps_to_peak, sample.diameter, sample.material.cn,
                               2.0 * sample.material.gamma, parameters.step_growth,
-                              parameters.step_reject, parameters.implex_tolerance)),
+                              parameters.step_reject, parameters.implex_tolerance,
+                              integration_control_on(parameters)
+                                  ? kDefectTargetFraction * parameters.integration_bound
+                                  : 0.0)),
         model_(setup_),
         failure_(sample, {.split_fraction = parameters.split_fraction,
                           .steps_after_failure = parameters.steps_after_failure}),
@@ -155,6 +161,7 @@ class BrazilianRun {
     row.lambda = model_.lambda();
     row.lateral = model_.lateral_expansion();
     row.force_top = forces[0];
+    largest_force_ = std::max(largest_force_, forces[0]);
     row.force_bottom = forces[1];
     row.broken_bonds = totals.broken_bonds;
     row.yielding_bonds = totals.yielding_bonds;
@@ -219,6 +226,10 @@ class BrazilianRun {
     i.dissipation = m.dissipation;
     i.implex_error = m.implex_error;
     const double force = model_.platen_forces()[0];
+    // Only a step that could be the peak within its defect bears on Fc's error; the others
+    // are left to the force and dissipation targets.
+    if (force > 0.0 && force + m.integration_defect >= largest_force_)
+      i.integration_defect = m.integration_defect / force;
     const CurveRow& last = rows_.back();
     const StepIntegrationError integration{
         .defect = m.integration_defect,
@@ -461,6 +472,7 @@ class BrazilianRun {
   int implex_fallback_steps_ = 0;  // steps kept with the IMPL-EX predictor's state
   int rejected_steps_ = 0;
   std::array<int, kStepIndicatorCount> limited_by_{};
+  double largest_force_ = 0.0;  // N, the largest platen force committed
   struct StepLogEntry {
     StepIndicators indicators;
     double implex_error_max = 0.0;  // Pa, worst point

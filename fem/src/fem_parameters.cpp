@@ -53,6 +53,9 @@ void validate(const FemParameters& p) {
   require(
       std::isfinite(p.integration_bound) && p.integration_bound > 0.0 && p.integration_bound <= 1e6,
       "--integration-bound must be in (0, 1e6]");
+  require(p.integration_control == "auto" || p.integration_control == "on" ||
+              p.integration_control == "off",
+          "--integration-control must be auto, on or off, got '" + p.integration_control + "'");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
   require(p.max_newton >= 1, "--max-newton must be >= 1");
@@ -66,6 +69,12 @@ void validate(const FemParameters& p) {
           "--split-fraction must be in (0, 0.5]");
   require(p.steps_after_failure >= 0, "--steps-after-failure must be >= 0");
   require(p.output_every >= 0, "--output-every must be >= 0");
+}
+
+bool integration_control_on(const FemParameters& p) {
+  if (p.integration_control == "auto")
+    return p.grains == "rigid" && p.integration == "implex-corrected";
+  return p.integration_control == "on";
 }
 
 nlohmann::json to_json(const FemParameters& p) {
@@ -88,6 +97,7 @@ nlohmann::json to_json(const FemParameters& p) {
       {"step_reject", p.step_reject},
       {"implex_tolerance", p.implex_tolerance},
       {"integration_bound", p.integration_bound},
+      {"integration_control", integration_control_on(p) ? "on" : "off"},
       {"max_steps", p.max_steps},
       {"max_cuts", p.max_cuts},
       {"max_newton", p.max_newton},

@@ -7,19 +7,20 @@
 namespace cellbreak::fem {
 
 const std::array<std::string, kStepIndicatorCount>& step_indicator_names() {
-  static const std::array<std::string, kStepIndicatorCount> names = {"force", "dissipation",
-                                                                     "implex_error"};
+  static const std::array<std::string, kStepIndicatorCount> names = {
+      "force", "dissipation", "implex_error", "integration_defect"};
   return names;
 }
 
 StepTargets step_targets(int steps_to_peak, double diameter, double cn, double gc, double growth,
-                         double reject, double implex_tolerance) {
+                         double reject, double implex_tolerance, double defect_target) {
   const double n = steps_to_peak;
   const double force_estimate = 0.5 * std::numbers::pi * diameter * cn;
   StepTargets t;
   t.target.force = force_estimate / n;
   t.target.dissipation = gc * diameter / n;
   t.target.implex_error = implex_tolerance * force_estimate / n;
+  t.target.integration_defect = defect_target;
   t.growth = growth;
   t.reject = reject;
   return t;
@@ -31,7 +32,10 @@ StepDecision decide_step(const StepTargets& targets, const StepIndicators& indic
       std::abs(indicators.force) / targets.target.force,
       indicators.dissipation / targets.target.dissipation,
       targets.target.implex_error > 0.0 ? indicators.implex_error / targets.target.implex_error
-                                        : 0.0};
+                                        : 0.0,
+      targets.target.integration_defect > 0.0
+          ? indicators.integration_defect / targets.target.integration_defect
+          : 0.0};
   StepDecision d;
   for (int i = 0; i < kStepIndicatorCount; ++i) {
     if (ratios[static_cast<std::size_t>(i)] > d.ratio) {

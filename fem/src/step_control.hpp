@@ -17,9 +17,12 @@ struct StepIndicators {
   double force = 0.0;
   double dissipation = 0.0;
   double implex_error = 0.0;
+  // The integration defect over the force (dimensionless) at a step that could be the peak,
+  // 0 at the others (docs/fem.md "Integration error").
+  double integration_defect = 0.0;
 };
 
-inline constexpr int kStepIndicatorCount = 3;
+inline constexpr int kStepIndicatorCount = 4;
 // Names of the indicators in StepIndicators order (result.json solver_statistics).
 const std::array<std::string, kStepIndicatorCount>& step_indicator_names();
 
@@ -32,9 +35,10 @@ struct StepTargets {
 
 // The targets for n steps to the peak: force F_estimate / n (F_estimate = π d Cn / 2, the
 // force at σc = Cn), dissipation Gc d / n (the energy of one diametral crack), IMPL-EX error
-// implex_tolerance F_estimate / n (0: not bounded, target 0).
+// implex_tolerance F_estimate / n (0: not bounded, target 0), integration defect
+// defect_target (0: not bounded).
 StepTargets step_targets(int steps_to_peak, double diameter, double cn, double gc, double growth,
-                         double reject, double implex_tolerance);
+                         double reject, double implex_tolerance, double defect_target);
 
 struct StepDecision {
   bool accept = true;

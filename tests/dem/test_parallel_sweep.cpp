@@ -1,6 +1,8 @@
 // The parallel NLGS sweep: the sweep parts are independent, so the thread count never
 // changes a result. A run to failure on the eta = 1, N0 = 100 sample split into 3
-// parts gives byte-identical result.json and curve.csv with 1, 2 and 3 threads.
+// parts gives byte-identical result.json and curve.csv with 1 and 2 threads (2 threads on 3
+// parts: one thread takes two parts, the uneven case). Not 3 threads: on the 2-core test
+// machine a third spinning thread oversubscribes the cores and made this the slowest test.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -24,7 +26,7 @@ TEST(ParallelSweep, ThreadCountDoesNotChangeResultOrCurve) {
   fs::remove_all(base);
   for (const int parts : {3}) {
     std::string first_result, first_curve;
-    for (const int threads : {1, 2, 3}) {
+    for (const int threads : {1, 2}) {
       BrazilianSettings s = settings_from_sample(sample);
       s.simulation.law = BondLaw::kMohrBrittle;  // a short run through ruptures
       s.simulation.time_step = 1e-7;

@@ -7,6 +7,6 @@ cellbreak_add_test(fem_model_tests
           test_cohesive_model.cpp
           test_fem_failure.cpp test_ladder.cpp test_factorization_reuse.cpp test_step_control.cpp
           test_implex_corrected.cpp test_rigid_grains.cpp test_integration_error.cpp
-  LIBS cellbreak_fem cellbreak_meshes ${VTK_LIBRARIES})
+  LIBS cellbreak_fem cellbreak_limit cellbreak_meshes ${VTK_LIBRARIES})
 # test_cohesive_model.cpp checks the private model class through its plain C++ header.
 target_include_directories(fem_model_tests PRIVATE ${PROJECT_SOURCE_DIR}/fem/src)

@@ -17,7 +17,10 @@
 #include "../support/ladder_samples.hpp"
 #include "../support/shell_command.hpp"
 #include "cellbreak/fem/fem_runs.hpp"
+#include "cellbreak/limit/contact_set.hpp"
+#include "cellbreak/limit/limit_load.hpp"
 #include "cellbreak/meshes/result_io.hpp"
+#include "cellbreak/meshes/sample_generator.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "integration_error.hpp"
 
@@ -155,6 +158,52 @@ TEST(IntegrationError, CorrectedRunAtFiveMillionIsStepConvergedAndNearTheRigidGr
   EXPECT_TRUE(r.integration.converged) << r.integration.error;
   EXPECT_NEAR(r.peak.sigma_c_over_cn / kStiff320, 1.0, 0.01);
   EXPECT_NEAR(r.peak.sigma_c_over_cn / g.peak.sigma_c_over_cn, 1.0, 0.02);
+}
+
+// The lower-bound theorem of limit analysis: tractions within the caps carry at most the
+// limit load of the same platen contacts (limit/, the plateau law's rigid-plastic referee).
+// With rigid grains the corrected integration leaves only the points in the drop on IMPL-EX,
+// whose extrapolated caps lag behind the law; on the quick preset's eta = 3, theta = 0 sample
+// (N0 = 100, 30 Lloyd iterations) that lifted the peak over the limit load of its own
+// contacts (measured: Fc / limit 1.0148, integration error 0.076). The step control on the
+// defect (--integration-control, on with implex-corrected) redoes such steps smaller where
+// they could be the peak: measured Fc / limit 0.9893, error 0.0043, sigma_c/Cn 0.7486 against
+// 0.7679 without it.
+double fc_over_own_limit(const meshes::Sample& sample, const meshes::Result& r) {
+  limit::LimitProblem problem;
+  problem.platen_friction = sample.loading.platen_friction;
+  problem.contacts = limit::contacts_from_result(sample, r.platen_contacts, "the run");
+  return r.peak.force / limit::solve_limit_load(sample, problem, "the run").load;
+}
+
+TEST(IntegrationError, StepControlKeepsTheRigidPeakUnderItsLimitLoad) {
+  meshes::GeneratorParameters g;
+  g.eta = 3.0;
+  g.n_reference = 100;
+  g.lloyd_iterations = 30;
+  const meshes::Sample sample = meshes::generate_sample(g);
+  FemParameters p;
+  p.grains = "rigid";
+  p.integration = "implex-corrected";
+  p.steps_to_peak = 160;
+  p.output_every = 0;
+  const meshes::Result on = run_brazilian(sample, p, {}, "generated");
+  p.integration_control = "off";
+  const meshes::Result off = run_brazilian(sample, p, {}, "generated");
+  const double on_ratio = fc_over_own_limit(sample, on), off_ratio = fc_over_own_limit(sample, off);
+  std::printf(
+      "[ figures  ] rigid eta 3 theta 0: control on sigma_c/Cn %.4f, Fc/limit %.4f, error %.4f; "
+      "off %.4f, %.4f, %.4f\n",
+      on.peak.sigma_c_over_cn, on_ratio, on.integration.error, off.peak.sigma_c_over_cn, off_ratio,
+      off.integration.error);
+  EXPECT_EQ(on.stop_reason, meshes::StopReason::kFailed);
+  EXPECT_TRUE(on.integration.converged) << on.integration.error;
+  EXPECT_FALSE(off.integration.converged) << off.integration.error;
+  // The theorem, with the Newton tolerance's room; and the case is one the control decides.
+  EXPECT_LE(on_ratio, 1.0 + 1e-6);
+  EXPECT_GT(off_ratio, 1.005);
+  // Pinned: rigid grains' n against 2n moves the test sample's strength by 1e-5 (docs/fem.md).
+  EXPECT_NEAR(on.peak.sigma_c_over_cn, 0.7486, 0.002);
 }
 
 }  // namespace

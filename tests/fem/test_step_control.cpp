@@ -16,7 +16,7 @@ namespace cellbreak::fem {
 namespace {
 
 TEST(StepControl, TargetsComeFromTheResolutionAndTheInterfaces) {
-  const StepTargets t = step_targets(100, 0.05, 10e6, 100.0, 2.0, 3.0, 4.0);
+  const StepTargets t = step_targets(100, 0.05, 10e6, 100.0, 2.0, 3.0, 4.0, 0.0);
   EXPECT_DOUBLE_EQ(t.target.force, 0.5 * M_PI * 0.05 * 10e6 / 100);
   EXPECT_DOUBLE_EQ(t.target.dissipation, 100.0 * 0.05 / 100);
   EXPECT_DOUBLE_EQ(t.target.implex_error, 4.0 * t.target.force);
@@ -25,7 +25,7 @@ TEST(StepControl, TargetsComeFromTheResolutionAndTheInterfaces) {
 }
 
 TEST(StepControl, TheWorstIndicatorSetsTheNextIncrement) {
-  const StepTargets t = step_targets(100, 0.05, 10e6, 100.0, 2.0, 2.0, 1.0);
+  const StepTargets t = step_targets(100, 0.05, 10e6, 100.0, 2.0, 2.0, 1.0, 0.0);
   StepIndicators quiet;  // nothing yields, the force hardly moves: grow by the cap
   quiet.force = 0.1 * t.target.force;
   StepDecision d = decide_step(t, quiet, 1.0, 0);

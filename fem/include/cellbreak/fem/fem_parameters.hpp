@@ -54,6 +54,13 @@ struct FemParameters {
   // defect of the law's integration up to the peak, relative to the force; above it the run
   // says so (stderr, result.json "integration") and a campaign leaves it out of its verdict.
   double integration_bound = 0.01;
+  // The step control on the integration defect (docs/fem.md "Integration error"): "on" redoes
+  // smaller a step that could be the peak (force + defect >= the largest force so far) whose
+  // defect exceeds half the bound times its force, "off" does not; "auto" is on with rigid
+  // grains and implex-corrected (whose defect is then only the points in the drop) and off
+  // otherwise: with elastic grains part of the defect does not fall with the step (measured:
+  // docs/fem.md "Integration error") and the run spends its budget before the peak.
+  std::string integration_control = "auto";
   int max_steps = 3000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt
@@ -68,6 +75,8 @@ struct FemParameters {
 };
 
 void validate(const FemParameters& parameters);  // throws InputError
+// Whether the step control bounds the integration defect ("auto" resolved).
+bool integration_control_on(const FemParameters& parameters);
 nlohmann::json to_json(const FemParameters& parameters);
 
 }  // namespace cellbreak::fem
