@@ -76,6 +76,92 @@ double drop_start_work(const InterfaceLaw& law) {
   return law.gc - drop_work(law);
 }
 
+namespace {
+
+// The intact point's backward-Euler return mapping onto the caps: which components are at
+// their cap (active), the caps' scale s and the work w of the state, or a rupture.
+struct CapReturn {
+  bool active[2] = {false, false};
+  double magnitude[2] = {0.0, 0.0};  // the trial tractions' (tension, |shear|)
+  double sign[2] = {1.0, 1.0};
+  double s = 1.0;
+  double w = 0.0;
+  bool on_plateau = true;
+  bool broken = false;
+};
+
+// The active set grows (at most twice) until no inactive component exceeds its scaled cap.
+CapReturn return_to_caps(const InterfaceLaw& law, const InterfacePointState& committed,
+                         double trial_n, double trial_t) {
+  const double k = law.stiffness;
+  const double a = drop_work(law);
+  const double w1 = law.gc - a;
+  const double cap[2] = {law.cn, law.ct};
+  CapReturn c;
+  c.magnitude[0] = std::max(trial_n, 0.0);
+  c.magnitude[1] = std::abs(trial_t);
+  c.sign[1] = trial_t >= 0.0 ? 1.0 : -1.0;
+  const double s_old =
+      committed.w <= w1 ? 1.0 : std::sqrt(std::max(0.0, (law.gc - committed.w) / a));
+  c.active[0] = c.magnitude[0] > cap[0] * s_old;
+  c.active[1] = c.magnitude[1] > cap[1] * s_old;
+  c.s = s_old;
+  c.w = committed.w;
+  for (int pass = 0; pass < 3 && (c.active[0] || c.active[1]); ++pass) {
+    double p = 0.0;
+    double q = 0.0;
+    double plateau_work = 0.0;
+    for (int i = 0; i < 2; ++i) {
+      if (!c.active[i]) continue;
+      p += cap[i] * c.magnitude[i] / k;
+      q += cap[i] * cap[i] / k;
+      plateau_work += cap[i] * (c.magnitude[i] - cap[i]) / k;
+    }
+    if (committed.w + plateau_work <= w1) {
+      c.on_plateau = true;
+      c.s = 1.0;
+      c.w = committed.w + plateau_work;
+    } else {
+      c.on_plateau = false;
+      const double remaining = law.gc - committed.w;
+      const double lead = a - q;
+      c.s =
+          remaining <= 0.0 ? 0.0 : (-p + std::sqrt(p * p + 4.0 * lead * remaining)) / (2.0 * lead);
+      c.s = std::min(c.s, 1.0);
+      c.w = w1 + a * (1.0 - c.s * c.s);
+    }
+    if (c.s <= 1e-12) {
+      c.broken = true;
+      return c;
+    }
+    bool grew = false;
+    for (int i = 0; i < 2; ++i) {
+      if (!c.active[i] && c.magnitude[i] > cap[i] * c.s) {
+        c.active[i] = true;
+        grew = true;
+      }
+    }
+    if (!grew) break;
+  }
+  return c;
+}
+
+// Gao-Bower viscosity: a traction proportional to the jump's increment in the step.
+void add_viscous_traction(const InterfaceLaw& law, const InterfacePointState& committed,
+                          double jump_n, double jump_t, InterfaceResponse& r) {
+  if (law.viscosity <= 0.0) return;
+  const double eta = law.viscosity * law.stiffness;
+  const double dn = jump_n - committed.jump_n;
+  const double dt = jump_t - committed.jump_t;
+  r.sigma += eta * dn;
+  r.tau += eta * dt;
+  r.tangent[0][0] += eta;
+  r.tangent[1][1] += eta;
+  r.viscous_work = eta * (dn * dn + dt * dt);
+}
+
+}  // namespace
+
 InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
                                            const InterfacePointState& committed, double jump_n,
                                            double jump_t) {
@@ -89,60 +175,12 @@ InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
   }
   const double k = law.stiffness;
   const double a = drop_work(law);
-  const double w1 = law.gc - a;
-  const auto softening = [&](double w) {
-    return w <= w1 ? 1.0 : std::sqrt(std::max(0.0, (law.gc - w) / a));
-  };
-
   const double trial_n = k * (jump_n - committed.plastic_n);
   const double trial_t = k * (jump_t - committed.plastic_t);
-  const double magnitude[2] = {std::max(trial_n, 0.0), std::abs(trial_t)};
-  const double sign[2] = {1.0, trial_t >= 0.0 ? 1.0 : -1.0};
   const double cap[2] = {law.cn, law.ct};
-  const double s_old = softening(committed.w);
+  const CapReturn c = return_to_caps(law, committed, trial_n, trial_t);
 
-  bool active[2] = {magnitude[0] > cap[0] * s_old, magnitude[1] > cap[1] * s_old};
-  double s = s_old;
-  double w = committed.w;
-  bool on_plateau = true;
-  bool broken = false;
-  for (int pass = 0; pass < 3 && (active[0] || active[1]); ++pass) {
-    double p = 0.0;
-    double q = 0.0;
-    double plateau_work = 0.0;
-    for (int i = 0; i < 2; ++i) {
-      if (!active[i]) continue;
-      p += cap[i] * magnitude[i] / k;
-      q += cap[i] * cap[i] / k;
-      plateau_work += cap[i] * (magnitude[i] - cap[i]) / k;
-    }
-    if (committed.w + plateau_work <= w1) {
-      on_plateau = true;
-      s = 1.0;
-      w = committed.w + plateau_work;
-    } else {
-      on_plateau = false;
-      const double remaining = law.gc - committed.w;
-      const double lead = a - q;
-      s = remaining <= 0.0 ? 0.0 : (-p + std::sqrt(p * p + 4.0 * lead * remaining)) / (2.0 * lead);
-      s = std::min(s, 1.0);
-      w = w1 + a * (1.0 - s * s);
-    }
-    if (s <= 1e-12) {
-      broken = true;
-      break;
-    }
-    bool grew = false;
-    for (int i = 0; i < 2; ++i) {
-      if (!active[i] && magnitude[i] > cap[i] * s) {
-        active[i] = true;
-        grew = true;
-      }
-    }
-    if (!grew) break;
-  }
-
-  if (broken) {
+  if (c.broken) {
     InterfacePointState at_rupture = committed;
     // Friction reference: the jump of the last converged state, not the current iterate
     // (which would give a stick tangent with no force behind it: Newton would stall).
@@ -157,45 +195,35 @@ InterfaceResponse evaluate_interface_point(const InterfaceLaw& law,
   double traction[2];
   r.tangent = {};
   for (int i = 0; i < 2; ++i) {
-    if (active[i]) {
-      traction[i] = sign[i] * cap[i] * s;
+    if (c.active[i]) {
+      traction[i] = c.sign[i] * cap[i] * c.s;
     } else {
       traction[i] = trial[i];
       r.tangent[i][i] = k;
     }
   }
-  if (!on_plateau && (active[0] || active[1])) {
+  if (!c.on_plateau && (c.active[0] || c.active[1])) {
     double p = 0.0;
     double q = 0.0;
     for (int i = 0; i < 2; ++i) {
-      if (!active[i]) continue;
-      p += cap[i] * magnitude[i] / k;
+      if (!c.active[i]) continue;
+      p += cap[i] * c.magnitude[i] / k;
       q += cap[i] * cap[i] / k;
     }
-    const double denominator = 2.0 * (a - q) * s + p;
+    const double denominator = 2.0 * (a - q) * c.s + p;
     for (int i = 0; i < 2; ++i)
       for (int j = 0; j < 2; ++j)
-        if (active[i] && active[j])
-          r.tangent[i][j] = -cap[i] * cap[j] * s * sign[i] * sign[j] / denominator;
+        if (c.active[i] && c.active[j])
+          r.tangent[i][j] = -cap[i] * cap[j] * c.s * c.sign[i] * c.sign[j] / denominator;
   }
   r.sigma = traction[0];
   r.tau = traction[1];
-  r.state.plastic_n = active[0] ? jump_n - traction[0] / k : committed.plastic_n;
-  r.state.plastic_t = active[1] ? jump_t - traction[1] / k : committed.plastic_t;
-  r.state.w = w;
-  r.mode = (active[0] || active[1] || committed.w > 0.0) ? InterfaceMode::kYielding
-                                                         : InterfaceMode::kElastic;
-
-  if (law.viscosity > 0.0) {
-    const double eta = law.viscosity * k;
-    const double dn = jump_n - committed.jump_n;
-    const double dt = jump_t - committed.jump_t;
-    r.sigma += eta * dn;
-    r.tau += eta * dt;
-    r.tangent[0][0] += eta;
-    r.tangent[1][1] += eta;
-    r.viscous_work = eta * (dn * dn + dt * dt);
-  }
+  r.state.plastic_n = c.active[0] ? jump_n - traction[0] / k : committed.plastic_n;
+  r.state.plastic_t = c.active[1] ? jump_t - traction[1] / k : committed.plastic_t;
+  r.state.w = c.w;
+  r.mode = (c.active[0] || c.active[1] || committed.w > 0.0) ? InterfaceMode::kYielding
+                                                             : InterfaceMode::kElastic;
+  add_viscous_traction(law, committed, jump_n, jump_t, r);
   return r;
 }
 
