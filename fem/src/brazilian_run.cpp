@@ -251,6 +251,12 @@ class BrazilianRun {
     int corrector_cuts_in_a_row = 0;
     while (step_ < parameters_.max_steps) {
       model_.set_step_size(increment);
+      // The corrector's retry leaves its cycling points on IMPL-EX: at once where the step
+      // control bounds their defect, else only after the cuts, instead of keeping every
+      // point's IMPL-EX state (at E/Cn 5e5 IMPL-EX on those points without the bound lost
+      // a sixth of the strength: docs/fem.md).
+      model_.allow_corrector_retry(integration_control_on(parameters_) ||
+                                   corrector_cuts_in_a_row >= kCorrectorCuts);
       const NewtonReport report =
           model_.solve_lateral(model_.control_value(weight_) + increment, weight_);
       if (!report.converged) {
@@ -349,6 +355,7 @@ class BrazilianRun {
         nlohmann::json{{"force", targets_.target.force},
                        {"dissipation", targets_.target.dissipation},
                        {"implex_error", targets_.target.implex_error},
+                       {"integration_defect", targets_.target.integration_defect},
                        {"max_consecutive_rejects", targets_.max_rejects},
                        {"first_increment", nominal_}};
     result.solver_settings["corrector_cuts"] = kCorrectorCuts;
@@ -366,6 +373,8 @@ class BrazilianRun {
                         {{"runs", stats.corrector_runs},
                          {"solves", stats.corrector_solves},
                          {"failures", stats.corrector_failures},
+                         {"retries", stats.corrector_retries},
+                         {"demoted_points", stats.corrector_demoted_points},
                          {"step_cuts", corrector_cuts_},
                          {"implex_steps_kept", implex_fallback_steps_}}},
                        {"linear_solves", stats.linear_solves},

@@ -174,6 +174,7 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max
   const auto left = extremes.left_dof, right = extremes.right_dof;
   for (int it = 0; it < 4 * parameters.max_newton; ++it) {
     assemble_system(true);
+    if (track_switches) interfaces->count_regime_switches(corrector_signatures, corrector_switches);
     report.residual = residual_norm();
     report.iterations = solves;
     if (!std::isfinite(report.residual)) {
@@ -223,8 +224,11 @@ NewtonReport CohesiveModel::Impl::newton(bool lateral, double expansion, int max
 // the predictor; from its converged state Newton continues on the implicit return mapping of
 // the points intact at the step's start, with its consistent tangent (the reuse sees the
 // changed point tangents and refactors). The predictor is close to the implicit solution,
-// so few points switch; a corrector that does not converge within corrector_iterations
-// leaves the predictor's state as the trial, reported, for the caller to cut or keep.
+// so few points switch; a corrector that does not converge within corrector_iterations, even
+// after its cycling points were left on IMPL-EX, leaves the predictor's state as the trial,
+// reported, for the caller to cut or keep.
+constexpr int kCorrectorRetries = 2;
+
 NewtonReport CohesiveModel::Impl::load_step(bool lateral, double expansion) {
   interfaces->set_implicit_intact(false);
   measure_from_predictor = false;
@@ -236,9 +240,29 @@ NewtonReport CohesiveModel::Impl::load_step(bool lateral, double expansion) {
   const double lambda_predictor = lambda;
   ++statistics.corrector_runs;
   interfaces->set_implicit_intact(true);
-  const NewtonReport corrector = newton(lateral, expansion, parameters.corrector_iterations, true);
+  corrector_signatures.clear();
+  track_switches = true;
+  NewtonReport corrector = newton(lateral, expansion, parameters.corrector_iterations, true);
   statistics.corrector_solves += corrector.iterations;
   report.iterations += corrector.iterations;
+  // A corrector that has not converged is cycling between regimes at a few points (a corner
+  // of the caps, plateau and drop): the points whose regime changed more than once leave the
+  // implicit set (IMPL-EX, counted in the integration error) and the corrector starts again
+  // from the predictor, at most twice.
+  for (int round = 0; corrector_retry && round < kCorrectorRetries && !corrector.converged;
+       ++round) {
+    const std::size_t demoted = interfaces->demote_switching_points(corrector_switches);
+    if (demoted == 0) break;
+    ++statistics.corrector_retries;
+    statistics.corrector_demoted_points += static_cast<long>(demoted);
+    u = u_predictor;
+    lambda = lambda_predictor;
+    corrector_signatures.clear();
+    corrector = newton(lateral, expansion, parameters.corrector_iterations, true);
+    statistics.corrector_solves += corrector.iterations;
+    report.iterations += corrector.iterations;
+  }
+  track_switches = false;
   report.corrector_iterations = corrector.iterations;
   if (corrector.converged) {
     report.residual = corrector.residual;
@@ -334,6 +358,10 @@ void CohesiveModel::set_edge_direction(meshes::Vec2 direction) {
 
 void CohesiveModel::set_step_size(double size) {
   impl_->step_size = size;
+}
+
+void CohesiveModel::allow_corrector_retry(bool on) {
+  impl_->corrector_retry = on;
 }
 
 NewtonReport CohesiveModel::solve_displacement(double lambda) {

@@ -80,14 +80,16 @@ struct InterfaceStepMeasure {
 struct SolverStatistics {
   long linear_solves = 0;
   long linear_iterations = 0;
-  long residual_assemblies = 0;   // every assembly (the residual always)
-  long tangent_assemblies = 0;    // full assemblies of the tangent
-  long tangent_updates = 0;       // updates of the kept tangent where some point changed
-  long factorizations = 0;        // MUMPS factorisations (cg-amg: AMG hierarchies)
-  long corrector_runs = 0;        // implex-corrected: correctors started (predictor converged)
-  long corrector_solves = 0;      // their linear solves (0 when the predictor was implicit)
-  long corrector_failures = 0;    // correctors that did not converge
-  long newton_floor_accepts = 0;  // Newton solves accepted on the residual's round-off floor
+  long residual_assemblies = 0;  // every assembly (the residual always)
+  long tangent_assemblies = 0;   // full assemblies of the tangent
+  long tangent_updates = 0;      // updates of the kept tangent where some point changed
+  long factorizations = 0;       // MUMPS factorisations (cg-amg: AMG hierarchies)
+  long corrector_runs = 0;       // implex-corrected: correctors started (predictor converged)
+  long corrector_solves = 0;     // their linear solves (0 when the predictor was implicit)
+  long corrector_failures = 0;   // correctors that did not converge
+  long corrector_retries = 0;    // correctors started again with their cycling points on IMPL-EX
+  long corrector_demoted_points = 0;  // the points those retries left on IMPL-EX
+  long newton_floor_accepts = 0;      // Newton solves accepted on the residual's round-off floor
   double assembly_seconds = 0.0;
   double solve_seconds = 0.0;
 };
@@ -123,6 +125,9 @@ class CohesiveModel {
   // Pseudo-time increment of the next load step (IMPL-EX extrapolates the interface state
   // by this over the last committed step's increment; 0: no extrapolation).
   void set_step_size(double size);
+  // implex-corrected: whether the next load step may start a cycling corrector again with
+  // its cycling points on IMPL-EX (on by default).
+  void allow_corrector_retry(bool on);
 
   // One load step from the committed state; the trial state is kept until commit/revert.
   NewtonReport solve_displacement(double lambda);

@@ -69,6 +69,12 @@ struct CohesiveModel::Impl {
   bool corrected = false;  // implex-corrected: an implicit corrector after the IMPL-EX Newton
   InterfaceStepMeasure predictor_measure;  // the IMPL-EX predictor's, when corrected
   bool measure_from_predictor = false;
+  // The corrector's cycling points: while track_switches, every Newton assembly counts the
+  // implicit points' regime changes (InterfaceTerms::count_regime_switches).
+  bool track_switches = false;
+  bool corrector_retry = true;
+  std::vector<int> corrector_signatures;
+  std::vector<int> corrector_switches;
   bool reuse = true;     // keep the tangent and its factorisation while the matrix is unchanged
   bool rigid = false;    // rigid grains: no bulk, the system projected on the rigid motions
   double modulus = 0.0;  // modulus_of(): E or K dcl

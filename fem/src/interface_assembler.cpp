@@ -204,6 +204,37 @@ void InterfaceTerms::set_implicit_intact(bool on) {
         !committed_[k].broken && !trial_[k].state.broken && trial_[k].state.w <= w1;
 }
 
+void InterfaceTerms::count_regime_switches(std::vector<int>& last,
+                                           std::vector<int>& switches) const {
+  const double w1 = drop_start_work(law_);
+  const double k = law_.stiffness;
+  const auto signature = [&](const InterfaceResponse& r) {
+    return static_cast<int>(r.mode) * 100 + (r.state.broken ? 50 : 0) +
+           (r.tangent[0][0] == k ? 10 : 0) + (r.tangent[1][1] == k ? 1 : 0) +
+           (r.state.w > w1 ? 1000 : 0);
+  };
+  const bool first = last.empty();
+  if (first) {
+    last.resize(trial_.size());
+    switches.assign(trial_.size(), 0);
+  }
+  for (std::size_t k2 = 0; k2 < trial_.size(); ++k2) {
+    const int sig = signature(trial_[k2]);
+    if (!first && implicit_point_[k2] && sig != last[k2]) ++switches[k2];
+    last[k2] = sig;
+  }
+}
+
+std::size_t InterfaceTerms::demote_switching_points(const std::vector<int>& switches) {
+  std::size_t demoted = 0;
+  for (std::size_t k = 0; k < switches.size(); ++k)
+    if (implicit_point_[k] && switches[k] > 1) {
+      implicit_point_[k] = 0;
+      ++demoted;
+    }
+  return demoted;
+}
+
 void InterfaceTerms::assemble(const Discretisation& d, const Vector<double>& u, double ratio,
                               const AssemblyGrid& grid, LinearSystem& system) {
   FaceValuesKinematics kinematics(d, u);

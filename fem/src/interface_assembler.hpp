@@ -51,6 +51,12 @@ class InterfaceTerms {
   // implicit return mapping with its consistent tangent; points in the drop, breaking in the
   // step or broken keep IMPL-EX (traction and friction). The set is fixed when switched on.
   void set_implicit_intact(bool on);
+  // The corrector's fallback: per implicit point, how often its regime (mode, which caps are
+  // active, plateau or drop) changed between consecutive trial states (`last` holds the
+  // previous signatures; empty on the first call); the points that changed leave the implicit
+  // set for IMPL-EX.
+  void count_regime_switches(std::vector<int>& last, std::vector<int>& switches) const;
+  std::size_t demote_switching_points(const std::vector<int>& switches);
   const InterfaceLaw& law() const { return law_; }
 
   // Every rank evaluates every point at u (the state stays replicated and identical) and adds
