@@ -15,6 +15,7 @@ add_library(cellbreak_dem
   src/simulation.cpp
   src/simulation_bond_queries.cpp
   src/sweep_chunks.cpp
+  src/sweep_ownership.cpp
   src/sweep_order.cpp
   src/sweep_pool.cpp
   src/vtk_frames.cpp

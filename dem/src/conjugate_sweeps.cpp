@@ -1,9 +1,8 @@
 #include "conjugate_sweeps.hpp"
 
-#include <vector>
-
 #include "avx2_target.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
+#include "nlgs_workspace.hpp"
 
 namespace cellbreak::dem {
 
@@ -29,25 +28,10 @@ constexpr std::size_t kChunkGap = 4096 / sizeof(double);
 ConjugateSweeps::ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
                                  std::span<const int> part_end, bool avx2, NlgsWorkspace& w)
     : records_(records), bodies_(bodies), part_end_(part_end), w_(w), avx2_(avx2) {
-  const int chunks = static_cast<int>(part_end.size()) + 1;
   const std::size_t padded = 2 * records.size() + kChunkGap * (part_end.size() + 1);
   w.steps.resize(padded);
   w.direction.resize(padded);
   w.conjugate_bodies.resize(bodies.size());
-  assign_body_owners(records, part_end, bodies.size(), w.owner);
-  // The owned slots chunk by chunk (a counting sort on the owner); a slot no record touches
-  // (owner `chunks`) is in none: it never moves.
-  w.owned_end.assign(static_cast<std::size_t>(chunks) + 1, 0);
-  for (const int o : w.owner) {
-    if (o < chunks) ++w.owned_end[o + 1];
-  }
-  for (int c = 0; c < chunks; ++c) w.owned_end[c + 1] += w.owned_end[c];
-  w.owned.resize(static_cast<std::size_t>(w.owned_end[chunks]));
-  std::vector<int>& fill = w.fill;
-  fill.assign(w.owned_end.begin(), w.owned_end.end() - 1);
-  for (std::size_t slot = 0; slot < bodies.size(); ++slot) {
-    if (w.owner[slot] < chunks) w.owned[fill[w.owner[slot]]++] = static_cast<int>(slot);
-  }
 }
 
 double* ConjugateSweeps::steps(int c) {
@@ -75,8 +59,9 @@ void ConjugateSweeps::before_sweep_baseline(int c) {
   const std::span<Interaction> records = chunk(c);
   double* p = w_.direction.data() + offset(c);
   const double* g = w_.steps.data() + offset(c);
-  const int* begin = w_.owned.data() + w_.owned_end[c];
-  const int* end = w_.owned.data() + w_.owned_end[c + 1];
+  const SweepOwnership& o = w_.ownership;
+  const int* begin = o.owned.data() + o.owned_end[c];
+  const int* end = o.owned.data() + o.owned_end[c + 1];
   switch (action_) {
     case Action::kNone:
       break;

@@ -26,8 +26,9 @@ namespace cellbreak::dem {
 // threads are handed over once per iteration, and the result does not depend on their number.
 class ConjugateSweeps {
  public:
-  // The bodies each chunk owns are found here, once per solve.
-  // `avx2`: the move runs its copy compiled for AVX2 (the same bits; avx2_target.hpp).
+  // The bodies each chunk owns are the workspace's SweepOwnership, found by the sweep
+  // (SweepChunks) before this is built. `avx2`: the move runs its copy compiled for AVX2 (the same
+  // bits; avx2_target.hpp).
   ConjugateSweeps(std::span<Interaction> records, std::span<SweepBody> bodies,
                   std::span<const int> part_end, bool avx2, NlgsWorkspace& workspace);
 

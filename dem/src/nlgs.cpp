@@ -12,6 +12,7 @@
 #include "cellbreak/dem/sweep_pool.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "conjugate_sweeps.hpp"
+#include "nlgs_workspace.hpp"
 #include "sweep_chunks.hpp"
 
 namespace cellbreak::dem {
@@ -40,22 +41,6 @@ NlgsAcceleration nlgs_acceleration_from_string(std::string_view name, const std:
   if (const auto a = nlgs_acceleration_named(name)) return *a;
   throw InputError(source + ": unknown NLGS acceleration '" + std::string(name) +
                    "' (none, anderson, conjugate)");
-}
-
-void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
-                        std::size_t bodies, std::vector<int>& owner) {
-  const int parts = static_cast<int>(part_end.size());
-  owner.assign(bodies, parts + 1);
-  int begin = 0;
-  for (int p = 0; p < parts; ++p) {  // parts share no body: each marks its own
-    for (int k = begin; k < part_end[p]; ++k) owner[records[k].sa] = owner[records[k].sb] = p;
-    begin = part_end[p];
-  }
-  for (std::size_t k = static_cast<std::size_t>(begin); k < records.size(); ++k) {
-    for (const int s : {records[k].sa, records[k].sb}) {
-      if (owner[s] > parts) owner[s] = parts;
-    }
-  }
 }
 
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
@@ -152,7 +137,7 @@ class ImpulseMixing {
       : chunks_(records, part_end, pool),
         bodies_(bodies),
         mixer_(storage.mixer),
-        owner_(storage.owner),
+        owner_(storage.ownership.owner),
         base_bodies_(storage.base_bodies),
         base_r_(storage.base_r),
         x_(storage.x),
@@ -160,9 +145,6 @@ class ImpulseMixing {
         work_([this](int c) { work(c); }),
         per_thread_(chunks_.thread_job(work_)) {
     mixer_.reshape(depth, 2 * records.size(), chunks_.count());
-    // With one part the whole vector is one chunk, and so the tail's.
-    assign_body_owners(records, chunks_.count() > 1 ? part_end : std::span<const int>{},
-                       bodies.size(), owner_);
     base_bodies_.resize(bodies.size());
     base_r_.resize(2 * records.size());
     x_.resize(2 * records.size());
@@ -228,12 +210,15 @@ class ImpulseMixing {
     }
   }
 
-  // f(slot) for each body of the chunk's records that the chunk owns (some more than once).
+  // f(slot) for each body of the chunk's records that the chunk owns (some more than once):
+  // with more than one chunk, chunk c is the sweep's chunk c and owns what the sweep's
+  // ownership gives it; a single chunk, all records, owns every body they touch.
   template <class F>
   void for_owned(int c, std::span<const Interaction> records, F&& f) const {
+    const bool all = chunks_.count() == 1;
     for (const Interaction& q : records) {
-      if (owner_[q.sa] == c) f(q.sa);
-      if (owner_[q.sb] == c) f(q.sb);
+      if (all || owner_[q.sa] == c) f(q.sa);
+      if (all || owner_[q.sb] == c) f(q.sb);
     }
   }
 
@@ -249,7 +234,7 @@ class ImpulseMixing {
   std::span<SweepBody> bodies_;
   // In the caller's workspace (NlgsWorkspace), kept from one step to the next.
   AndersonMixer& mixer_;
-  std::vector<int>& owner_;  // per body slot: the chunk that restores it
+  const std::vector<int>& owner_;  // per body slot: the sweep's chunk that restores it
   std::vector<SweepBody>& base_bodies_;
   std::vector<double>& base_r_;
   std::vector<double>&x_, &g_;  // the iterate a sweep started from, where it ended

@@ -10,6 +10,7 @@
 #include "cellbreak/dem/local_problem_dump.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
 #include "cellbreak/meshes/geometry.hpp"
+#include "nlgs_workspace.hpp"
 #include "sweep_layout.hpp"
 
 namespace cellbreak::dem {
@@ -103,6 +104,7 @@ Simulation::Simulation(const meshes::Sample& sample, const SimulationSettings& s
   }
   bond_live_.assign(sample_.bonds.size(), 1);
   pool_ = std::make_unique<SweepPool>(settings_.threads);
+  nlgs_workspace_ = std::make_unique<NlgsWorkspace>();
 }
 
 Simulation::~Simulation() = default;
@@ -327,7 +329,7 @@ NlgsStats Simulation::solve_records() {
   }
   const NlgsStats stats =
       solve_nlgs(records_, sweep_bodies_, part_end_, settings_.nlgs,
-                 pool_->threads() > 1 ? pool_.get() : nullptr, &nlgs_workspace_);
+                 pool_->threads() > 1 ? pool_.get() : nullptr, nlgs_workspace_.get());
   for (int i = 0; i < nb; ++i) {
     const SweepBody& s = sweep_bodies_[slot_[i]];
     bodies_.vx[i] = s.vx;

@@ -2,7 +2,9 @@
 
 #include "avx2_target.hpp"
 #include "cellbreak/dem/sweep_order.hpp"
+#include "nlgs_workspace.hpp"
 #include "prefetch.hpp"
+#include "sweep_ownership.hpp"
 
 namespace cellbreak::dem {
 
@@ -71,11 +73,11 @@ SweepChunks::SweepChunks(std::span<Interaction> records, std::span<SweepBody> bo
       threads_(threads),
       avx2_(avx2),
       sums_(static_cast<std::size_t>(parts_) + 1),
-      shared_(w.shared),
-      shared_end_(w.shared_end) {
+      shared_(w.ownership.shared),
+      shared_end_(w.ownership.shared_end) {
+  find_sweep_ownership(records, part_end, bodies.size(), w.ownership);
   if (acceleration == NlgsAcceleration::kConjugate)
     conjugate_.emplace(records, bodies, part_end, avx2, w);
-  find_shared_bodies(w);
   job_ = [this](int t) {
     for (int p = t; p < parts_; p += threads_) sweep_chunk(job_part(p, parts_));
   };
@@ -99,41 +101,6 @@ void SweepChunks::sweep_chunk(int p) {
   const std::size_t end = chunk_end(part_end_, p, records_.size());
   gauss_seidel_sweep(records_.subspan(begin, end - begin), bodies_, sums_[p],
                      conjugate_ ? conjugate_->steps(p) : nullptr, avx2_);
-}
-
-void SweepChunks::find_shared_bodies(NlgsWorkspace& w) {
-  shared_.clear();
-  shared_end_.assign(static_cast<std::size_t>(parts_) + 2, 0);
-  if (parts_ < 2) return;
-  // The conjugate sweeps have found the owners of these same parts already.
-  if (!conjugate_) assign_body_owners(records_, part_end_, bodies_.size(), w.owner);
-  const std::vector<int>& owner = w.owner;
-  // Each list in the order the tail's records first touch its bodies, the tail's list last:
-  // count, then place.
-  std::vector<char>& listed = w.listed;
-  listed.assign(bodies_.size(), 0);
-  std::vector<int>& at = w.fill;
-  at.assign(static_cast<std::size_t>(parts_) + 1, 0);
-  const std::size_t tail = static_cast<std::size_t>(part_end_.back());
-  for (std::size_t k = tail; k < records_.size(); ++k) {
-    for (const int s : {records_[k].sa, records_[k].sb}) {
-      if (owner[s] >= parts_ || listed[s]) continue;
-      listed[s] = 1;
-      ++at[owner[s]];
-      ++at[parts_];
-    }
-  }
-  for (int c = 0; c <= parts_; ++c) shared_end_[c + 1] = shared_end_[c] + at[c];
-  shared_.resize(static_cast<std::size_t>(shared_end_[parts_ + 1]));
-  at.assign(shared_end_.begin(), shared_end_.end() - 1);
-  for (std::size_t k = tail; k < records_.size(); ++k) {
-    for (const int s : {records_[k].sa, records_[k].sb}) {
-      if (!listed[s]) continue;
-      listed[s] = 0;
-      shared_[at[owner[s]]++] = s;
-      shared_[at[parts_]++] = s;
-    }
-  }
 }
 
 }  // namespace cellbreak::dem

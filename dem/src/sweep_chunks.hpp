@@ -72,8 +72,6 @@ class alignas(64) SweepChunks {
 
  private:
   void sweep_chunk(int p);
-  // shared_[shared_end_[c] .. shared_end_[c + 1]): the body slots chunk c shares with another.
-  void find_shared_bodies(NlgsWorkspace& w);
 
   std::span<Interaction> records_;
   std::span<SweepBody> bodies_;
@@ -81,7 +79,9 @@ class alignas(64) SweepChunks {
   int parts_, threads_;
   bool avx2_;  // the sweep's and the conjugate move's AVX2 copies
   std::vector<PartSums> sums_;
-  std::vector<int>&shared_, &shared_end_;  // in the workspace, kept from one solve to the next
+  // The body slots each chunk shares with another (SweepOwnership, in the workspace, found by the
+  // constructor).
+  const std::vector<int>&shared_, &shared_end_;
   std::optional<ConjugateSweeps> conjugate_;
   std::function<void(int)> job_;
 };

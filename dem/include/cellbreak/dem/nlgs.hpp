@@ -29,7 +29,6 @@
 #include <string_view>
 #include <vector>
 
-#include "cellbreak/dem/anderson_mixing.hpp"
 #include "cellbreak/dem/bodies.hpp"
 #include "cellbreak/dem/interaction.hpp"
 
@@ -128,31 +127,9 @@ inline void apply_impulse(const Interaction& k, double d_n, double d_t,
 void prepare_interaction(Interaction& k, const Bodies& bodies, std::span<const double> x,
                          std::span<const double> y);
 
-// Storage the NLGS keeps from one solve to the next: the mixing's history and its copies of
-// the impulses and bodies, about 8 MB at N0 = 6 400. Allocated afresh at every step that
-// mixed, that memory was zeroed and faulted in again whenever the allocator had handed it
-// back to the system (docs/measurements.md, "Anderson mixing").
-struct NlgsWorkspace {
-  AndersonMixer mixer{1, 0};
-  std::vector<int> owner;  // per body slot: the chunk of the records that moves or restores it
-  std::vector<SweepBody> base_bodies;
-  std::vector<double> base_r, x, g;
-  // The conjugate sweeps': per record the last sweep's change and the direction (two each, a
-  // cache line left unused between two chunks' stretches), per body slot (one cache line each,
-  // so that two parts never share one: docs/dem.md, Speed) the direction's velocity change and
-  // the velocities noted before the sweep; the owner above, and the owned slots chunk by chunk.
-  std::vector<double> steps, direction;
-  struct alignas(64) ConjugateBody {
-    double direction[3];  // the direction's velocity change
-    double noted[3];      // the velocities noted before the sweep
-  };
-  std::vector<ConjugateBody> conjugate_bodies;
-  std::vector<int> owned, owned_end, fill;
-  // The bodies each chunk of the sweep shares with another, chunk by chunk (SweepChunks), and
-  // the mark of a body already listed.
-  std::vector<int> shared, shared_end;
-  std::vector<char> listed;
-};
+// Storage the NLGS keeps from one solve to the next (src/nlgs_workspace.hpp): the sweep's
+// ownership of the bodies, the mixing's history, the conjugate sweeps' arrays.
+struct NlgsWorkspace;
 
 // `part_end`: the ends of the independent parts, increasing; records from
 // part_end.back() (0 when empty) to the end are the serial tail. `pool` may be null;
@@ -164,14 +141,6 @@ NlgsStats solve_nlgs(std::span<Interaction> interactions, std::span<SweepBody> b
 // Serial NLGS on the simulation's Bodies in record order (slots = body indices).
 NlgsStats solve_nlgs(std::span<Interaction> interactions, Bodies& bodies,
                      const NlgsSettings& settings);
-
-// owner[slot] for each of `bodies` body slots: the part whose records (in part_end's parts)
-// touch it, part_end.size(), the tail, for a body only tail records touch (the platens, cells
-// at a strip's edge), or part_end.size() + 1 for a slot no record touches (an empty slot
-// between two parts' bodies, sweep_layout.hpp; a body in contact with nothing): what no record
-// touches, the NLGS never changes. Parts share no body, so each body has one owner.
-void assign_body_owners(std::span<const Interaction> records, std::span<const int> part_end,
-                        std::size_t bodies, std::vector<int>& owner);
 
 // Sweep bodies of `bodies` in body order (slot i = body i), and back.
 std::vector<SweepBody> sweep_bodies(const Bodies& bodies);

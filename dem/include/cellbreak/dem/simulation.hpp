@@ -208,7 +208,8 @@ class Simulation {
   SweepOrderScratch order_scratch_;
   std::vector<SweepBody> sweep_bodies_;
   int sweep_slots_ = 0;  // the bodies and the empty slots between the sweep's parts
-  NlgsWorkspace nlgs_workspace_;
+  // The NLGS's storage, kept from one step to the next (nlgs.hpp).
+  std::unique_ptr<NlgsWorkspace> nlgs_workspace_;
   std::vector<int> bond_part_;        // sweep part of each bond's records
   std::vector<char> bond_live_;       // per bond: a point not broken (of points_, kept in step)
   std::vector<int> record_part_;      // this step's records in build order: their part
