@@ -30,6 +30,7 @@ add_library(cellbreak_fem
   src/fem_runs.cpp
   src/step_control.cpp
   src/integration_error.cpp
+  src/curve_rows.cpp
   src/brazilian_run.cpp
 )
 target_include_directories(cellbreak_fem PUBLIC include PRIVATE src)

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <filesystem>
 #include <numbers>
-#include <sstream>
 
 #include <fmt/format.h>
 
@@ -22,6 +21,7 @@
 #include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/vtk_output.hpp"
 #include "cohesive_model.hpp"
+#include "curve_rows.hpp"
 #include "integration_error.hpp"
 #include "step_control.hpp"
 
@@ -35,22 +35,6 @@ constexpr int kCorrectorCuts = 3;
 // up to step_reject (2) times its target, so a kept candidate peak is within the bound.
 constexpr double kDefectTargetFraction = 0.5;
 
-struct CurveRow {
-  int step = 0;
-  double lambda = 0.0;
-  double lateral = 0.0;
-  double force_top = 0.0;
-  double force_bottom = 0.0;
-  int broken_bonds = 0;
-  int yielding_bonds = 0;
-  double platen_work = 0.0;
-  double elastic = 0.0;
-  double dissipated = 0.0;
-  double friction = 0.0;
-  double viscous = 0.0;
-  int newton = 0;
-};
-
 meshes::Energies energies_of(const CohesiveModel& model, const InterfaceTotals& totals,
                              double platen_work) {
   meshes::Energies e;
@@ -60,18 +44,6 @@ meshes::Energies energies_of(const CohesiveModel& model, const InterfaceTotals& 
   e.friction_dissipation = totals.friction + model.platen_friction();
   e.viscous = model.viscous_dissipation();
   return e;
-}
-
-std::string curve_text(const std::vector<CurveRow>& rows) {
-  std::ostringstream out;
-  out << "time,platen_displacement,force_top,force_bottom,broken_bonds,yielding_bonds,"
-         "platen_work,elastic,bond_dissipation,friction_dissipation,viscous,lateral_expansion,"
-         "newton_iterations,step\n";
-  for (const auto& r : rows)
-    out << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.lambda, r.lambda,
-                       r.force_top, r.force_bottom, r.broken_bonds, r.yielding_bonds, r.platen_work,
-                       r.elastic, r.dissipated, r.friction, r.viscous, r.lateral, r.newton, r.step);
-  return out.str();
 }
 
 // One Brazilian run, in the order of run(): set up, elastic probe, load steps to failure and
