@@ -133,7 +133,8 @@ TEST(BrazilianRun, BadOptionsGiveOneLineErrorsAndNonZeroExit) {
   for (const std::string& bad :
        {std::string(" --degree 3"), std::string(" --solver lu"), std::string(" --alpha 0"),
         std::string(" --refine -1"), std::string(" --newton-tolerance 1e-12"),
-        std::string(" --reuse-factorization maybe"), std::string(" --interface-points gauss")}) {
+        std::string(" --reuse-factorization maybe"), std::string(" --interface-points gauss"),
+        std::string(" --integration-control maybe")}) {
     const Command c = run(base + bad);
     EXPECT_NE(c.status, 0) << bad;
     EXPECT_EQ(std::count(c.output.begin(), c.output.end(), '\n'), 1) << c.output;
