@@ -63,6 +63,7 @@ class BrazilianRun {
                               integration_control_on(parameters)
                                   ? kDefectTargetFraction * parameters.integration_bound
                                   : 0.0)),
+        integration_control_(integration_control_on(parameters)),
         model_(setup_),
         failure_(sample, {.split_fraction = parameters.split_fraction,
                           .steps_after_failure = parameters.steps_after_failure}),
@@ -133,7 +134,6 @@ class BrazilianRun {
     row.lambda = model_.lambda();
     row.lateral = model_.lateral_expansion();
     row.force_top = forces[0];
-    largest_force_ = std::max(largest_force_, forces[0]);
     row.force_bottom = forces[1];
     row.broken_bonds = totals.broken_bonds;
     row.yielding_bonds = totals.yielding_bonds;
@@ -198,9 +198,10 @@ class BrazilianRun {
     i.dissipation = m.dissipation;
     i.implex_error = m.implex_error;
     const double force = model_.platen_forces()[0];
-    // Only a step that could be the peak within its defect bears on Fc's error; the others
-    // are left to the force and dissipation targets.
-    if (force > 0.0 && force + m.integration_defect >= largest_force_)
+    // Only a step that could be the peak within its defect bears on Fc's error (before
+    // failure, above Fc so far minus the defect); the others are left to the force and
+    // dissipation targets.
+    if (!failure_.failed() && force > 0.0 && force + m.integration_defect >= failure_.peak_force())
       i.integration_defect = m.integration_defect / force;
     const CurveRow& last = rows_.back();
     const StepIntegrationError integration{
@@ -227,7 +228,7 @@ class BrazilianRun {
       // control bounds their defect, else only after the cuts, instead of keeping every
       // point's IMPL-EX state (at E/Cn 5e5 IMPL-EX on those points without the bound lost
       // a sixth of the strength: docs/fem.md).
-      model_.allow_corrector_retry(integration_control_on(parameters_) ||
+      model_.allow_corrector_retry(integration_control_ ||
                                    corrector_cuts_in_a_row >= kCorrectorCuts);
       const NewtonReport report =
           model_.solve_lateral(model_.control_value(weight_) + increment, weight_);
@@ -438,6 +439,7 @@ class BrazilianRun {
   const std::string sample_path_;
   const ModelSetup setup_;
   const StepTargets targets_;
+  const bool integration_control_;  // the step control on the integration defect (resolved)
   CohesiveModel model_;
   meshes::FailureMonitor failure_;
   std::vector<char> cohesive_;
@@ -453,7 +455,6 @@ class BrazilianRun {
   int implex_fallback_steps_ = 0;  // steps kept with the IMPL-EX predictor's state
   int rejected_steps_ = 0;
   std::array<int, kStepIndicatorCount> limited_by_{};
-  double largest_force_ = 0.0;  // N, the largest platen force committed
   struct StepLogEntry {
     StepIndicators indicators;
     double implex_error_max = 0.0;  // Pa, worst point
