@@ -18,6 +18,7 @@ add_library(cellbreak_compare
   src/campaign_curves.cpp
   src/campaign_verdicts.cpp
   src/limit_referee.cpp
+  src/path_spread.cpp
   src/rigid_limit.cpp
   src/paper_observations.cpp
   src/reproduction_table.cpp
@@ -31,6 +32,7 @@ add_library(cellbreak_compare
   src/force_curves.cpp
   src/report_figures.cpp
   src/report_tables.cpp
+  src/report_path_spread.cpp
   src/report_writer.cpp
   src/results_page.cpp
 )

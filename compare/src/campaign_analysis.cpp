@@ -7,6 +7,7 @@
 
 #include "cellbreak/compare/campaign_runner.hpp"
 #include "cellbreak/compare/limit_referee.hpp"
+#include "cellbreak/compare/path_spread.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 
 namespace cellbreak::compare {
@@ -88,6 +89,7 @@ CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> 
   s.pooled_weibull = pooled_weibull(spec, s.per_eta);
   s.fem_sweep = fem_sweep(spec, s.runs);
   s.fem_rigid = fem_rigid_points(spec, s.runs);
+  s.path_spread = path_spread_points(spec, s.runs);
   add_cross_method_metrics(s);
   add_verdicts(s);
   add_limit_referee(s);

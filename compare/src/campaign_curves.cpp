@@ -240,7 +240,8 @@ SweepPoint sweep_point(const std::vector<LoadedRun>& runs, double v, double eta,
       continue;
     }
     if (r.job.method == "dem") {
-      if (r.ok && r.analysis.peak_found) dem.push_back(r.analysis.sigma_yy_over_cn);
+      if (r.ok && r.job.primary && r.analysis.peak_found)
+        dem.push_back(r.analysis.sigma_yy_over_cn);
       continue;
     }
     if (!fem_job(r.job)) continue;
@@ -285,8 +286,9 @@ std::vector<SweepPoint> fem_rigid_points(const CampaignSpec& spec,
   if (!spec.fem_rigid) return out;
   for (double eta : fem_eta(spec)) {
     for (double theta : fem_theta_deg(spec)) {
-      out.push_back(sweep_point(runs, 0.0, eta, theta, fem_configurations(spec),
-                                [](const Job& job) { return job.rigid_grains; }));
+      out.push_back(
+          sweep_point(runs, 0.0, eta, theta, fem_configurations(spec),
+                      [](const Job& job) { return job.rigid_grains && job.variant.empty(); }));
     }
   }
   return out;

@@ -175,6 +175,61 @@ FemSubset read_fem_subset(const json& j, const CampaignSpec& c, const std::strin
   return f;
 }
 
+// A variant's name is a directory suffix: lower-case letters, digits and '-', distinct.
+std::vector<PathVariant> read_variants(StrictObject& o, const std::string& key,
+                                       const std::string& source) {
+  if (!o.has(key)) return {};
+  const json& list = o.at(key);
+  if (!list.is_array()) o.fail(key, "must be a list of {\"name\", \"args\"} objects");
+  std::vector<PathVariant> out;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    StrictObject v(list[i], fmt::format("{}[{}]", o.child(key), i), source);
+    PathVariant p;
+    p.name = v.text("name", "");
+    if (p.name.empty() ||
+        p.name.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789-") != std::string::npos)
+      v.fail("name",
+             fmt::format("'{}' must be non-empty lower-case letters, digits and '-'", p.name));
+    for (const PathVariant& before : out) {
+      if (before.name == p.name) v.fail("name", fmt::format("'{}' repeats", p.name));
+    }
+    if (!v.has("args")) v.fail("args", "missing");
+    p.args = v.texts("args");
+    if (p.args.empty()) v.fail("args", "must not be empty (the default path runs already)");
+    v.finish();
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+PathSpreadSpec read_path_spread(const json& j, const CampaignSpec& c, const std::string& source) {
+  StrictObject o(j, "path_spread", source);
+  PathSpreadSpec p;
+  p.eta = read_sub_list(o, "eta", c.eta, source);
+  p.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
+  p.configurations = o.integer("configurations", c.configurations, kConfigurations);
+  if (p.configurations > c.configurations) {
+    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
+                                         p.configurations, c.configurations));
+  }
+  const auto runs = [&](const char* method) {
+    return std::find(c.methods.begin(), c.methods.end(), method) != c.methods.end();
+  };
+  p.dem = read_variants(o, "dem", source);
+  if (!p.dem.empty() && !runs("dem")) o.fail("dem", "the campaign runs no dem");
+  p.fem_rigid = read_variants(o, "fem_rigid", source);
+  if (!p.fem_rigid.empty() && !c.fem_rigid) o.fail("fem_rigid", "the campaign has no fem_rigid");
+  if (p.dem.empty() && p.fem_rigid.empty()) o.fail("", "names no variant (dem, fem_rigid)");
+  o.finish();
+  return p;
+}
+
+json variants_to_json(const std::vector<PathVariant>& variants) {
+  json out = json::array();
+  for (const PathVariant& v : variants) out.push_back({{"name", v.name}, {"args", v.args}});
+  return out;
+}
+
 json step_to_json(const StepCommand& s) {
   return json{
       {"executable", s.executable}, {"args", s.args}, {"timeout_seconds", s.timeout_seconds}};
@@ -287,6 +342,7 @@ void read_fem_jobs(StrictObject& o, CampaignSpec& c, const std::string& source) 
       o.fail("fem_rigid", "the campaign runs no fem");
   }
   if (o.has("fem_subset")) c.fem_subset = read_fem_subset(o.at("fem_subset"), c, source);
+  if (o.has("path_spread")) c.path_spread = read_path_spread(o.at("path_spread"), c, source);
 }
 
 // What the report computes and judges with (no run depends on them).
@@ -372,6 +428,13 @@ json campaign_to_json(const CampaignSpec& c) {
                        {"configurations", c.fem_subset->configurations},
                        {"sweep_configurations", c.fem_subset->sweep_configurations}};
   }
+  if (c.path_spread) {
+    j["path_spread"] = {{"eta", c.path_spread->eta},
+                        {"theta_deg", c.path_spread->theta_deg},
+                        {"configurations", c.path_spread->configurations},
+                        {"dem", variants_to_json(c.path_spread->dem)},
+                        {"fem_rigid", variants_to_json(c.path_spread->fem_rigid)}};
+  }
   j["analysis"] = {{"bin_width_deg", c.bin_width_deg}};
   j["tolerances"] = {{"strength_ratio", c.tolerances.strength_ratio},
                      {"theta_c_deg", c.tolerances.theta_c_deg},
@@ -400,6 +463,14 @@ int fem_configurations(const CampaignSpec& c) {
 
 int sweep_configurations(const CampaignSpec& c) {
   return c.fem_subset ? c.fem_subset->sweep_configurations : c.configurations;
+}
+
+bool path_spread_runs_at(const CampaignSpec& c, double eta, int configuration, double theta_deg) {
+  if (!c.path_spread) return false;
+  const auto& p = *c.path_spread;
+  return configuration < p.configurations &&
+         std::find(p.eta.begin(), p.eta.end(), eta) != p.eta.end() &&
+         std::find(p.theta_deg.begin(), p.theta_deg.end(), theta_deg) != p.theta_deg.end();
 }
 
 CampaignSpec campaign_preset(const std::string& name) {
@@ -431,6 +502,18 @@ CampaignSpec campaign_preset(const std::string& name) {
     // preset's samples (docs/compare.md, "The tolerance of the rigid-grain verdict"): the
     // DEM's equilibrium window (up to 3.65 %) plus the FEM's n / 2n and K / 10 K (0.09 %).
     c.tolerances.strength_ratio = 0.04;
+    // Two DEM paths measured on every sample (docs/compare.md, "The solver-path spread"): the
+    // sweep order and the fixed increment move the peak of a path-dependent sample by up to
+    // 7 % (eta 1, theta 0) and 64 % (eta 3, theta 90); where they exceed the tolerance above,
+    // the headline there is judged within them. The NLGS tolerance / 10 moves every sample by
+    // 0.3 % or less at three times the cost, and the FEM's n / 2n by 0.08 %: not rerun here.
+    PathSpreadSpec spread;
+    spread.eta = c.eta;
+    spread.theta_deg = c.theta_deg;
+    spread.configurations = 1;
+    spread.dem = {{"sweep-order", {"--sweep-streams", "1"}},
+                  {"fixed-increment", {"--max-load-increment", "0"}}};
+    c.path_spread = spread;
   } else if (name == "paper") {
     c.name = "paper";
     c.eta = {1, 2, 3, 4, 5, 6};

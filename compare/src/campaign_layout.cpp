@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <system_error>
 
 namespace cellbreak::compare {
@@ -48,6 +49,26 @@ void install_directory(const std::filesystem::path& made, const std::filesystem:
   fs::remove_all(made);
 }
 
+std::vector<std::string> job_arguments(const StepCommand& step, const Job& job) {
+  const auto is_option = [](const std::string& a) { return a.rfind("--", 0) == 0; };
+  const auto set_by_variant = [&](const std::string& option) {
+    return std::find(job.variant_args.begin(), job.variant_args.end(), option) !=
+           job.variant_args.end();
+  };
+  std::vector<std::string> out;
+  bool dropping = false;
+  for (const std::string& a : step.args) {
+    if (is_option(a)) dropping = set_by_variant(a);
+    if (!dropping) out.push_back(a);
+  }
+  out.insert(out.end(), job.variant_args.begin(), job.variant_args.end());
+  if (job.rigid_grains) {
+    out.push_back("--grains");
+    out.push_back("rigid");
+  }
+  return out;
+}
+
 std::vector<RunKey> campaign_runs(const CampaignSpec& spec) {
   std::vector<RunKey> runs;
   for (double eta : spec.eta) {
@@ -58,29 +79,60 @@ std::vector<RunKey> campaign_runs(const CampaignSpec& spec) {
   return runs;
 }
 
+namespace {
+
+// The job of `run` that writes `directory` (index set when it is listed).
+Job job_of(const RunKey& run, const std::string& method, const std::string& directory, bool primary,
+           double young_over_cn = 0.0, bool rigid_grains = false,
+           const PathVariant* variant = nullptr) {
+  Job j;
+  j.run = run;
+  j.method = method;
+  j.young_over_cn = young_over_cn;
+  j.primary = primary;
+  j.directory_name = directory;
+  j.rigid_grains = rigid_grains;
+  if (variant != nullptr) {
+    j.variant = variant->name;
+    j.variant_args = variant->args;
+  }
+  return j;
+}
+
+}  // namespace
+
 std::vector<Job> campaign_jobs(const CampaignSpec& spec) {
   std::vector<Job> jobs;
+  const auto add = [&jobs](Job job) {
+    job.index = static_cast<int>(jobs.size());
+    jobs.push_back(std::move(job));
+  };
   for (const RunKey& run : campaign_runs(spec)) {
     for (const std::string& method : spec.methods) {
       if (method == "dem") {
-        jobs.push_back({static_cast<int>(jobs.size()), run, "dem", 0.0, true, "dem"});
+        add(job_of(run, "dem", "dem", true));
         continue;
       }
       if (!fem_runs_at(spec, run.eta, run.theta_deg)) continue;
       if (run.configuration >= fem_configurations(spec)) continue;
-      if (spec.fem_young_over_cn.empty()) {
-        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", 0.0, true, "fem"});
-      }
+      if (spec.fem_young_over_cn.empty()) add(job_of(run, "fem", "fem", true));
       for (std::size_t k = 0; k < spec.fem_young_over_cn.size(); ++k) {
         const double v = spec.fem_young_over_cn[k];
         if (k > 0 && run.configuration >= sweep_configurations(spec)) continue;
-        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", v, k == 0,
-                        k == 0 ? std::string("fem") : fmt::format("fem_ecn_{}", v)});
+        add(job_of(run, "fem", k == 0 ? std::string("fem") : fmt::format("fem_ecn_{}", v), k == 0,
+                   v));
       }
-      if (spec.fem_rigid) {
-        jobs.push_back({static_cast<int>(jobs.size()), run, "fem", 0.0, false, "fem_rigid", true});
-      }
+      if (spec.fem_rigid) add(job_of(run, "fem", "fem_rigid", false, 0.0, true));
     }
+    // The variants after the run's own jobs: a campaign without path_spread keeps its list.
+    if (!path_spread_runs_at(spec, run.eta, run.configuration, run.theta_deg)) continue;
+    for (const PathVariant& v : spec.path_spread->dem)
+      add(job_of(run, "dem", "dem_path_" + v.name, false, 0.0, false, &v));
+    const bool rigid_here = spec.fem_rigid && fem_runs_at(spec, run.eta, run.theta_deg) &&
+                            run.configuration < fem_configurations(spec);
+    if (!rigid_here) continue;
+    for (const PathVariant& v : spec.path_spread->fem_rigid)
+      add(job_of(run, "fem", "fem_rigid_path_" + v.name, false, 0.0, true, &v));
   }
   return jobs;
 }

@@ -115,11 +115,8 @@ class CampaignExecution {
       const StepCommand& step = step_of(spec_, job.method);
       std::vector<std::string> argv{executable_for(step, options_), job.method, input.string(),
                                     "-o", partial.string()};
-      argv.insert(argv.end(), step.args.begin(), step.args.end());
-      if (job.rigid_grains) {
-        argv.push_back("--grains");
-        argv.push_back("rigid");
-      }
+      const std::vector<std::string> args = job_arguments(step, job);
+      argv.insert(argv.end(), args.begin(), args.end());
       outcome =
           run_step(argv, partial / "stdout.log", partial / "stderr.log", step.timeout_seconds);
       bool has_contacts = false;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "cellbreak/compare/campaign_analysis.hpp"
+#include "cellbreak/compare/path_spread.hpp"
 
 namespace cellbreak::compare {
 
@@ -15,8 +16,9 @@ namespace {
 double dem_mean_strength(const CampaignSummary& s, double eta, double theta, int configurations) {
   std::vector<double> v;
   for (const LoadedRun& r : s.runs) {
-    if (r.ok && r.job.method == "dem" && r.job.run.eta == eta && r.job.run.theta_deg == theta &&
-        r.job.run.configuration < configurations && r.analysis.has_strength()) {
+    if (r.ok && r.job.method == "dem" && r.job.primary && r.job.run.eta == eta &&
+        r.job.run.theta_deg == theta && r.job.run.configuration < configurations &&
+        r.analysis.has_strength()) {
       v.push_back(r.analysis.sigma_yy_over_cn);
     }
   }
@@ -114,8 +116,12 @@ void add_cross_method_metrics(CampaignSummary& s) {
   for (SweepPoint& p : s.fem_rigid) {
     p.ratio = ratio_of(p.sigma_yy_over_cn.mean, p.dem_sigma_yy_over_cn.mean);
   }
-  for (const StrengthRatio& r : s.strength_ratio)
+  for (const StrengthRatio& r : s.strength_ratio) {
     s.strength_ratio_limit.push_back(ratio_limit(s, r));
+    const HeadlineTolerance t = headline_tolerance(s, r.eta, r.theta_deg);
+    s.strength_ratio_limit.back().tolerance = t.tolerance;
+    s.strength_ratio_limit.back().tolerance_basis = t.basis;
+  }
   for (const EtaCurves& e : s.per_eta) {
     const MethodCurve* fem = e.find("fem");
     if (fem == nullptr) continue;
@@ -132,7 +138,7 @@ void add_verdicts(CampaignSummary& s) {
   s.headline_passed = !s.strength_ratio_limit.empty();
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
     const std::string where = fmt::format("eta {} theta {}", l.eta, l.theta_deg);
-    s.verdicts.push_back(verdict(limit_check(l), where, l.judged, 1.0, tol.strength_ratio));
+    s.verdicts.push_back(verdict(limit_check(l), where, l.judged, 1.0, l.tolerance));
     s.headline_passed = s.headline_passed && s.verdicts.back().passed;
     if (l.basis == "limit" && l.fit.has_uncertainty()) {
       s.verdicts.push_back(verdict("E/Cn -> inf limit uncertainty", where, l.fit.uncertainty, 0.0,

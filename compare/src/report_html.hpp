@@ -47,6 +47,9 @@ std::string sweep_table(const CampaignSummary& summary);
 // the fit's slope, the next pair's limit, the uncertainty, the observed order, the value
 // judged and the verdict.
 std::string ratio_limit_table(const CampaignSummary& summary);
+// The solver-path spread (path_spread) per (eta, theta) and method: each variant's strength
+// over the default run's and the spread; "" without path_spread.
+std::string path_spread_table(const CampaignSummary& summary);
 // The limit-load referee per (eta, theta): each method's Fc / F_limit with its own platen
 // contacts and with the initial ones, the runs above their limit, the method farther from it.
 std::string limit_referee_table(const CampaignSummary& summary);

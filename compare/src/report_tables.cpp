@@ -206,17 +206,17 @@ std::string limit_referee_table(const CampaignSummary& s) {
 
 std::string ratio_limit_table(const CampaignSummary& s) {
   if (s.strength_ratio_limit.empty()) return "<p>one method only: no cross-method ratio</p>\n";
-  const double tol = s.spec.tolerances.strength_ratio;
   std::string h = "<table class=\"verdicts\"><tr><th>eta</th><th>theta</th>";
   for (double v : s.spec.fem_young_over_cn) h += fmt::format("<th>FEM/DEM at E/Cn = {}</th>", v);
   if (s.spec.fem_rigid) h += "<th>FEM/DEM, rigid grains</th>";
   h += "<th>r&infin; (two stiffest)</th><th>slope a</th><th>r&infin; (next pair)</th>"
-       "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>farther from its limit "
-       "load</th><th>verdict</th></tr>\n";
+       "<th>uncertainty</th><th>observed order p</th><th>judged</th><th>tolerance</th>"
+       "<th>farther from its limit load</th><th>verdict</th></tr>\n";
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) {
-    bool passed = verdict("", "", l.judged, 1.0, tol).passed;
+    bool passed = verdict("", "", l.judged, 1.0, l.tolerance).passed;
     if (l.basis == "limit" && l.fit.has_uncertainty())
-      passed = passed && verdict("", "", l.fit.uncertainty, 0, tol).passed;
+      passed =
+          passed && verdict("", "", l.fit.uncertainty, 0, s.spec.tolerances.strength_ratio).passed;
     h += fmt::format("<tr class=\"{}\"><td>{}</td><td>{}</td>", passed ? "pass" : "fail", l.eta,
                      l.theta_deg);
     for (double v : s.spec.fem_young_over_cn) {
@@ -240,11 +240,12 @@ std::string ratio_limit_table(const CampaignSummary& s) {
     const std::string farther =
         referee != nullptr && !referee->farther.empty() ? referee->farther : std::string("&ndash;");
     h += fmt::format(
-        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}</td>"
-        "<td>{}</td></tr>\n",
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}: {}</td><td>{}{}</td>"
+        "<td>{}</td><td>{}</td></tr>\n",
         number(l.fit.limit, 4), number(l.fit.slope, 4), number(l.fit.next_pair_limit, 4),
         number(l.fit.uncertainty, 3), number(l.fit.observed_order, 3), judged, number(l.judged, 4),
-        farther, passed ? "pass" : "FAIL");
+        number(l.tolerance, 3), l.tolerance_basis == "path spread" ? " (path spread)" : "", farther,
+        passed ? "pass" : "FAIL");
   }
   return h + "</table>\n";
 }
@@ -360,6 +361,22 @@ std::string runs_table(const CampaignSummary& s, const std::string& force_curve_
   return h + "</table>\n";
 }
 
+namespace {
+
+// Where the methods' own path spreads widened the headline's tolerance (path_spread).
+std::string widened_note(const CampaignSummary& s) {
+  int widened = 0;
+  for (const StrengthRatioLimit& l : s.strength_ratio_limit)
+    widened += l.tolerance_basis == "path spread" ? 1 : 0;
+  if (widened == 0) return "";
+  return fmt::format(
+      ", widened to the two methods' measured solver-path spread at {} (eta, theta): "
+      "<a href=\"#path-spread\">the spread table</a>",
+      widened);
+}
+
+}  // namespace
+
 // The headline first (the FEM/DEM ratio as E/Cn -> inf), then every check together.
 std::string banner(const CampaignSummary& s) {
   const int jobs = static_cast<int>(s.runs.size());
@@ -378,9 +395,9 @@ std::string banner(const CampaignSummary& s) {
                             limits, n);
     headline = fmt::format(
         "<p class=\"banner {}\">Headline: FEM/DEM strength ratio as E/Cn &rarr; &infin;: "
-        "<b>{}</b> (tolerance {}; judged on {}).</p>\n",
+        "<b>{}</b> (tolerance {}{}; judged on {}).</p>\n",
         s.headline_passed ? "pass" : "fail", s.headline_passed ? "pass" : "FAILED",
-        number(s.spec.tolerances.strength_ratio), basis);
+        number(s.spec.tolerances.strength_ratio), widened_note(s), basis);
   }
   return headline +
          fmt::format(

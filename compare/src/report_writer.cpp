@@ -90,6 +90,12 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
        "(rigid cells, the DEM's problem; first-order Richardson extrapolation in Cn/E from the "
        "two stiffest E/Cn, uncertainty: the next pair's extrapolation)</h2>\n";
   h += html::ratio_limit_table(s);
+  if (s.spec.path_spread) {
+    h += "<h2 id=\"path-spread\">Solver-path spread: each method's strength on other numerical "
+         "paths of the same sample, over its default run's (where the two spreads add up to "
+         "more than the campaign's tolerance, the headline is judged within their sum)</h2>\n";
+    h += html::path_spread_table(s);
+  }
   h += "<h2 id=\"limit-loads\">Referee: each run's Fc over its rigid-plastic limit load (the "
        "largest platen force statically admissible with rigid cells and the law's caps, for the "
        "platen contacts the run recorded at Fc and for the sample's initial contacts; exact for "

@@ -70,6 +70,7 @@ json to_json(const LoadedRun& r) {
          {"young_over_cn", r.job.young_over_cn},
          {"ok", r.ok},
          {"pvd", r.pvd}};
+  if (!r.job.variant.empty()) j["variant"] = r.job.variant;  // path_spread only
   if (r.ok) {
     j["criterion"] = r.criterion;
     j["stop_reason"] = r.stop_reason;
@@ -164,7 +165,25 @@ json to_json(const StrengthRatioLimit& l) {
           {"fit", to_json(l.fit)},
           {"basis", l.basis},
           {"judged", number_or_null(l.judged)},
-          {"judged_young_over_cn", number_or_null(l.judged_young_over_cn)}};
+          {"judged_young_over_cn", number_or_null(l.judged_young_over_cn)},
+          {"tolerance", number_or_null(l.tolerance)},
+          {"tolerance_basis", l.tolerance_basis}};
+}
+
+json to_json(const PathSpreadPoint& p) {
+  json variants = json::array();
+  for (const PathVariantSpread& v : p.variants) {
+    variants.push_back({{"name", v.name},
+                        {"ratio", to_json(v.ratio)},
+                        {"max_deviation", number_or_null(v.max_deviation)},
+                        {"missing", v.missing},
+                        {"without_strength", v.without_strength}});
+  }
+  return {{"eta", p.eta},
+          {"theta_deg", p.theta_deg},
+          {"method", p.method},
+          {"spread", number_or_null(p.spread)},
+          {"variants", variants}};
 }
 
 // What the headline verdict is on: the limit everywhere, or somewhere a finite E/Cn.
@@ -277,6 +296,10 @@ json summary_to_json(const CampaignSummary& s) {
   for (const StrengthRatioLimit& l : s.strength_ratio_limit) limits.push_back(to_json(l));
   j["strength_ratio_limit"] = limits;
   j["headline"] = headline_json(s);
+  if (s.spec.path_spread) {
+    j["path_spread"] = json::array();
+    for (const PathSpreadPoint& p : s.path_spread) j["path_spread"].push_back(to_json(p));
+  }
   j["limit_referee"] = json::array();
   for (const LimitRefereePoint& p : s.limit_referee) j["limit_referee"].push_back(to_json(p));
   j["counts"]["limit"] = limit_counts_json(s);

@@ -190,6 +190,8 @@ TEST_F(FileFields, CampaignFile) {
   spec.methods = {"dem", "fem"};
   spec.fem_young_over_cn = {5000};
   spec.fem_subset = compare::FemSubset{{2}, {30}, 1, 1};
+  spec.path_spread->eta = {2};
+  spec.path_spread->theta_deg = {30};
   const ordered_json doc = ordered_json::parse(compare::campaign_to_json(spec).dump());
 
   std::vector<std::string> fields;
@@ -202,10 +204,13 @@ TEST_F(FileFields, CampaignFile) {
     const auto it = ranges.find(key);
     return it == ranges.end() ? nullptr : &it->second;
   };
-  // fem_subset's lists must hold only the campaign's own values (eta 2, theta 30): a change
-  // on either side is rejected, named as the subset's element (which contains the other's).
+  // fem_subset's and path_spread's lists must hold only the campaign's own values (eta 2,
+  // theta 30): a change on either side is rejected, named as the subset's element (which
+  // contains the other's).
   const std::map<std::string, double> member_of_campaign = {{"fem_subset.eta[0]", 2.0},
                                                             {"fem_subset.theta_deg[0]", 30.0},
+                                                            {"path_spread.eta[0]", 2.0},
+                                                            {"path_spread.theta_deg[0]", 30.0},
                                                             {"eta[0]", 2.0},
                                                             {"theta_deg[0]", 30.0}};
   int cases = 0, rejected = 0;

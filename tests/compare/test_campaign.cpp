@@ -84,7 +84,14 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   EXPECT_EQ(quick.fem.args, (std::vector<std::string>{"--integration", "implex-corrected",
                                                       "--steps-to-peak", "160"}));
   const auto jobs = campaign_jobs(quick);
-  EXPECT_EQ(jobs.size(), 24u);
+  // ... and the DEM again on two other paths per sample (path_spread): 8 x 2 more.
+  EXPECT_EQ(jobs.size(), 40u);
+  ASSERT_TRUE(quick.path_spread.has_value());
+  EXPECT_EQ(quick.path_spread->dem.size(), 2u);
+  EXPECT_TRUE(quick.path_spread->fem_rigid.empty());
+  EXPECT_EQ(std::count_if(jobs.begin(), jobs.end(),
+                          [](const Job& j) { return j.method == "dem" && !j.variant.empty(); }),
+            16);
   EXPECT_EQ(std::count_if(jobs.begin(), jobs.end(),
                           [](const Job& j) {
                             return j.rigid_grains && j.directory_name == "fem_rigid" && !j.primary;

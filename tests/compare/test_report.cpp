@@ -280,7 +280,10 @@ TEST(CampaignStages, RunsWithoutFailureAreCountedNotAveragedAndFailTheBudgetVerd
   s.spec = spec;
   for (int c = 0; c < 3; ++c) {
     LoadedRun r;
-    r.job = Job{c, RunKey{1, c, 0}, "dem", 0, true, "dem"};
+    r.job.index = c;
+    r.job.run = RunKey{1, c, 0};
+    r.job.method = "dem";
+    r.job.directory_name = "dem";
     r.ok = true;
     // Configuration 2 reached its budget (criterion none): 1.2 is only a lower bound.
     r.analysis.peak_found = c != 2;

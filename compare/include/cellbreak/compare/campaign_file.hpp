@@ -43,6 +43,24 @@ struct FemSubset {
   int sweep_configurations = 1;   // 0 .. K2-1, K2 <= configurations
 };
 
+// One numerical path of a method other than its default (`path_spread` of the campaign file):
+// the same sample run with `args`, whose options replace the step's own ones of the same name
+// (docs/campaign-file.md, "Solver-path spread").
+struct PathVariant {
+  std::string name;  // [a-z0-9-]+, distinct per method: the job directory's suffix
+  std::vector<std::string> args;
+};
+
+// Where and how each method's solver-path spread is measured: the variants of the DEM and of
+// the rigid-grain FEM, on the (eta, theta) and configurations 0 .. K-1 given.
+struct PathSpreadSpec {
+  std::vector<double> eta;        // each one of the campaign's, strictly increasing
+  std::vector<double> theta_deg;  // likewise
+  int configurations = 1;         // 0 .. K-1, K <= the campaign's configurations
+  std::vector<PathVariant> dem;
+  std::vector<PathVariant> fem_rigid;  // needs fem_rigid; runs where the rigid FEM runs
+};
+
 struct CampaignSpec {
   std::string name;
   std::vector<double> eta;
@@ -66,6 +84,9 @@ struct CampaignSpec {
   // ratio to the DEM (docs/compare.md, "The headline verdict").
   bool fem_rigid = false;
   std::optional<FemSubset> fem_subset;  // absent: the FEM runs wherever the DEM does
+  // Each method's runs again on other numerical paths; their spread widens the headline's
+  // tolerance where it exceeds it (docs/compare.md, "The solver-path spread").
+  std::optional<PathSpreadSpec> path_spread;
   double bin_width_deg = 5.0;
   Tolerances tolerances;
 };
@@ -81,6 +102,8 @@ std::vector<double> fem_theta_deg(const CampaignSpec& spec);
 bool fem_runs_at(const CampaignSpec& spec, double eta, double theta_deg);
 int fem_configurations(const CampaignSpec& spec);    // of the FEM at the first E/Cn
 int sweep_configurations(const CampaignSpec& spec);  // of the other E/Cn values and the sweep
+// Whether the path-spread variants run on this sample (false without path_spread).
+bool path_spread_runs_at(const CampaignSpec& spec, double eta, int configuration, double theta_deg);
 
 // "quick" or "paper"; InputError otherwise.
 CampaignSpec campaign_preset(const std::string& name);

@@ -1,8 +1,8 @@
 // Where a campaign's runs live: DIR/eta_E/config_C/theta_T/{sample.json, limit_initial/, dem/,
-// fem/, fem_ecn_V/, fem_rigid/} with E, C, T written in shortest decimal form, and the flat,
-// ordered list of jobs (one per run and method, plus one per extra FEM E/Cn value and one per
-// rigid-grain FEM run). The order is fixed
-// (eta, configuration, theta, method), so job k is the same job for every process: ranks
+// fem/, fem_ecn_V/, fem_rigid/, dem_path_P/, fem_rigid_path_P/} with E, C, T written in
+// shortest decimal form, and the flat, ordered list of jobs (one per run and method, plus one
+// per extra FEM E/Cn value, one per rigid-grain FEM run and one per path-spread variant). The order
+// is fixed (eta, configuration, theta, method), so job k is the same job for every process: ranks
 // partition the list by k mod R.
 #pragma once
 
@@ -28,7 +28,17 @@ struct Job {
   bool primary = true;         // the FEM run compared with DEM (or a DEM run)
   std::string directory_name;  // "dem", "fem", "fem_ecn_2000", "fem_rigid"
   bool rigid_grains = false;   // FEM only: `fem --grains rigid` (young_over_cn 0, not primary)
+  // A path-spread variant (path_spread): its name ("" for every other job) and arguments;
+  // directory "dem_path_<name>" or "fem_rigid_path_<name>", never primary.
+  std::string variant;
+  std::vector<std::string> variant_args;
 };
+
+// The arguments a job's step appends after its own (subcommand, input, -o DIR): the step's
+// `args` with every option the variant sets taken out (with its values: the tokens up to the
+// next one starting with "--"), then the variant's, then `--grains rigid` for a rigid-grain
+// run. The solvers take an option once, so a variant replaces rather than repeats.
+std::vector<std::string> job_arguments(const StepCommand& step, const Job& job);
 
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
 // DIR/eta_E/config_C/theta_T/<directory_name>: where the job writes its run.

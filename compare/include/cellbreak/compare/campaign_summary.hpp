@@ -150,6 +150,26 @@ struct SweepPoint {
   int runs_unconverged = 0;      // over their integration bound: counted, not averaged
 };
 
+// One path-spread variant of one method at one (eta, theta): its strength over the default
+// run's on the same sample, over the configurations where both have a strength (a failure,
+// within the integration bound).
+struct PathVariantSpread {
+  std::string name;
+  Stats ratio;                      // sigma_yy variant / default
+  double max_deviation = kMissing;  // the largest |ratio - 1| over those configurations
+  int missing = 0;                  // the variant or its default run not finished
+  int without_strength = 0;         // either one without a strength (no failure, unconverged)
+};
+
+// A method's solver-path spread at one (eta, theta): the largest deviation of its variants.
+struct PathSpreadPoint {
+  double eta = 1;
+  double theta_deg = 0;
+  std::string method;  // "dem", or "fem" (the rigid-grain FEM)
+  std::vector<PathVariantSpread> variants;
+  double spread = kMissing;  // max of the variants' finite max_deviation
+};
+
 struct StrengthRatio {
   double eta = 1;
   double theta_deg = 0;
@@ -166,6 +186,10 @@ struct StrengthRatioLimit {
   std::string basis;
   double judged = kMissing;  // the value the verdict is on: fit.limit, else the ratio left
   double judged_young_over_cn = kMissing;  // with basis "one E/Cn" (0: the sample's E)
+  // The verdict's tolerance: the campaign's, or the two methods' path spreads at this
+  // (eta, theta) added when their sum is larger (tolerance_basis "path spread").
+  double tolerance = kMissing;
+  std::string tolerance_basis = "campaign";
 };
 
 // The limit-load referee at one (eta, theta) (docs/limit.md, limit_referee.hpp): Fc / F_limit of
@@ -226,6 +250,7 @@ struct CampaignSummary {
   std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
   std::vector<ThetaCDifference> theta_c_difference;      // likewise
   std::vector<LimitRefereePoint> limit_referee;          // every (eta, theta) with a limit
+  std::vector<PathSpreadPoint> path_spread;  // with path_spread: per (eta, theta) and method
   std::vector<Verdict> verdicts;
   bool all_passed = false;  // every check, those beside the verdict too
   // The headline: every verdict on strength_ratio_limit passed (false when there is none).
