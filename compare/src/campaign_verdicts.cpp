@@ -181,14 +181,23 @@ void add_verdicts(CampaignSummary& s) {
     }
   }
   // A FEM run over its integration bound (result.json "integration") has a strength that is
-  // not step-converged: left out of the means and ratios above, counted here.
-  int unconverged = 0;
+  // not step-converged: left out of the means and ratios above, counted here. With fem_rigid
+  // the headline is on the rigid grains and the elastic runs (the curves, the E/Cn sweep) are
+  // information, so their count stands beside the verdict.
+  int unconverged = 0, unconverged_information = 0;
   for (const LoadedRun& r : s.runs) {
-    if (r.ok && r.analysis.peak_found && !r.analysis.integration_converged) ++unconverged;
+    if (!r.ok || !r.analysis.peak_found || r.analysis.integration_converged) continue;
+    ++(s.spec.fem_rigid && !r.job.rigid_grains ? unconverged_information : unconverged);
   }
   if (unconverged > 0) {
     s.verdicts.push_back(
         verdict("every FEM run within its integration error bound", "fem", unconverged, 0, 0));
+  }
+  if (unconverged_information > 0) {
+    s.verdicts.push_back(verdict("every elastic FEM run within its integration error bound",
+                                 "fem (elastic grains: information)", unconverged_information, 0,
+                                 0));
+    s.verdicts.back().in_verdict = false;
   }
   if (s.failed > 0) s.verdicts.push_back(verdict("every run finished", "campaign", s.failed, 0, 0));
   s.all_passed = !s.verdicts.empty();

@@ -432,5 +432,34 @@ TEST_F(Campaign, FemRunOverItsIntegrationBoundIsLeftOutOfTheVerdict) {
   EXPECT_NE(html.find("(1 unconverged)"), std::string::npos);
 }
 
+// With rigid grains the headline is on them; an elastic run over its bound is information:
+// left out of its means as above, counted beside the verdict, which passes.
+TEST_F(Campaign, ElasticRunOverItsBoundIsBesideARigidGrainVerdict) {
+  const fs::path dir = fresh_dir("integration_rigid");
+  json j = tiny_campaign();
+  j["eta"] = {2};
+  j["theta_deg"] = {0};
+  j["fem_young_over_cn"] = {50000};  // the rigid run reads sample.json, at E/Cn 5000
+  j["fem_rigid"] = true;
+  j["commands"]["fem"]["args"] = {"--unconverged-if-ecn", "50000"};
+  const fs::path file = write_campaign(dir / "in", j);
+  const fs::path out = dir / "out";
+  const auto o = run_cellbreak({"campaign", file.string(), "-o", out.string()}, dir / "log");
+  const json s = json::parse(read_text(out / "report" / "summary.json"));
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_TRUE(s["verdict_passed"].get<bool>());
+  EXPECT_FALSE(s["all_passed"].get<bool>());
+  int beside = 0;
+  for (const json& v : s["verdicts"]) {
+    EXPECT_NE(v["check"], "every FEM run within its integration error bound");
+    if (v["check"] == "every elastic FEM run within its integration error bound") {
+      EXPECT_EQ(v["value"], 1);
+      EXPECT_FALSE(v["in_verdict"].get<bool>());
+      ++beside;
+    }
+  }
+  EXPECT_EQ(beside, 1);
+}
+
 }  // namespace
 }  // namespace cellbreak::compare
