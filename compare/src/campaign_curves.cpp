@@ -283,11 +283,10 @@ std::vector<SweepPoint> fem_sweep(const CampaignSpec& spec, const std::vector<Lo
 std::vector<SweepPoint> fem_rigid_points(const CampaignSpec& spec,
                                          const std::vector<LoadedRun>& runs) {
   std::vector<SweepPoint> out;
-  if (!spec.fem_rigid) return out;
-  for (double eta : fem_eta(spec)) {
-    for (double theta : fem_theta_deg(spec)) {
+  for (double eta : fem_rigid_eta(spec)) {
+    for (double theta : fem_rigid_theta_deg(spec)) {
       out.push_back(
-          sweep_point(runs, 0.0, eta, theta, fem_configurations(spec),
+          sweep_point(runs, 0.0, eta, theta, fem_rigid_configurations(spec),
                       [](const Job& job) { return job.rigid_grains && job.variant.empty(); }));
     }
   }

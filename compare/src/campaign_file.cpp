@@ -230,6 +230,21 @@ json variants_to_json(const std::vector<PathVariant>& variants) {
   return out;
 }
 
+RigidSubset read_rigid_subset(const json& j, const CampaignSpec& c, const std::string& source) {
+  StrictObject o(j, "fem_rigid_subset", source);
+  if (!c.fem_rigid) o.fail("", "the campaign has no fem_rigid");
+  RigidSubset r;
+  r.eta = read_sub_list(o, "eta", c.eta, source);
+  r.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
+  r.configurations = o.integer("configurations", c.configurations, kConfigurations);
+  if (r.configurations > c.configurations) {
+    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
+                                         r.configurations, c.configurations));
+  }
+  o.finish();
+  return r;
+}
+
 json step_to_json(const StepCommand& s) {
   return json{
       {"executable", s.executable}, {"args", s.args}, {"timeout_seconds", s.timeout_seconds}};
@@ -342,6 +357,8 @@ void read_fem_jobs(StrictObject& o, CampaignSpec& c, const std::string& source) 
       o.fail("fem_rigid", "the campaign runs no fem");
   }
   if (o.has("fem_subset")) c.fem_subset = read_fem_subset(o.at("fem_subset"), c, source);
+  if (o.has("fem_rigid_subset"))
+    c.fem_rigid_subset = read_rigid_subset(o.at("fem_rigid_subset"), c, source);
   if (o.has("path_spread")) c.path_spread = read_path_spread(o.at("path_spread"), c, source);
 }
 
@@ -428,6 +445,11 @@ json campaign_to_json(const CampaignSpec& c) {
                        {"configurations", c.fem_subset->configurations},
                        {"sweep_configurations", c.fem_subset->sweep_configurations}};
   }
+  if (c.fem_rigid_subset) {
+    j["fem_rigid_subset"] = {{"eta", c.fem_rigid_subset->eta},
+                             {"theta_deg", c.fem_rigid_subset->theta_deg},
+                             {"configurations", c.fem_rigid_subset->configurations}};
+  }
   if (c.path_spread) {
     j["path_spread"] = {{"eta", c.path_spread->eta},
                         {"theta_deg", c.path_spread->theta_deg},
@@ -463,6 +485,28 @@ int fem_configurations(const CampaignSpec& c) {
 
 int sweep_configurations(const CampaignSpec& c) {
   return c.fem_subset ? c.fem_subset->sweep_configurations : c.configurations;
+}
+
+std::vector<double> fem_rigid_eta(const CampaignSpec& c) {
+  if (!c.fem_rigid) return {};
+  return c.fem_rigid_subset ? c.fem_rigid_subset->eta : fem_eta(c);
+}
+
+std::vector<double> fem_rigid_theta_deg(const CampaignSpec& c) {
+  if (!c.fem_rigid) return {};
+  return c.fem_rigid_subset ? c.fem_rigid_subset->theta_deg : fem_theta_deg(c);
+}
+
+int fem_rigid_configurations(const CampaignSpec& c) {
+  return c.fem_rigid_subset ? c.fem_rigid_subset->configurations : fem_configurations(c);
+}
+
+bool fem_rigid_runs_at(const CampaignSpec& c, double eta, int configuration, double theta_deg) {
+  if (!c.fem_rigid || configuration >= fem_rigid_configurations(c)) return false;
+  if (!c.fem_rigid_subset) return fem_runs_at(c, eta, theta_deg);
+  const auto& r = *c.fem_rigid_subset;
+  return std::find(r.eta.begin(), r.eta.end(), eta) != r.eta.end() &&
+         std::find(r.theta_deg.begin(), r.theta_deg.end(), theta_deg) != r.theta_deg.end();
 }
 
 bool path_spread_runs_at(const CampaignSpec& c, double eta, int configuration, double theta_deg) {

@@ -122,14 +122,14 @@ std::vector<Job> campaign_jobs(const CampaignSpec& spec) {
         add(job_of(run, "fem", k == 0 ? std::string("fem") : fmt::format("fem_ecn_{}", v), k == 0,
                    v));
       }
-      if (spec.fem_rigid) add(job_of(run, "fem", "fem_rigid", false, 0.0, true));
     }
+    // After the run's FEM jobs (the last method), also where the elastic FEM does not run.
+    const bool rigid_here = fem_rigid_runs_at(spec, run.eta, run.configuration, run.theta_deg);
+    if (rigid_here) add(job_of(run, "fem", "fem_rigid", false, 0.0, true));
     // The variants after the run's own jobs: a campaign without path_spread keeps its list.
     if (!path_spread_runs_at(spec, run.eta, run.configuration, run.theta_deg)) continue;
     for (const PathVariant& v : spec.path_spread->dem)
       add(job_of(run, "dem", "dem_path_" + v.name, false, 0.0, false, &v));
-    const bool rigid_here = spec.fem_rigid && fem_runs_at(spec, run.eta, run.theta_deg) &&
-                            run.configuration < fem_configurations(spec);
     if (!rigid_here) continue;
     for (const PathVariant& v : spec.path_spread->fem_rigid)
       add(job_of(run, "fem", "fem_rigid_path_" + v.name, false, 0.0, true, &v));

@@ -116,7 +116,19 @@ void add_cross_method_metrics(CampaignSummary& s) {
   for (SweepPoint& p : s.fem_rigid) {
     p.ratio = ratio_of(p.sigma_yy_over_cn.mean, p.dem_sigma_yy_over_cn.mean);
   }
-  for (const StrengthRatio& r : s.strength_ratio) {
+  // The headline's (eta, theta): the rigid-grain FEM's with fem_rigid (fem_rigid_subset may
+  // reach where the elastic FEM does not: no finite-E ratio there), else the FEM curves'.
+  std::vector<StrengthRatio> judged = s.strength_ratio;
+  if (s.spec.fem_rigid) {
+    judged.clear();
+    for (const SweepPoint& p : s.fem_rigid) {
+      StrengthRatio r{p.eta, p.theta_deg, kMissing};
+      for (const StrengthRatio& x : s.strength_ratio)
+        if (x.eta == p.eta && x.theta_deg == p.theta_deg) r = x;
+      judged.push_back(r);
+    }
+  }
+  for (const StrengthRatio& r : judged) {
     s.strength_ratio_limit.push_back(ratio_limit(s, r));
     const HeadlineTolerance t = headline_tolerance(s, r.eta, r.theta_deg);
     s.strength_ratio_limit.back().tolerance = t.tolerance;

@@ -58,7 +58,10 @@ std::vector<PathSpreadPoint> path_spread_points(const CampaignSpec& spec,
     for (double theta : p.theta_deg) {
       for (const auto& [method, variants] :
            {std::pair{std::string("dem"), &p.dem}, std::pair{std::string("fem"), &p.fem_rigid}}) {
-        if (variants->empty() || (method == "fem" && !fem_runs_at(spec, eta, theta))) continue;
+        const std::vector<double> re = fem_rigid_eta(spec), rt = fem_rigid_theta_deg(spec);
+        const bool rigid_here = std::find(re.begin(), re.end(), eta) != re.end() &&
+                                std::find(rt.begin(), rt.end(), theta) != rt.end();
+        if (variants->empty() || (method == "fem" && !rigid_here)) continue;
         PathSpreadPoint point{eta, theta, method, {}, kMissing};
         for (const PathVariant& v : *variants) {
           point.variants.push_back(variant_spread(runs, method, v.name, eta, theta));

@@ -43,6 +43,14 @@ struct FemSubset {
   int sweep_configurations = 1;   // 0 .. K2-1, K2 <= configurations
 };
 
+// Where the rigid-grain FEM runs when not where the FEM's first E/Cn does
+// (`fem_rigid_subset`): it costs a few times the DEM, the elastic FEM tens of times.
+struct RigidSubset {
+  std::vector<double> eta;        // each one of the campaign's, strictly increasing
+  std::vector<double> theta_deg;  // likewise
+  int configurations = 1;         // 0 .. K-1, K <= the campaign's configurations
+};
+
 // One numerical path of a method other than its default (`path_spread` of the campaign file):
 // the same sample run with `args`, whose options replace the step's own ones of the same name
 // (docs/campaign-file.md, "Solver-path spread").
@@ -84,6 +92,8 @@ struct CampaignSpec {
   // ratio to the DEM (docs/compare.md, "The headline verdict").
   bool fem_rigid = false;
   std::optional<FemSubset> fem_subset;  // absent: the FEM runs wherever the DEM does
+  // With fem_rigid: where the rigid-grain FEM runs (absent: where the first E/Cn runs).
+  std::optional<RigidSubset> fem_rigid_subset;
   // Each method's runs again on other numerical paths; their spread widens the headline's
   // tolerance where it exceeds it (docs/compare.md, "The solver-path spread").
   std::optional<PathSpreadSpec> path_spread;
@@ -102,6 +112,12 @@ std::vector<double> fem_theta_deg(const CampaignSpec& spec);
 bool fem_runs_at(const CampaignSpec& spec, double eta, double theta_deg);
 int fem_configurations(const CampaignSpec& spec);    // of the FEM at the first E/Cn
 int sweep_configurations(const CampaignSpec& spec);  // of the other E/Cn values and the sweep
+// The rigid-grain FEM's share (fem_rigid_subset, else the FEM's at the first E/Cn); the
+// lists are empty and fem_rigid_runs_at false without fem_rigid.
+std::vector<double> fem_rigid_eta(const CampaignSpec& spec);
+std::vector<double> fem_rigid_theta_deg(const CampaignSpec& spec);
+int fem_rigid_configurations(const CampaignSpec& spec);
+bool fem_rigid_runs_at(const CampaignSpec& spec, double eta, int configuration, double theta_deg);
 // Whether the path-spread variants run on this sample (false without path_spread).
 bool path_spread_runs_at(const CampaignSpec& spec, double eta, int configuration, double theta_deg);
 
