@@ -25,7 +25,9 @@ namespace ranges = meshes::ranges;
 constexpr meshes::QuantityRange kThetaDeg{0.0, 90.0};
 constexpr meshes::QuantityRange kConfigurations{.lo = 1.0, .hi = 1e4, .integer = true};
 constexpr meshes::QuantityRange kTimeout{0.0, 1e7};  // s; 0: no limit
-constexpr meshes::QuantityRange kYoungOverCn{.lo = 0.0, .hi = 1e6, .lo_open = true};
+// Up to 5e6 and beyond: the FEM's E/Cn sweep reaches there (docs/fem.md); E itself must stay
+// in the sample's range, checked against material.cn.
+constexpr meshes::QuantityRange kYoungOverCn{.lo = 0.0, .hi = 1e7, .lo_open = true};
 constexpr meshes::QuantityRange kStrengthRatio{0.0, 10.0};
 constexpr meshes::QuantityRange kThetaCDeg{0.0, 90.0};
 constexpr meshes::QuantityRange kHiramatsu{0.0, 10.0};
@@ -341,6 +343,12 @@ void read_fem_jobs(StrictObject& o, CampaignSpec& c, const std::string& source) 
   for (std::size_t i = 0; i < c.fem_young_over_cn.size(); ++i) {
     meshes::require_in_range(c.fem_young_over_cn[i], kYoungOverCn, source,
                              fmt::format("fem_young_over_cn[{}]", i));
+    const double young = c.fem_young_over_cn[i] * c.material.cn;
+    if (!ranges::young.contains(young)) {
+      o.fail(fmt::format("fem_young_over_cn[{}]", i),
+             fmt::format("{} x material.cn {} = {} Pa: E must be {}", c.fem_young_over_cn[i],
+                         c.material.cn, young, ranges::young.text()));
+    }
     // Each value is its own job directory (fem/ or fem_ecn_<v>/): a repeat would share it.
     for (std::size_t k = 0; k < i; ++k) {
       if (c.fem_young_over_cn[k] == c.fem_young_over_cn[i]) {

@@ -230,7 +230,12 @@ TEST_F(FileFields, CampaignFile) {
       const std::string text = with_value(doc, field, value.json);
       { std::ofstream(file) << text; }
       const auto member = member_of_campaign.find(field);
-      if (range->contains(x) && (member == member_of_campaign.end() || member->second == x)) {
+      // An E/Cn in its range whose E (times the campaign's Cn) is outside E's range is refused.
+      const double young = x * doc["material"]["cn"].get<double>();
+      const bool young_outside =
+          field.rfind("fem_young_over_cn", 0) == 0 && !(young >= 1e3 && young <= 1e15);
+      if (range->contains(x) && !young_outside &&
+          (member == member_of_campaign.end() || member->second == x)) {
         EXPECT_NO_THROW((void)compare::campaign_from_json(nlohmann::json::parse(text), "c.json"))
             << field << " = " << value.json << " is in range";
       } else {

@@ -67,6 +67,12 @@ TEST(CampaignFile, BadFilesThrowNamingTheField) {
   json repeated = j;
   repeated["fem_young_over_cn"] = {5000, 50000, 5000};
   expect_error(repeated, "fem_young_over_cn[2]");
+  // 5e6 is in range (the FEM's sweep goes there); E = 5e6 x Cn must be too.
+  json stiff = j;
+  stiff["fem_young_over_cn"] = {5000, 5e6};
+  EXPECT_NO_THROW((void)campaign_from_json(stiff, "good.json"));
+  stiff["material"] = {{"cn", 1e9}};
+  expect_error(stiff, "fem_young_over_cn[1]");
 }
 
 TEST(CampaignFile, PresetsAndRoundTrip) {
