@@ -155,19 +155,27 @@ std::vector<double> read_sub_list(StrictObject& o, const std::string& key,
   return v;
 }
 
+// A subset's samples (fem_subset, fem_rigid_subset, path_spread): eta and theta_deg among the
+// campaign's (default all), configurations 0 .. K-1 with K at most the campaign's.
+void read_subset_samples(StrictObject& o, const CampaignSpec& c, const std::string& source,
+                         std::vector<double>& eta, std::vector<double>& theta_deg,
+                         int& configurations) {
+  eta = read_sub_list(o, "eta", c.eta, source);
+  theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
+  configurations = o.integer("configurations", c.configurations, kConfigurations);
+  if (configurations > c.configurations) {
+    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})", configurations,
+                                         c.configurations));
+  }
+}
+
 FemSubset read_fem_subset(const json& j, const CampaignSpec& c, const std::string& source) {
   StrictObject o(j, "fem_subset", source);
   if (std::find(c.methods.begin(), c.methods.end(), "fem") == c.methods.end()) {
     o.fail("", "the campaign runs no fem");
   }
   FemSubset f;
-  f.eta = read_sub_list(o, "eta", c.eta, source);
-  f.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
-  f.configurations = o.integer("configurations", c.configurations, kConfigurations);
-  if (f.configurations > c.configurations) {
-    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
-                                         f.configurations, c.configurations));
-  }
+  read_subset_samples(o, c, source, f.eta, f.theta_deg, f.configurations);
   f.sweep_configurations = o.integer("sweep_configurations", f.configurations, kConfigurations);
   if (f.sweep_configurations > f.configurations) {
     o.fail("sweep_configurations", fmt::format("{} > fem_subset.configurations ({})",
@@ -207,13 +215,7 @@ std::vector<PathVariant> read_variants(StrictObject& o, const std::string& key,
 PathSpreadSpec read_path_spread(const json& j, const CampaignSpec& c, const std::string& source) {
   StrictObject o(j, "path_spread", source);
   PathSpreadSpec p;
-  p.eta = read_sub_list(o, "eta", c.eta, source);
-  p.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
-  p.configurations = o.integer("configurations", c.configurations, kConfigurations);
-  if (p.configurations > c.configurations) {
-    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
-                                         p.configurations, c.configurations));
-  }
+  read_subset_samples(o, c, source, p.eta, p.theta_deg, p.configurations);
   const auto runs = [&](const char* method) {
     return std::find(c.methods.begin(), c.methods.end(), method) != c.methods.end();
   };
@@ -236,13 +238,7 @@ RigidSubset read_rigid_subset(const json& j, const CampaignSpec& c, const std::s
   StrictObject o(j, "fem_rigid_subset", source);
   if (!c.fem_rigid) o.fail("", "the campaign has no fem_rigid");
   RigidSubset r;
-  r.eta = read_sub_list(o, "eta", c.eta, source);
-  r.theta_deg = read_sub_list(o, "theta_deg", c.theta_deg, source);
-  r.configurations = o.integer("configurations", c.configurations, kConfigurations);
-  if (r.configurations > c.configurations) {
-    o.fail("configurations", fmt::format("{} > the campaign's configurations ({})",
-                                         r.configurations, c.configurations));
-  }
+  read_subset_samples(o, c, source, r.eta, r.theta_deg, r.configurations);
   o.finish();
   return r;
 }

@@ -15,8 +15,10 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cellbreak/compare/campaign_file.hpp"
 #include "cellbreak/compare/campaign_runner.hpp"
 #include "cellbreak/compare/child_process.hpp"
+#include "cellbreak/meshes/error.hpp"
 
 namespace cellbreak::compare::campaign_testing {
 
@@ -62,6 +64,26 @@ inline json tiny_campaign(double sleep_s = 0.0) {
           {"commands",
            {{"dem", {{"executable", FAKE_SOLVER}, {"args", dem_args}}},
             {"fem", {{"executable", FAKE_SOLVER}, {"args", fem_args}}}}}};
+}
+
+// The tiny campaign at eta 2 and theta 0, 90, with the rigid-grain FEM.
+inline json tiny_rigid_campaign() {
+  json j = tiny_campaign();
+  j["eta"] = {2};
+  j["theta_deg"] = {0, 90};
+  j["fem_rigid"] = true;
+  return j;
+}
+
+// The campaign file `j` (read as "bad.json") is refused with a line naming the file and `field`.
+inline void expect_input_error(const json& j, const std::string& field) {
+  try {
+    (void)campaign_from_json(j, "bad.json");
+    ADD_FAILURE() << "no error for " << field;
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
+  }
 }
 
 inline fs::path write_campaign(const fs::path& dir, const json& j) {

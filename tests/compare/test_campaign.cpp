@@ -35,44 +35,35 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 TEST(CampaignFile, BadFilesThrowNamingTheField) {
-  const auto expect_error = [](json j, const std::string& field) {
-    try {
-      (void)campaign_from_json(j, "bad.json");
-      ADD_FAILURE() << "no error for " << field;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-      EXPECT_NE(std::string(e.what()).find("bad.json"), std::string::npos) << e.what();
-    }
-  };
   json j = tiny_campaign();
   EXPECT_NO_THROW((void)campaign_from_json(j, "good.json"));
   json unknown = j;
   unknown["etas"] = {1};
-  expect_error(unknown, "etas");
+  expect_input_error(unknown, "etas");
   json low = j;
   low["eta"] = {0.5, 2};
-  expect_error(low, "eta");
+  expect_input_error(low, "eta");
   json empty = j;
   empty["theta_deg"] = json::array();
-  expect_error(empty, "theta_deg");
+  expect_input_error(empty, "theta_deg");
   json tol = j;
   tol["tolerances"] = {{"strength_ratio", -0.1}};
-  expect_error(tol, "tolerances.strength_ratio");
+  expect_input_error(tol, "tolerances.strength_ratio");
   json nested = j;
   nested["material"] = {{"cn", 1e7}, {"colour", 3}};
-  expect_error(nested, "material.colour");
+  expect_input_error(nested, "material.colour");
   json method = j;
   method["methods"] = {"dem", "xfem"};
-  expect_error(method, "methods");
+  expect_input_error(method, "methods");
   json repeated = j;
   repeated["fem_young_over_cn"] = {5000, 50000, 5000};
-  expect_error(repeated, "fem_young_over_cn[2]");
+  expect_input_error(repeated, "fem_young_over_cn[2]");
   // 5e6 is in range (the FEM's sweep goes there); E = 5e6 x Cn must be too.
   json stiff = j;
   stiff["fem_young_over_cn"] = {5000, 5e6};
   EXPECT_NO_THROW((void)campaign_from_json(stiff, "good.json"));
   stiff["material"] = {{"cn", 1e9}};
-  expect_error(stiff, "fem_young_over_cn[1]");
+  expect_input_error(stiff, "fem_young_over_cn[1]");
 }
 
 TEST(CampaignFile, PresetsAndRoundTrip) {

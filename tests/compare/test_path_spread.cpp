@@ -22,10 +22,7 @@ using namespace campaign_testing;
 using nlohmann::json;
 
 json with_rigid_and_spread() {
-  json j = tiny_campaign();
-  j["eta"] = {2};
-  j["theta_deg"] = {0, 90};
-  j["fem_rigid"] = true;
+  json j = tiny_rigid_campaign();
   j["path_spread"] = {{"theta_deg", {90}},
                       {"dem", {{{"name", "sweep-order"}, {"args", {"--strength-factor", "1.3"}}}}},
                       {"fem_rigid", {{{"name", "n-320"}, {"args", {"--sleep", "0"}}}}}};
@@ -33,14 +30,6 @@ json with_rigid_and_spread() {
 }
 
 TEST(PathSpread, IsReadStrictlyNamingTheField) {
-  const auto expect_error = [](json j, const std::string& field) {
-    try {
-      (void)campaign_from_json(j, "bad.json");
-      ADD_FAILURE() << "no error for " << field;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
-  };
   const json good = with_rigid_and_spread();
   const CampaignSpec spec = campaign_from_json(good, "good.json");
   ASSERT_TRUE(spec.path_spread.has_value());
@@ -52,29 +41,29 @@ TEST(PathSpread, IsReadStrictlyNamingTheField) {
             campaign_to_json(spec));
   json bad = good;
   bad["path_spread"]["dem"][0]["name"] = "Sweep order";
-  expect_error(bad, "path_spread.dem[0].name");
+  expect_input_error(bad, "path_spread.dem[0].name");
   bad = good;
   bad["path_spread"]["dem"].push_back(good["path_spread"]["dem"][0]);
-  expect_error(bad, "path_spread.dem[1].name");  // repeats
+  expect_input_error(bad, "path_spread.dem[1].name");  // repeats
   bad = good;
   bad["path_spread"]["dem"][0]["args"] = json::array();
-  expect_error(bad, "path_spread.dem[0].args");
+  expect_input_error(bad, "path_spread.dem[0].args");
   bad = good;
   bad["path_spread"]["dem"][0]["colour"] = 1;
-  expect_error(bad, "path_spread.dem[0].colour");
+  expect_input_error(bad, "path_spread.dem[0].colour");
   bad = good;
   bad["path_spread"]["theta_deg"] = {45};
-  expect_error(bad, "path_spread.theta_deg[0]");
+  expect_input_error(bad, "path_spread.theta_deg[0]");
   bad = good;
   bad["path_spread"]["configurations"] = 2;
-  expect_error(bad, "path_spread.configurations");
+  expect_input_error(bad, "path_spread.configurations");
   bad = good;
   bad.erase("fem_rigid");
-  expect_error(bad, "path_spread.fem_rigid");
+  expect_input_error(bad, "path_spread.fem_rigid");
   bad = good;
   bad["path_spread"].erase("dem");
   bad["path_spread"].erase("fem_rigid");
-  expect_error(bad, "path_spread");
+  expect_input_error(bad, "path_spread");
   // Without path_spread the campaign and its record are as before the key existed.
   json none = good;
   none.erase("path_spread");

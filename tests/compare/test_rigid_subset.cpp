@@ -22,24 +22,13 @@ using nlohmann::json;
 
 // The elastic FEM at theta 0 only, the rigid grains at 0 and 90.
 json rigid_everywhere() {
-  json j = tiny_campaign();
-  j["eta"] = {2};
-  j["theta_deg"] = {0, 90};
+  json j = tiny_rigid_campaign();
   j["fem_subset"] = {{"theta_deg", {0}}};
-  j["fem_rigid"] = true;
   j["fem_rigid_subset"] = {{"theta_deg", {0, 90}}};
   return j;
 }
 
 TEST(RigidSubset, IsReadStrictlyNamingTheField) {
-  const auto expect_error = [](json j, const std::string& field) {
-    try {
-      (void)campaign_from_json(j, "bad.json");
-      ADD_FAILURE() << "no error for " << field;
-    } catch (const InputError& e) {
-      EXPECT_NE(std::string(e.what()).find(field), std::string::npos) << e.what();
-    }
-  };
   const json good = rigid_everywhere();
   const CampaignSpec spec = campaign_from_json(good, "good.json");
   ASSERT_TRUE(spec.fem_rigid_subset.has_value());
@@ -50,16 +39,16 @@ TEST(RigidSubset, IsReadStrictlyNamingTheField) {
             campaign_to_json(spec));
   json bad = good;
   bad.erase("fem_rigid");
-  expect_error(bad, "fem_rigid_subset");
+  expect_input_error(bad, "fem_rigid_subset");
   bad = good;
   bad["fem_rigid_subset"]["theta_deg"] = {45};
-  expect_error(bad, "fem_rigid_subset.theta_deg[0]");
+  expect_input_error(bad, "fem_rigid_subset.theta_deg[0]");
   bad = good;
   bad["fem_rigid_subset"]["configurations"] = 2;
-  expect_error(bad, "fem_rigid_subset.configurations");
+  expect_input_error(bad, "fem_rigid_subset.configurations");
   bad = good;
   bad["fem_rigid_subset"]["size"] = 1;
-  expect_error(bad, "fem_rigid_subset.size");
+  expect_input_error(bad, "fem_rigid_subset.size");
   // Absent: where the first E/Cn runs, and the record is as before the key existed.
   json none = good;
   none.erase("fem_rigid_subset");
