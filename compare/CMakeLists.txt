@@ -10,6 +10,8 @@ add_library(cellbreak_compare
   src/critical_angle.cpp
   src/run_analysis.cpp
   src/campaign_file.cpp
+  src/campaign_presets.cpp
+  src/campaign_subsets.cpp
   src/campaign_layout.cpp
   src/campaign_runner.cpp
   src/child_process.cpp
