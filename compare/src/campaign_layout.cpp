@@ -8,6 +8,10 @@
 
 namespace cellbreak::compare {
 
+bool same_sample(const RunKey& a, const RunKey& b) {
+  return a.eta == b.eta && a.configuration == b.configuration && a.theta_deg == b.theta_deg;
+}
+
 std::string run_label(const RunKey& run) {
   return fmt::format("eta_{}/config_{}/theta_{}", run.eta, run.configuration, run.theta_deg);
 }

@@ -148,10 +148,6 @@ std::string force_curve_figure_name(const RunKey& sample) {
 
 namespace {
 
-bool same_sample(const RunKey& a, const RunKey& b) {
-  return a.eta == b.eta && a.configuration == b.configuration && a.theta_deg == b.theta_deg;
-}
-
 struct LoadedCurve {
   const LoadedRun* run;
   ForceCurve curve;

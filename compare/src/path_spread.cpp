@@ -7,10 +7,6 @@ namespace cellbreak::compare {
 
 namespace {
 
-bool same_sample(const RunKey& a, const RunKey& b) {
-  return a.eta == b.eta && a.configuration == b.configuration && a.theta_deg == b.theta_deg;
-}
-
 // The run a variant is measured against: the DEM's primary one, the rigid-grain FEM's.
 bool is_default_of(const Job& job, const std::string& method) {
   if (!job.variant.empty() || job.method != method) return false;

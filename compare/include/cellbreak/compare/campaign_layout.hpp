@@ -40,6 +40,9 @@ struct Job {
 // run. The solvers take an option once, so a variant replaces rather than repeats.
 std::vector<std::string> job_arguments(const StepCommand& step, const Job& job);
 
+// The same (eta, configuration, theta): the same sample.
+bool same_sample(const RunKey& a, const RunKey& b);
+
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
 // DIR/eta_E/config_C/theta_T/<directory_name>: where the job writes its run.
 std::filesystem::path job_directory(const std::filesystem::path& root, const Job& job);
