@@ -376,6 +376,12 @@ class BrazilianRun {
     const std::vector<int>& fragment_of_cell = failure_.fragments().fragment_of_cell();
     curve_ << curve_row(sim_, report_, step_, moved, load, failure_);
     if (verdict.new_peak) capture_peak(load, moved, fragment_of_cell);
+    // The first loss of equilibrium (the first hold, or failure before any): Fc so far is what
+    // the run would report without the hold, whose path is the same up to this step.
+    if (first_loss_step_ < 0 && (equilibrium_.holds() > 0 || verdict.failed_now)) {
+      first_loss_step_ = step_;
+      first_loss_force_ = failure_.peak_force();
+    }
     ++step_;
     const bool periodic = settings_.output_every > 0 && step_ % settings_.output_every == 0;
     if (settings_.write_files && (periodic || verdict.failed_now)) {
@@ -390,6 +396,17 @@ class BrazilianRun {
       return false;
     }
     return true;
+  }
+
+  // {step, force, sigma_c_over_cn} of the first loss of equilibrium; null if there was none.
+  nlohmann::json first_loss_json() const {
+    if (first_loss_step_ < 0) return nullptr;
+    meshes::PeakResult at;
+    at.force = first_loss_force_;
+    meshes::fill_peak_stresses(at, sample_.diameter, sample_.material.cn);
+    return {{"step", first_loss_step_},
+            {"force", first_loss_force_},
+            {"sigma_c_over_cn", at.sigma_c_over_cn}};
   }
 
   // The state at the new largest carried force (Fc so far): the frame that result.json
@@ -407,6 +424,7 @@ class BrazilianRun {
     r.solver_statistics = statistics_json(step_, tally_, control_, peak_, last);
     r.solver_statistics["equilibrium_holds"] = equilibrium_.holds();
     r.solver_statistics["held_steps"] = equilibrium_.held_steps();
+    r.solver_statistics["first_loss"] = first_loss_json();
     r.stop_reason = stop_reason_;
     r.sample = meshes::summarise_sample(sample_, sample_path_);
     // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step
@@ -453,6 +471,8 @@ class BrazilianRun {
   std::vector<double> step_carried_;  // min(applied force, bottom reaction) of every step
   Frame peak_;
   bool have_peak_ = false;
+  std::int64_t first_loss_step_ = -1;  // the step of the first loss of equilibrium
+  double first_loss_force_ = 0.0;      // Fc so far at it
   meshes::StopReason stop_reason_ = meshes::StopReason::kMaxSteps;
   SolverTally tally_;
   StepReport report_;
