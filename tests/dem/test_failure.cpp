@@ -176,8 +176,7 @@ TEST(DemFailure, ContainedFlowIsHeldAndTheStrengthIsTheSlowLoadingOne) {
   ASSERT_TRUE(first.is_object());
   EXPECT_DOUBLE_EQ(first.at("sigma_c_over_cn").get<double>(), fast.peak.sigma_c_over_cn);
   EXPECT_LT(first.at("step").get<int>(), held.peak.failure_step);
-  EXPECT_EQ(fast.solver_statistics.at("first_loss").at("step").get<int>(),
-            fast.peak.failure_step);
+  EXPECT_EQ(fast.solver_statistics.at("first_loss").at("step").get<int>(), fast.peak.failure_step);
   pins::expect_pinned(held.peak.sigma_c_over_cn, pins::kPlateauEta1);
   pins::expect_pinned(fast.peak.sigma_c_over_cn, pins::kPlateauEta1NoHold);
   pins::expect_pinned(quasi_static.peak.sigma_c_over_cn, pins::kPlateauEta1Slow);
