@@ -21,6 +21,7 @@ add_library(cellbreak_compare
   src/campaign_verdicts.cpp
   src/limit_referee.cpp
   src/path_spread.cpp
+  src/strength_causes.cpp
   src/rigid_limit.cpp
   src/paper_observations.cpp
   src/reproduction_table.cpp
@@ -35,6 +36,7 @@ add_library(cellbreak_compare
   src/report_figures.cpp
   src/report_tables.cpp
   src/report_path_spread.cpp
+  src/report_strength_causes.cpp
   src/report_writer.cpp
   src/results_page.cpp
 )

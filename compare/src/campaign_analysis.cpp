@@ -1,13 +1,17 @@
 #include "cellbreak/compare/campaign_analysis.hpp"
 
+#include <cmath>
 #include <fstream>
 #include <utility>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "cellbreak/compare/campaign_runner.hpp"
 #include "cellbreak/compare/limit_referee.hpp"
 #include "cellbreak/compare/path_spread.hpp"
+#include "cellbreak/compare/strength_causes.hpp"
+#include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
 
 namespace cellbreak::compare {
@@ -21,6 +25,20 @@ namespace {
 std::string relative_to_root(const fs::path& dir, const std::string& file, const fs::path& root) {
   if (file.empty() || !fs::exists(dir / file)) return {};
   return fs::relative(dir / file, root).generic_string();
+}
+
+// solver_statistics.first_loss.sigma_c_over_cn (the DEM), missing when the result has none.
+double first_loss_of(const meshes::Result& result, const fs::path& file) {
+  const auto it = result.solver_statistics.find("first_loss");
+  if (it == result.solver_statistics.end() || it->is_null()) return kMissing;
+  const auto value = it->is_object() ? it->find("sigma_c_over_cn") : it->end();
+  if (!it->is_object() || value == it->end() || !value->is_number() ||
+      !std::isfinite(value->get<double>()) || value->get<double>() < 0.0) {
+    throw InputError(
+        fmt::format("{}: solver_statistics.first_loss.sigma_c_over_cn: not a finite number >= 0",
+                    file.string()));
+  }
+  return value->get<double>();
 }
 
 LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& root) {
@@ -49,6 +67,7 @@ LoadedRun load_run(const CampaignSpec& spec, const Job& job, const fs::path& roo
     if (tol != result.solver_settings.end() && tol->is_number()) {
       r.equilibrium_tolerance = tol->get<double>();
     }
+    r.first_loss_sigma_c_over_cn = first_loss_of(result, dir / "result.json");
     r.diameter = result.sample.diameter;
     r.pvd = relative_to_root(dir, result.pvd, root);
     r.curve_csv = relative_to_root(dir, result.curve_csv, root);
@@ -93,6 +112,7 @@ CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> 
   add_cross_method_metrics(s);
   add_verdicts(s);
   add_limit_referee(s);
+  s.strength_causes = strength_causes(spec, s.runs);
   s.observations = paper_observations(s);
   s.reproduction = reproduction_rows(s);
   return s;

@@ -86,6 +86,8 @@ RunLimit load_run_limit(const fs::path& job_dir, const fs::path& run_dir, double
   l.fc_over_limit = ratio_or_missing(sigma_yy_over_cn, l.sigma_yy_over_cn, has_failure);
   l.fc_over_initial_limit =
       ratio_or_missing(sigma_yy_over_cn, l.initial_sigma_yy_over_cn, has_failure);
+  l.lower_bound_over_initial_limit =
+      ratio_or_missing(sigma_yy_over_cn, l.initial_sigma_yy_over_cn, !has_failure);
   return l;
 }
 

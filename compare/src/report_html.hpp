@@ -50,6 +50,9 @@ std::string ratio_limit_table(const CampaignSummary& summary);
 // The solver-path spread (path_spread) per (eta, theta) and method: each variant's strength
 // over the default run's and the spread; "" without path_spread.
 std::string path_spread_table(const CampaignSummary& summary);
+// Per eta and method: what the initial platen contacts explain of the strength's scatter, and
+// the DEM's first loss of equilibrium beside its held strength (strength_causes.hpp).
+std::string strength_causes_table(const CampaignSummary& summary);
 // The limit-load referee per (eta, theta): each method's Fc / F_limit with its own platen
 // contacts and with the initial ones, the runs above their limit, the method farther from it.
 std::string limit_referee_table(const CampaignSummary& summary);

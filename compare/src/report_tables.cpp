@@ -313,6 +313,9 @@ std::string limit_cell(const RunLimit& l) {
     if (std::isfinite(ratio)) return fmt::format("{} ({} contacts)", number(ratio, 4), contacts);
     return escape(status);
   };
+  if (std::isfinite(l.lower_bound_over_initial_limit))  // no failure: where it stopped
+    return fmt::format("no failure; its largest load {} of the initial-contact limit ({} contacts)",
+                       number(l.lower_bound_over_initial_limit, 4), l.initial_contacts);
   return one(l.fc_over_limit, l.status, l.contacts) + "; " +
          one(l.fc_over_initial_limit, l.initial_status, l.initial_contacts);
 }

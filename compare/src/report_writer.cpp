@@ -101,6 +101,12 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
        "platen contacts the run recorded at Fc and for the sample's initial contacts; exact for "
        "the plateau law, an upper bound for mohr-brittle)</h2>\n";
   h += html::limit_referee_table(s);
+  h += "<h2 id=\"strength-causes\">What the runs test of the strength's causes: the scatter "
+       "over the samples that the initial platen contacts explain (r&sup2; of sigma_c against "
+       "the initial-contact limit load; a Weibull modulus of sigma_c / F_limit far above "
+       "sigma_c's own: the contacts make the scatter), and the DEM's strength at its first loss "
+       "of equilibrium (the run without the hold) beside the held one</h2>\n";
+  h += html::strength_causes_table(s);
   h += "<h2 id=\"ratio-map\">FEM/DEM strength ratio map at the first E/Cn (information: "
        "finite E/Cn; rows eta, columns theta)</h2>\n";
   h += html::ratio_map(s);

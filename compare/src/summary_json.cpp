@@ -77,15 +77,36 @@ json to_json(const LoadedRun& r) {
     j["failure_step"] = r.failure_step;
     j["analysis"] = run_analysis_to_json(r.analysis, false);  // bins: report/angular/
     const RunLimit& l = r.limit;
-    j["limit"] = {{"status", l.status},
-                  {"sigma_yy_over_cn", number_or_null(l.sigma_yy_over_cn)},
-                  {"contacts", l.contacts},
-                  {"initial_status", l.initial_status},
-                  {"initial_sigma_yy_over_cn", number_or_null(l.initial_sigma_yy_over_cn)},
-                  {"initial_contacts", l.initial_contacts},
-                  {"fc_over_limit", number_or_null(l.fc_over_limit)},
-                  {"fc_over_initial_limit", number_or_null(l.fc_over_initial_limit)},
-                  {"bonds_broken_before_fc", l.bonds_broken_before_fc}};
+    j["limit"] = {
+        {"status", l.status},
+        {"sigma_yy_over_cn", number_or_null(l.sigma_yy_over_cn)},
+        {"contacts", l.contacts},
+        {"initial_status", l.initial_status},
+        {"initial_sigma_yy_over_cn", number_or_null(l.initial_sigma_yy_over_cn)},
+        {"initial_contacts", l.initial_contacts},
+        {"fc_over_limit", number_or_null(l.fc_over_limit)},
+        {"fc_over_initial_limit", number_or_null(l.fc_over_initial_limit)},
+        {"lower_bound_over_initial_limit", number_or_null(l.lower_bound_over_initial_limit)},
+        {"bonds_broken_before_fc", l.bonds_broken_before_fc}};
+    if (r.job.method == "dem")
+      j["first_loss_sigma_c_over_cn"] = number_or_null(r.first_loss_sigma_c_over_cn);
+  }
+  return j;
+}
+
+json to_json(const StrengthCauses& c) {
+  json j{{"eta", c.eta},
+         {"method", c.method},
+         {"runs", c.runs},
+         {"sigma_c_over_cn", to_json(c.sigma_c_over_cn)},
+         {"runs_with_limit", c.runs_with_limit},
+         {"r_squared", number_or_null(c.r_squared)},
+         {"weibull_m", number_or_null(c.weibull_m)},
+         {"weibull_m_over_limit", number_or_null(c.weibull_m_over_limit)},
+         {"weibull_m_limit", number_or_null(c.weibull_m_limit)}};
+  if (c.method == "dem") {
+    j["first_loss_sigma_c_over_cn"] = to_json(c.first_loss_sigma_c_over_cn);
+    j["weibull_m_first_loss"] = number_or_null(c.weibull_m_first_loss);
   }
   return j;
 }
@@ -300,6 +321,8 @@ json summary_to_json(const CampaignSummary& s) {
     j["path_spread"] = json::array();
     for (const PathSpreadPoint& p : s.path_spread) j["path_spread"].push_back(to_json(p));
   }
+  j["strength_causes"] = json::array();
+  for (const StrengthCauses& c : s.strength_causes) j["strength_causes"].push_back(to_json(c));
   j["limit_referee"] = json::array();
   for (const LimitRefereePoint& p : s.limit_referee) j["limit_referee"].push_back(to_json(p));
   j["counts"]["limit"] = limit_counts_json(s);

@@ -398,9 +398,8 @@ class BrazilianRun {
     return true;
   }
 
-  // {step, force, sigma_c_over_cn} of the first loss of equilibrium; null if there was none.
+  // {step, force, sigma_c_over_cn} of the first loss of equilibrium.
   nlohmann::json first_loss_json() const {
-    if (first_loss_step_ < 0) return nullptr;
     meshes::PeakResult at;
     at.force = first_loss_force_;
     meshes::fill_peak_stresses(at, sample_.diameter, sample_.material.cn);
@@ -424,7 +423,7 @@ class BrazilianRun {
     r.solver_statistics = statistics_json(step_, tally_, control_, peak_, last);
     r.solver_statistics["equilibrium_holds"] = equilibrium_.holds();
     r.solver_statistics["held_steps"] = equilibrium_.held_steps();
-    r.solver_statistics["first_loss"] = first_loss_json();
+    if (first_loss_step_ >= 0) r.solver_statistics["first_loss"] = first_loss_json();
     r.stop_reason = stop_reason_;
     r.sample = meshes::summarise_sample(sample_, sample_path_);
     // Fc is the largest force carried (applied force or bottom reaction, the smaller) by a step

@@ -48,6 +48,9 @@ struct RunLimit {
   int initial_contacts = 0;
   double fc_over_limit = kMissing;  // the run's Fc over its own limit load (runs with a failure)
   double fc_over_initial_limit = kMissing;
+  // A run without a failure: its largest load (a lower bound) over the initial-contact limit
+  // load, which says whether it stopped while a mechanism flowed at that limit.
+  double lower_bound_over_initial_limit = kMissing;
   // Bonds the run broke up to its Fc (broke_at_load <= Fc): the limit is exact only for a run
   // that breaks none first, since a broken bond's friction can carry more than the caps
   // (docs/limit.md, "Broken bonds").
@@ -73,6 +76,9 @@ struct LoadedRun {
   // Bond states at the onset of failure (result.json's bonds), for the crack patterns.
   std::vector<meshes::BondStateKind> bond_states;
   RunLimit limit;
+  // The DEM: sigma_c/Cn at the first loss of equilibrium (result.json
+  // solver_statistics.first_loss); missing for the FEM and a result without it.
+  double first_loss_sigma_c_over_cn = kMissing;
 };
 
 // One loading angle of one (eta, method) curve: the spread over configurations of every
@@ -208,6 +214,24 @@ struct LimitRefereePoint {
   std::string farther;  // "dem", "fem", or "" when a method has no ratio
 };
 
+// What a run can test of a strength's causes (strength_causes.hpp), per eta and method.
+struct StrengthCauses {
+  double eta = 1;
+  std::string method;  // "dem" or "fem" (rigid grains when the campaign runs them)
+  int runs = 0;        // refereed runs with a strength
+  Stats sigma_c_over_cn;
+  // The DEM only: the first loss of equilibrium (the run without the hold) of the same runs.
+  Stats first_loss_sigma_c_over_cn;
+  // Those of the runs with an initial-contact limit load: r^2 of sigma_c against it, and the
+  // least-squares Weibull moduli (the paper's fit) of sigma_c, sigma_c / F_limit and F_limit.
+  int runs_with_limit = 0;
+  double r_squared = kMissing;
+  double weibull_m = kMissing;
+  double weibull_m_over_limit = kMissing;
+  double weibull_m_limit = kMissing;
+  double weibull_m_first_loss = kMissing;  // of every run's first loss (the DEM)
+};
+
 struct ThetaCDifference {
   double eta = 1;
   double dem = kMissing, fem = kMissing, difference = kMissing;  // deg
@@ -250,7 +274,8 @@ struct CampaignSummary {
   std::vector<StrengthRatioLimit> strength_ratio_limit;  // likewise; the headline verdict
   std::vector<ThetaCDifference> theta_c_difference;      // likewise
   std::vector<LimitRefereePoint> limit_referee;          // every (eta, theta) with a limit
-  std::vector<PathSpreadPoint> path_spread;  // with path_spread: per (eta, theta) and method
+  std::vector<PathSpreadPoint> path_spread;     // with path_spread: per (eta, theta) and method
+  std::vector<StrengthCauses> strength_causes;  // per eta and method
   std::vector<Verdict> verdicts;
   bool all_passed = false;  // every check, those beside the verdict too
   // The headline: every verdict on strength_ratio_limit passed (false when there is none).

@@ -1,0 +1,34 @@
+// The report's table of the strength causes a run can test (strength_causes.hpp).
+#include <fmt/format.h>
+
+#include "report_html.hpp"
+
+namespace cellbreak::compare::report_html {
+
+std::string strength_causes_table(const CampaignSummary& s) {
+  if (s.strength_causes.empty()) return "<p>no runs with a strength</p>\n";
+  std::string h =
+      "<table class=\"verdicts\"><tr><th>eta</th><th>method</th><th>runs</th>"
+      "<th>sigma_c/Cn (held)</th><th>at the first loss of equilibrium (no hold)</th>"
+      "<th>runs with an initial-contact limit</th><th>r&sup2; of sigma_c against it</th>"
+      "<th>Weibull m of sigma_c</th><th>of sigma_c / F_limit</th><th>of F_limit</th>"
+      "<th>of the first-loss sigma_c</th></tr>\n";
+  const auto mean_std = [](const Stats& st) {
+    return st.n > 1 ? fmt::format("{} &plusmn; {}", number(st.mean, 4), number(st.std, 2))
+                    : number(st.mean, 4);
+  };
+  for (const StrengthCauses& c : s.strength_causes) {
+    const bool dem = c.method == "dem";
+    h += fmt::format(
+        "<tr><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "<td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>\n",
+        c.eta, dem ? "dem" : (s.spec.fem_rigid ? "fem (rigid grains)" : "fem"), c.runs,
+        mean_std(c.sigma_c_over_cn), dem ? mean_std(c.first_loss_sigma_c_over_cn) : "&ndash;",
+        c.runs_with_limit, number(c.r_squared, 3), number(c.weibull_m, 3),
+        number(c.weibull_m_over_limit, 3), number(c.weibull_m_limit, 3),
+        dem ? number(c.weibull_m_first_loss, 3) : "&ndash;");
+  }
+  return h + "</table>\n";
+}
+
+}  // namespace cellbreak::compare::report_html
