@@ -22,6 +22,7 @@ add_library(cellbreak_compare
   src/limit_referee.cpp
   src/path_spread.cpp
   src/strength_causes.cpp
+  src/sample_headline.cpp
   src/rigid_limit.cpp
   src/paper_observations.cpp
   src/reproduction_table.cpp
@@ -36,7 +37,7 @@ add_library(cellbreak_compare
   src/report_figures.cpp
   src/report_tables.cpp
   src/report_path_spread.cpp
-  src/report_strength_causes.cpp
+  src/report_sample_tables.cpp
   src/report_writer.cpp
   src/results_page.cpp
 )

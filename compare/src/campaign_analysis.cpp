@@ -10,6 +10,7 @@
 #include "cellbreak/compare/campaign_runner.hpp"
 #include "cellbreak/compare/limit_referee.hpp"
 #include "cellbreak/compare/path_spread.hpp"
+#include "cellbreak/compare/sample_headline.hpp"
 #include "cellbreak/compare/strength_causes.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/result_io.hpp"
@@ -113,6 +114,7 @@ CampaignSummary summarise_runs(const CampaignSpec& spec, std::vector<LoadedRun> 
   add_verdicts(s);
   add_limit_referee(s);
   s.strength_causes = strength_causes(spec, s.runs);
+  s.sample_headline = sample_headline(s);
   s.observations = paper_observations(s);
   s.reproduction = reproduction_rows(s);
   return s;

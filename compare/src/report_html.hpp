@@ -50,6 +50,9 @@ std::string ratio_limit_table(const CampaignSummary& summary);
 // The solver-path spread (path_spread) per (eta, theta) and method: each variant's strength
 // over the default run's and the spread; "" without path_spread.
 std::string path_spread_table(const CampaignSummary& summary);
+// With rigid grains: how many samples pass the headline's tolerance, and every sample that does
+// not (its ratio, both methods' Fc / F_limit, the method farther from its limit load).
+std::string sample_headline_table(const CampaignSummary& summary);
 // Per eta and method: what the initial platen contacts explain of the strength's scatter, and
 // the DEM's first loss of equilibrium beside its held strength (strength_causes.hpp).
 std::string strength_causes_table(const CampaignSummary& summary);

@@ -90,6 +90,11 @@ bool write_report(const CampaignSummary& s, const fs::path& root, const std::str
        "(rigid cells, the DEM's problem; first-order Richardson extrapolation in Cn/E from the "
        "two stiffest E/Cn, uncertainty: the next pair's extrapolation)</h2>\n";
   h += html::ratio_limit_table(s);
+  if (s.spec.fem_rigid) {
+    h += "<h2 id=\"sample-headline\">The headline per sample: each sample's FEM (rigid grains) "
+         "/ DEM strength ratio against the headline's tolerance at its (eta, theta)</h2>\n";
+    h += html::sample_headline_table(s);
+  }
   if (s.spec.path_spread) {
     h += "<h2 id=\"path-spread\">Solver-path spread: each method's strength on other numerical "
          "paths of the same sample, over its default run's (where the two spreads add up to "

@@ -94,6 +94,21 @@ json to_json(const LoadedRun& r) {
   return j;
 }
 
+json to_json(const SampleHeadline& h) {
+  json points = json::array();
+  for (const SampleRatio& p : h.points) {
+    points.push_back({{"run", run_label(p.run)},
+                      {"judged", p.judged},
+                      {"ratio", number_or_null(p.ratio)},
+                      {"tolerance", p.tolerance},
+                      {"passed", p.passed},
+                      {"dem_over_limit", number_or_null(p.dem_over_limit)},
+                      {"fem_over_limit", number_or_null(p.fem_over_limit)},
+                      {"farther", p.farther}});
+  }
+  return {{"samples", h.samples}, {"judged", h.judged}, {"passed", h.passed}, {"points", points}};
+}
+
 json to_json(const StrengthCauses& c) {
   json j{{"eta", c.eta},
          {"method", c.method},
@@ -321,6 +336,7 @@ json summary_to_json(const CampaignSummary& s) {
     j["path_spread"] = json::array();
     for (const PathSpreadPoint& p : s.path_spread) j["path_spread"].push_back(to_json(p));
   }
+  if (s.spec.fem_rigid) j["sample_headline"] = to_json(s.sample_headline);
   j["strength_causes"] = json::array();
   for (const StrengthCauses& c : s.strength_causes) j["strength_causes"].push_back(to_json(c));
   j["limit_referee"] = json::array();

@@ -2,7 +2,7 @@ cellbreak_add_test(compare_analysis_tests
   SOURCES test_anisotropy_tensors.cpp test_micro_stress_model.cpp test_weibull_fit.cpp
           test_critical_angle.cpp test_rigid_limit.cpp test_strength_ratio_limit.cpp
           test_fem_subset.cpp test_reproduction_table.cpp test_results_paper.cpp
-          test_limit_referee.cpp test_strength_causes.cpp
+          test_limit_referee.cpp test_strength_causes.cpp test_sample_headline.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_analysis_tests PRIVATE
   CELLBREAK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -232,6 +232,26 @@ struct StrengthCauses {
   double weibull_m_first_loss = kMissing;  // of every run's first loss (the DEM)
 };
 
+// One sample of the headline per sample (sample_headline.hpp).
+struct SampleRatio {
+  RunKey run;
+  bool judged = false;      // both methods have a strength
+  double ratio = kMissing;  // FEM (rigid grains) / DEM sigma_yy
+  double tolerance = 0;     // the headline's at (eta, theta)
+  bool passed = false;
+  // Fc / F_limit of the run's own platen contacts (a run with a failure, judged or not).
+  double dem_over_limit = kMissing;
+  double fem_over_limit = kMissing;
+  std::string farther;  // of a judged sample: "dem", "fem", or "" without both limits
+};
+
+struct SampleHeadline {
+  int samples = 0;  // where both methods ran
+  int judged = 0;   // both with a strength
+  int passed = 0;
+  std::vector<SampleRatio> points;
+};
+
 struct ThetaCDifference {
   double eta = 1;
   double dem = kMissing, fem = kMissing, difference = kMissing;  // deg
@@ -276,6 +296,7 @@ struct CampaignSummary {
   std::vector<LimitRefereePoint> limit_referee;          // every (eta, theta) with a limit
   std::vector<PathSpreadPoint> path_spread;     // with path_spread: per (eta, theta) and method
   std::vector<StrengthCauses> strength_causes;  // per eta and method
+  SampleHeadline sample_headline;               // with fem_rigid
   std::vector<Verdict> verdicts;
   bool all_passed = false;  // every check, those beside the verdict too
   // The headline: every verdict on strength_ratio_limit passed (false when there is none).

@@ -1,4 +1,5 @@
-// The report's table of the strength causes a run can test (strength_causes.hpp).
+// The report's tables of what the runs test per sample: the strength causes
+// (strength_causes.hpp) and the headline per sample (sample_headline.hpp).
 #include <fmt/format.h>
 
 #include "report_html.hpp"
@@ -29,6 +30,30 @@ std::string strength_causes_table(const CampaignSummary& s) {
         dem ? number(c.weibull_m_first_loss, 3) : "&ndash;");
   }
   return h + "</table>\n";
+}
+
+std::string sample_headline_table(const CampaignSummary& s) {
+  const SampleHeadline& h = s.sample_headline;
+  std::string out = fmt::format(
+      "<p>{} of {} samples with both strengths pass ({} samples where both methods ran; a sample "
+      "without a strength in either is not judged). The samples that do not pass:</p>\n",
+      h.passed, h.judged, h.samples);
+  out +=
+      "<table class=\"verdicts\"><tr><th>sample</th><th>FEM/DEM</th><th>tolerance</th>"
+      "<th>DEM Fc/F_limit (own contacts)</th><th>FEM Fc/F_limit</th><th>farther from its "
+      "limit load</th></tr>\n";
+  int listed = 0;
+  for (const SampleRatio& p : h.points) {
+    if (!p.judged || p.passed) continue;
+    ++listed;
+    out += fmt::format(
+        "<tr class=\"fail\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
+        "</tr>\n",
+        run_label(p.run), number(p.ratio, 4), number(p.tolerance, 3), number(p.dem_over_limit, 4),
+        number(p.fem_over_limit, 4), p.farther.empty() ? "&ndash;" : p.farther);
+  }
+  if (listed == 0) out += "<tr><td colspan=\"6\">none</td></tr>\n";
+  return out + "</table>\n";
 }
 
 }  // namespace cellbreak::compare::report_html
