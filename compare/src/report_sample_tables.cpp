@@ -1,5 +1,7 @@
 // The report's tables of what the runs test per sample: the strength causes
 // (strength_causes.hpp) and the headline per sample (sample_headline.hpp).
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "report_html.hpp"
@@ -36,23 +38,32 @@ std::string sample_headline_table(const CampaignSummary& s) {
   const SampleHeadline& h = s.sample_headline;
   std::string out = fmt::format(
       "<p>{} of {} samples with both strengths pass ({} samples where both methods ran; a sample "
-      "without a strength in either is not judged). The samples that do not pass:</p>\n",
+      "without a strength in either is not judged). The samples that do not pass or are not "
+      "judged, with the FEM against the DEM's first loss of equilibrium (both methods' first "
+      "mechanism; the FEM's load a lower bound where it has no failure):</p>\n",
       h.passed, h.judged, h.samples);
   out +=
       "<table class=\"verdicts\"><tr><th>sample</th><th>FEM/DEM</th><th>tolerance</th>"
       "<th>DEM Fc/F_limit (own contacts)</th><th>FEM Fc/F_limit</th><th>farther from its "
-      "limit load</th></tr>\n";
+      "limit load</th><th>FEM / DEM at its first loss</th></tr>\n";
   int listed = 0;
   for (const SampleRatio& p : h.points) {
-    if (!p.judged || p.passed) continue;
+    if (p.judged && p.passed) continue;
     ++listed;
+    const std::string fem_limit =
+        p.fem_lower_bound
+            ? fmt::format("no failure: its largest load {} of the initial-contact limit",
+                          number(p.fem_lower_bound_over_initial_limit, 4))
+            : number(p.fem_over_limit, 4);
     out += fmt::format(
         "<tr class=\"fail\"><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>"
-        "</tr>\n",
-        run_label(p.run), number(p.ratio, 4), number(p.tolerance, 3), number(p.dem_over_limit, 4),
-        number(p.fem_over_limit, 4), p.farther.empty() ? "&ndash;" : p.farther);
+        "<td>{}{}</td></tr>\n",
+        run_label(p.run), p.judged ? number(p.ratio, 4) : "not judged", number(p.tolerance, 3),
+        number(p.dem_over_limit, 4), fem_limit, p.farther.empty() ? "&ndash;" : p.farther,
+        p.fem_lower_bound && std::isfinite(p.first_loss_ratio) ? "&ge; " : "",
+        number(p.first_loss_ratio, 4));
   }
-  if (listed == 0) out += "<tr><td colspan=\"6\">none</td></tr>\n";
+  if (listed == 0) out += "<tr><td colspan=\"7\">none</td></tr>\n";
   return out + "</table>\n";
 }
 

@@ -37,6 +37,13 @@ SampleHeadline sample_headline(const CampaignSummary& s) {
     p.tolerance = headline_tolerance(s, p.run.eta, p.run.theta_deg).tolerance;
     if (dem.ok) p.dem_over_limit = dem.limit.fc_over_limit;
     if (fem.ok) p.fem_over_limit = fem.limit.fc_over_limit;
+    if (fem.ok && !fem.analysis.peak_found) {
+      p.fem_lower_bound = true;
+      p.fem_lower_bound_over_initial_limit = fem.limit.lower_bound_over_initial_limit;
+    }
+    const bool fem_load = fem.ok && (fem.analysis.has_strength() || p.fem_lower_bound);
+    if (dem.ok && fem_load && dem.first_loss_sigma_c_over_cn > 0.0)
+      p.first_loss_ratio = fem.analysis.sigma_c_over_cn / dem.first_loss_sigma_c_over_cn;
     p.judged = dem.ok && fem.ok && dem.analysis.has_strength() && fem.analysis.has_strength();
     if (p.judged) {
       ++h.judged;

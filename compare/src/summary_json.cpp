@@ -104,7 +104,11 @@ json to_json(const SampleHeadline& h) {
                       {"passed", p.passed},
                       {"dem_over_limit", number_or_null(p.dem_over_limit)},
                       {"fem_over_limit", number_or_null(p.fem_over_limit)},
-                      {"farther", p.farther}});
+                      {"farther", p.farther},
+                      {"first_loss_ratio", number_or_null(p.first_loss_ratio)},
+                      {"fem_lower_bound", p.fem_lower_bound},
+                      {"fem_lower_bound_over_initial_limit",
+                       number_or_null(p.fem_lower_bound_over_initial_limit)}});
   }
   return {{"samples", h.samples}, {"judged", h.judged}, {"passed", h.passed}, {"points", points}};
 }

@@ -57,6 +57,26 @@ TEST(SampleHeadline, CountsThePassingSamplesAndNamesTheMethodOffItsLimit) {
   EXPECT_EQ(h.points[2].farther, "");
 }
 
+// A FEM run stopped without failure at its limit load is compared with the DEM's first loss
+// (both methods' first mechanism), as a lower bound.
+TEST(SampleHeadline, ALowerBoundIsSetAgainstTheDemsFirstLoss) {
+  std::vector<LoadedRun> runs = {run_of("dem", 0, 2.0, 0.99), run_of("fem", 0, 1.6, kMissing)};
+  runs[0].analysis.sigma_c_over_cn = 1.3;
+  runs[0].first_loss_sigma_c_over_cn = 1.0;
+  runs[1].analysis.peak_found = false;
+  runs[1].analysis.sigma_c_over_cn = 0.99;
+  runs[1].limit.lower_bound_over_initial_limit = 1.004;
+  const SampleHeadline h = sample_headline(summary_of(runs, true));
+  ASSERT_EQ(h.points.size(), 1u);
+  EXPECT_FALSE(h.points[0].judged);
+  EXPECT_TRUE(h.points[0].fem_lower_bound);
+  EXPECT_EQ(h.points[0].fem_lower_bound_over_initial_limit, 1.004);
+  EXPECT_NEAR(h.points[0].first_loss_ratio, 0.99, 1e-12);
+  // A DEM without a first-loss record leaves the ratio missing.
+  runs[0].first_loss_sigma_c_over_cn = kMissing;
+  EXPECT_TRUE(std::isnan(sample_headline(summary_of(runs, true)).points[0].first_loss_ratio));
+}
+
 TEST(SampleHeadline, NoneWithoutRigidGrains) {
   const CampaignSummary s =
       summary_of({run_of("dem", 0, 2.0, 0.99), run_of("fem", 0, 2.0, 1.0)}, false);

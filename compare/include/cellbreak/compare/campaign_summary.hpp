@@ -243,6 +243,11 @@ struct SampleRatio {
   double dem_over_limit = kMissing;
   double fem_over_limit = kMissing;
   std::string farther;  // of a judged sample: "dem", "fem", or "" without both limits
+  // The FEM's sigma_c (its strength, or the largest load of a run without failure: a lower
+  // bound) over the DEM's at its first loss of equilibrium: both methods' first mechanism.
+  double first_loss_ratio = kMissing;
+  bool fem_lower_bound = false;  // the FEM run has no failure
+  double fem_lower_bound_over_initial_limit = kMissing;
 };
 
 struct SampleHeadline {
