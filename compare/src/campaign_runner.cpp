@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -101,7 +102,8 @@ class CampaignExecution {
     const auto start = std::chrono::steady_clock::now();
 
     StepError outcome = ensure_sample(job.run, run_dir);
-    double limit_timeout = 0.0;  // > 0: the run recorded platen contacts
+    // Set when the run recorded platen contacts: the limit's time limit (0: none, as the step's).
+    std::optional<double> limit_timeout;
     fs::path input = run_dir / "sample.json";
     if (outcome.ok && job.method == "fem" && job.young_over_cn > 0) {
       input = run_dir / fmt::format("sample_ecn_{}.json", job.young_over_cn);
@@ -127,7 +129,7 @@ class CampaignExecution {
           outcome = {false, fmt::format("unreadable result.json: {}", e.what()), 0, 0, false};
         }
       }
-      limit_timeout = has_contacts ? step.timeout_seconds : 0.0;
+      if (has_contacts) limit_timeout = step.timeout_seconds;
     } else {
       outcome.error = "sample: " + outcome.error;
     }
@@ -137,12 +139,12 @@ class CampaignExecution {
     // The limit load of the run's own platen contacts (docs/limit.md), in the finished run's
     // directory before done.json: part of the job, but its failure is the limit's, reported by
     // the analysis, not the run's.
-    if (outcome.ok && limit_timeout > 0.0) {
+    if (outcome.ok && limit_timeout) {
       const fs::path limit_dir = job_dir / kRunLimitDirectory;
       fs::create_directories(limit_dir);
       (void)run_step({options_.executable.string(), "limit", input.string(), "--contacts",
                       job_dir.string(), "-o", limit_dir.string()},
-                     limit_dir / "stdout.log", limit_dir / "stderr.log", limit_timeout);
+                     limit_dir / "stdout.log", limit_dir / "stderr.log", *limit_timeout);
     }
     json done{{"status", outcome.ok ? "ok" : "failed"},
               {"method", job.method},

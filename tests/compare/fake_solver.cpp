@@ -3,7 +3,7 @@
 // curve.csv, an interfaces .vtp and a .pvd, all deterministic functions of the sample.
 // Usage: compare_fake_solver METHOD SAMPLE -o DIR [--strength-factor F] [--sleep S]
 //        [--fail-if-theta T] [--compliance-slope A] [--no-failure-if-ecn V]
-//        [--unconverged-if-ecn U]
+//        [--unconverged-if-ecn U] [--platen-contacts 1]
 // The outputs are those of synthetic_result.hpp, with the strength factor F + A Cn/E (the
 // sample's E and Cn: a FEM departing linearly from the rigid limit F); at E/Cn = V the run
 // has no failure (criterion none); with U every run records a measured integration check,
@@ -17,11 +17,34 @@
 #include <string>
 #include <thread>
 
+#include "cellbreak/meshes/result_io.hpp"
 #include "cellbreak/meshes/sample_io.hpp"
 #include "synthetic_result.hpp"
 
 namespace fs = std::filesystem;
 using namespace cellbreak::meshes;
+
+// The sample's top-most and bottom-most vertices on the platens, carrying the run's Fc: a
+// contact set that `cellbreak limit` can solve, as a real run records one.
+void add_platen_contacts(const Sample& sample, const fs::path& file) {
+  Result r = read_result(file);
+  int top = 0, bottom = 0;
+  for (int v = 0; v < static_cast<int>(sample.vertices.size()); ++v) {
+    if (sample.vertices[v].y > sample.vertices[top].y) top = v;
+    if (sample.vertices[v].y < sample.vertices[bottom].y) bottom = v;
+  }
+  const auto cell_of = [&](int vertex) {
+    for (int c = 0; c < static_cast<int>(sample.cells.size()); ++c)
+      for (int v : sample.cells[c])
+        if (v == vertex) return c;
+    return -1;
+  };
+  const double f = r.peak.force;
+  r.platen_contacts = {
+      {Platen::kTop, top, cell_of(top), sample.vertices[top], {0.0, -f}},
+      {Platen::kBottom, bottom, cell_of(bottom), sample.vertices[bottom], {0.0, f}}};
+  write_result(r, file);
+}
 
 int main(int argc, char** argv) {
   if (argc < 5 || std::string(argv[3]) != "-o") {
@@ -32,6 +55,7 @@ int main(int argc, char** argv) {
   const fs::path sample_path = argv[2], dir = argv[4];
   double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0, slope = 0.0, no_failure_ecn = -1.0;
   double unconverged_ecn = -1.0;
+  bool contacts = false;
   for (int i = 5; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const double value = std::atof(argv[i + 1]);
@@ -47,6 +71,8 @@ int main(int argc, char** argv) {
       no_failure_ecn = value;
     else if (key == "--unconverged-if-ecn")
       unconverged_ecn = value;
+    else if (key == "--platen-contacts")
+      contacts = value != 0.0;
   }
   try {
     const Sample sample = read_sample(sample_path);
@@ -63,6 +89,7 @@ int main(int argc, char** argv) {
         unconverged_ecn < 0 ? "" : (unconverged ? "unconverged" : "converged");
     cellbreak::compare::testing::write_synthetic_run(
         sample, sample_path, method, factor + slope / young_over_cn, dir, failed, integration);
+    if (contacts) add_platen_contacts(sample, dir / "result.json");
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fake solver: %s\n", e.what());
     return 1;

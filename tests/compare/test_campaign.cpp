@@ -458,5 +458,34 @@ TEST_F(Campaign, ElasticRunOverItsBoundIsBesideARigidGrainVerdict) {
   EXPECT_EQ(beside, 1);
 }
 
+// A run's own platen contacts get their limit load whether or not its step has a time limit
+// (0, the default, means none, not "skip the limit").
+TEST_F(Campaign, RunLimitIsComputedWithAndWithoutAStepTimeLimit) {
+  const fs::path dir = fresh_dir("run_limit");
+  json j = tiny_campaign();
+  j["eta"] = {1};
+  j["theta_deg"] = {0};
+  j["methods"] = {"dem"};
+  j["commands"].erase("fem");
+  j["commands"]["dem"]["args"].push_back("--platen-contacts");
+  j["commands"]["dem"]["args"].push_back("1");
+  for (const double timeout : {0.0, 600.0}) {
+    j["commands"]["dem"]["timeout_seconds"] = timeout;
+    const fs::path out = dir / ("out_" + std::to_string(static_cast<int>(timeout)));
+    const auto o = run_cellbreak(
+        {"campaign",
+         write_campaign(dir / ("in_" + std::to_string(static_cast<int>(timeout))), j).string(),
+         "-o", out.string()},
+        dir / ("log_" + std::to_string(static_cast<int>(timeout))));
+    EXPECT_EQ(o.exit_code, 0) << timeout;
+    EXPECT_TRUE(fs::exists(out / "eta_1/config_0/theta_0/dem/limit/result.json")) << timeout;
+    const json s = json::parse(read_text(out / "report" / "summary.json"));
+    ASSERT_EQ(s["runs"].size(), 1u);
+    EXPECT_EQ(s["runs"][0]["limit"]["status"], "optimal") << timeout;
+    EXPECT_EQ(s["runs"][0]["limit"]["contacts"], 2) << timeout;
+    EXPECT_TRUE(s["runs"][0]["limit"]["fc_over_limit"].is_number()) << timeout;
+  }
+}
+
 }  // namespace
 }  // namespace cellbreak::compare
