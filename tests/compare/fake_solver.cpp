@@ -3,7 +3,7 @@
 // curve.csv, an interfaces .vtp and a .pvd, all deterministic functions of the sample.
 // Usage: compare_fake_solver METHOD SAMPLE -o DIR [--strength-factor F] [--sleep S]
 //        [--fail-if-theta T] [--compliance-slope A] [--no-failure-if-ecn V]
-//        [--unconverged-if-ecn U] [--platen-contacts 1]
+//        [--unconverged-if-ecn U] [--platen-contacts 1] [--first-loss S]
 // The outputs are those of synthetic_result.hpp, with the strength factor F + A Cn/E (the
 // sample's E and Cn: a FEM departing linearly from the rigid limit F); at E/Cn = V the run
 // has no failure (criterion none); with U every run records a measured integration check,
@@ -56,6 +56,8 @@ int main(int argc, char** argv) {
   double factor = 1.0, sleep_s = 0.0, fail_theta = -1.0, slope = 0.0, no_failure_ecn = -1.0;
   double unconverged_ecn = -1.0;
   bool contacts = false;
+  bool first_loss = false;
+  double first_loss_value = 0.0;
   for (int i = 5; i + 1 < argc; i += 2) {
     const std::string key = argv[i];
     const double value = std::atof(argv[i + 1]);
@@ -73,6 +75,10 @@ int main(int argc, char** argv) {
       unconverged_ecn = value;
     else if (key == "--platen-contacts")
       contacts = value != 0.0;
+    else if (key == "--first-loss") {
+      first_loss = true;
+      first_loss_value = value;
+    }
   }
   try {
     const Sample sample = read_sample(sample_path);
@@ -90,6 +96,12 @@ int main(int argc, char** argv) {
     cellbreak::compare::testing::write_synthetic_run(
         sample, sample_path, method, factor + slope / young_over_cn, dir, failed, integration);
     if (contacts) add_platen_contacts(sample, dir / "result.json");
+    if (first_loss) {  // the DEM's record of its first loss of equilibrium, as given
+      Result r = read_result(dir / "result.json");
+      r.solver_statistics["first_loss"] = {
+          {"step", 1}, {"force", 1.0}, {"sigma_c_over_cn", first_loss_value}};
+      write_result(r, dir / "result.json");
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "fake solver: %s\n", e.what());
     return 1;

@@ -487,5 +487,40 @@ TEST_F(Campaign, RunLimitIsComputedWithAndWithoutAStepTimeLimit) {
   }
 }
 
+// The DEM's first loss is read into the summary (runs[], strength_causes); a first_loss that is
+// not a finite number >= 0 leaves the run unanalysed, its error naming the field.
+TEST_F(Campaign, FirstLossIsReadAndABadOneNamesItsField) {
+  const fs::path dir = fresh_dir("first_loss");
+  json j = tiny_campaign();
+  j["eta"] = {1};
+  j["theta_deg"] = {0, 45};
+  j["methods"] = {"dem"};
+  j["commands"].erase("fem");
+  for (const std::string value : {"0.5", "-1"}) {
+    json c = j;
+    c["commands"]["dem"]["args"].push_back("--first-loss");
+    c["commands"]["dem"]["args"].push_back(value);
+    const fs::path out = dir / ("out" + value);
+    (void)run_cellbreak(
+        {"campaign", write_campaign(dir / ("in" + value), c).string(), "-o", out.string()},
+        dir / ("log" + value));
+    const json s = json::parse(read_text(out / "report" / "summary.json"));
+    ASSERT_EQ(s["runs"].size(), 2u);
+    if (value == "0.5") {
+      EXPECT_EQ(s["runs"][0]["first_loss_sigma_c_over_cn"], 0.5);
+      ASSERT_EQ(s["strength_causes"].size(), 1u);
+      EXPECT_EQ(s["strength_causes"][0]["first_loss_sigma_c_over_cn"]["n"], 2);
+      EXPECT_EQ(s["strength_causes"][0]["first_loss_sigma_c_over_cn"]["mean"], 0.5);
+    } else {
+      EXPECT_FALSE(s["runs"][0]["ok"].get<bool>());
+      ASSERT_EQ(s["failed_runs"].size(), 2u);
+      const std::string error = s["failed_runs"][0]["error"];
+      EXPECT_NE(error.find("solver_statistics.first_loss.sigma_c_over_cn"), std::string::npos)
+          << error;
+      EXPECT_NE(error.find("result.json"), std::string::npos) << error;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cellbreak::compare
