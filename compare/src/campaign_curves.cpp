@@ -285,9 +285,8 @@ std::vector<SweepPoint> fem_rigid_points(const CampaignSpec& spec,
   std::vector<SweepPoint> out;
   for (double eta : fem_rigid_eta(spec)) {
     for (double theta : fem_rigid_theta_deg(spec)) {
-      out.push_back(
-          sweep_point(runs, 0.0, eta, theta, fem_rigid_configurations(spec),
-                      [](const Job& job) { return job.rigid_grains && job.variant.empty(); }));
+      out.push_back(sweep_point(runs, 0.0, eta, theta, fem_rigid_configurations(spec),
+                                [](const Job& job) { return rigid_primary(job); }));
     }
   }
   return out;

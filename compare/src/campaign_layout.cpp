@@ -12,6 +12,10 @@ bool same_sample(const RunKey& a, const RunKey& b) {
   return a.eta == b.eta && a.configuration == b.configuration && a.theta_deg == b.theta_deg;
 }
 
+bool rigid_primary(const Job& job) {
+  return job.method == "fem" && job.rigid_grains && job.variant.empty();
+}
+
 std::string run_label(const RunKey& run) {
   return fmt::format("eta_{}/config_{}/theta_{}", run.eta, run.configuration, run.theta_deg);
 }

@@ -61,7 +61,7 @@ double ratio_or_missing(double fc, double limit, bool has_failure) {
 
 bool refereed(const LoadedRun& r, const CampaignSpec& spec) {
   if (!r.ok) return false;
-  if (r.job.method == "fem" && spec.fem_rigid) return r.job.rigid_grains && r.job.variant.empty();
+  if (r.job.method == "fem" && spec.fem_rigid) return rigid_primary(r.job);
   return r.job.primary;
 }
 

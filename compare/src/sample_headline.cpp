@@ -23,8 +23,7 @@ SampleHeadline sample_headline(const CampaignSummary& s) {
   if (!s.spec.fem_rigid) return h;
   std::map<Key, const LoadedRun*> rigid;
   for (const LoadedRun& r : s.runs) {
-    if (r.job.method == "fem" && r.job.rigid_grains && r.job.variant.empty())
-      rigid[key_of(r.job.run)] = &r;
+    if (rigid_primary(r.job)) rigid[key_of(r.job.run)] = &r;
   }
   for (const LoadedRun& dem : s.runs) {
     if (dem.job.method != "dem" || !dem.job.primary) continue;

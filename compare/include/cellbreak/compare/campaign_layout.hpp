@@ -42,6 +42,8 @@ std::vector<std::string> job_arguments(const StepCommand& step, const Job& job);
 
 // The same (eta, configuration, theta): the same sample.
 bool same_sample(const RunKey& a, const RunKey& b);
+// The rigid-grain FEM's own run of a sample (not a path-spread variant of it).
+bool rigid_primary(const Job& job);
 
 std::filesystem::path run_directory(const std::filesystem::path& root, const RunKey& run);
 // DIR/eta_E/config_C/theta_T/<directory_name>: where the job writes its run.
