@@ -40,6 +40,7 @@ add_library(cellbreak_compare
   src/report_sample_tables.cpp
   src/report_writer.cpp
   src/results_page.cpp
+  src/run_table_csv.cpp
 )
 target_include_directories(cellbreak_compare PUBLIC include PRIVATE src)
 target_link_libraries(cellbreak_compare PUBLIC cellbreak_meshes nlohmann_json::nlohmann_json

@@ -6,6 +6,7 @@
 #include "cellbreak/compare/gnuplot_figure.hpp"
 #include "cellbreak/compare/report_figures.hpp"
 #include "cellbreak/compare/reproduction_table.hpp"
+#include "cellbreak/compare/run_table_csv.hpp"
 #include "cellbreak/compare/summary_json.hpp"
 #include "cellbreak/meshes/atomic_file.hpp"
 #include "cellbreak/meshes/error.hpp"
@@ -95,7 +96,9 @@ std::string regenerate_command(const CampaignSpec& spec, const std::string& labe
 void write_results_page(const CampaignSummary& s, const fs::path& root, const fs::path& out,
                         const std::string& version) {
   fs::create_directories(out);
-  write_file_atomically(out / "summary.json", summary_to_json(s).dump(1) + "\n");
+  const nlohmann::json summary = summary_to_json(s);
+  write_file_atomically(out / "summary.json", page_summary(summary).dump(1) + "\n");
+  write_file_atomically(out / kRunsTableFile, runs_csv(summary));
   write_file_atomically(out / "reproduction.md", reproduction_markdown(s, version));
   write_file_atomically(out / "campaign.json", campaign_to_json(s.spec).dump(2) + "\n");
   std::string figures;

@@ -7,6 +7,7 @@
 
 #include "cellbreak/compare/campaign_analysis.hpp"
 #include "cellbreak/compare/campaign_file.hpp"
+#include "cellbreak/compare/run_table_csv.hpp"
 #include "cellbreak/meshes/error.hpp"
 #include "cellbreak/meshes/json_file.hpp"
 
@@ -117,6 +118,17 @@ std::vector<std::string> check_summary_file(const std::filesystem::path& path) {
   }
   std::vector<std::string> problems = check_summary(j);
   for (std::string& p : problems) p = path.string() + ": " + p;
+  if (j.is_object() && j.contains("runs_table")) {
+    // A results page: the per-run detail is in a table beside the summary.
+    const json& name = j["runs_table"];
+    if (!name.is_string() || name.get<std::string>().empty() ||
+        std::filesystem::path(name.get<std::string>()).has_parent_path()) {
+      problems.push_back(path.string() + ": runs_table: not a file name beside the summary");
+    } else {
+      for (std::string& p : check_runs_table(j, path.parent_path() / name.get<std::string>()))
+        problems.push_back(std::move(p));
+    }
+  }
   return problems;
 }
 

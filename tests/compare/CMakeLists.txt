@@ -3,6 +3,7 @@ cellbreak_add_test(compare_analysis_tests
           test_critical_angle.cpp test_rigid_limit.cpp test_strength_ratio_limit.cpp
           test_fem_subset.cpp test_reproduction_table.cpp test_results_paper.cpp
           test_limit_referee.cpp test_strength_causes.cpp test_sample_headline.cpp
+          test_run_table_csv.cpp
   LIBS cellbreak_compare)
 target_compile_definitions(compare_analysis_tests PRIVATE
   CELLBREAK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,13 +1,15 @@
 // `cellbreak report DIR --results-page OUT` and `cellbreak campaign ... --job NAME` on a
 // campaign of the fake solver (campaign_fixture.hpp): the page holds the report's
-// summary.json byte for byte, reproduction.md, campaign.json and every figure, no per-run
-// file, and for every job the one command that regenerates it; that command, run in a
-// fresh directory from the page's campaign.json, runs that job alone and gives the same
-// strength. A name that is not a job is one line, exit 2, nothing written.
+// summary.json with each run's detail moved, value for value, into runs.csv, reproduction.md,
+// campaign.json and every figure, no per-run file, and for every job the one command that
+// regenerates it; that command, run in a fresh directory from the page's campaign.json, runs that
+// job alone and gives the same strength. A name that is not a job is one line, exit 2, nothing
+// written.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +20,7 @@
 #include "cellbreak/compare/campaign_file.hpp"
 #include "cellbreak/compare/report_figures.hpp"
 #include "cellbreak/compare/results_page.hpp"
+#include "cellbreak/compare/run_table_csv.hpp"
 #include "cellbreak/compare/summary_check.hpp"
 
 namespace cellbreak::compare {
@@ -26,6 +29,13 @@ namespace {
 using namespace campaign_testing;
 namespace fs = std::filesystem;
 using nlohmann::json;
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
 
 double sigma_c_of(const fs::path& job_dir) {
   return json::parse(read_text(job_dir / "result.json"))["peak"]["sigma_c_over_cn"].get<double>();
@@ -43,8 +53,34 @@ TEST_F(Campaign, ResultsPageListsEveryRunWithTheCommandThatRegeneratesIt) {
       run_cellbreak({"report", out.string(), "--results-page", page.string()}, dir / "log_report");
   ASSERT_EQ(report.exit_code, 0) << last_line_of(dir / "log_report" / "stderr.txt");
 
-  EXPECT_EQ(read_text(page / "summary.json"), read_text(out / "report" / "summary.json"));
+  // The report's summary, each run's detail moved into runs.csv: no value lost or changed.
+  const json full = json::parse(read_text(out / "report" / "summary.json"));
+  EXPECT_EQ(read_text(page / "summary.json"), page_summary(full).dump(1) + "\n");
   EXPECT_EQ(check_summary_file(page / "summary.json"), std::vector<std::string>{});
+  const std::vector<std::string> table = lines_of(read_text(page / kRunsTableFile));
+  ASSERT_EQ(table.size(), full["runs"].size() + 1);
+  const std::vector<std::string> header = parse_csv_line(table[0], "runs.csv");
+  int compared = 0;
+  for (std::size_t row = 0; row < full["runs"].size(); ++row) {
+    const std::vector<std::string> cells = parse_csv_line(table[row + 1], "runs.csv");
+    ASSERT_EQ(cells.size(), header.size());
+    for (std::size_t c = 0; c < header.size(); ++c) {
+      std::string pointer = "/" + header[c];
+      std::replace(pointer.begin(), pointer.end(), '.', '/');
+      const json& run = full["runs"][row];
+      const json::json_pointer at(pointer);
+      if (!run.contains(at) || run[at].is_null()) {
+        EXPECT_EQ(cells[c], "") << row << " " << header[c];
+      } else if (run[at].is_number()) {
+        EXPECT_EQ(json::parse(cells[c]), run[at]) << row << " " << header[c];  // exact
+        ++compared;
+      } else {
+        EXPECT_EQ(cells[c], run[at].is_string() ? run[at].get<std::string>() : run[at].dump())
+            << row << " " << header[c];
+      }
+    }
+  }
+  EXPECT_GT(compared, 12 * 20);  // the analyses' numbers are there, not only the labels
   EXPECT_EQ(read_text(page / "reproduction.md"), read_text(out / "report" / "reproduction.md"));
   const json summary = json::parse(read_text(page / "summary.json"));
   EXPECT_EQ(campaign_to_json(read_campaign_file(page / "campaign.json")),

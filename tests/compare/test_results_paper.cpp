@@ -5,6 +5,7 @@
 // preset's whole campaign, every job accounted for.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <string>
 #include <vector>
@@ -22,6 +23,12 @@ const std::string kSummary = std::string(CELLBREAK_SOURCE_DIR) + "/docs/results/
 
 TEST(ResultsPaper, StoredSummaryPassesTheCheck) {
   EXPECT_EQ(check_summary_file(kSummary), std::vector<std::string>{});
+}
+
+// The stored page must stay small enough to keep in the repository (docs/compare.md,
+// *Why runs.csv*).
+TEST(ResultsPaper, StoredSummaryIsUnderTwoMebibytes) {
+  EXPECT_LT(std::filesystem::file_size(kSummary), 2u * 1024u * 1024u);
 }
 
 TEST(ResultsPaper, StoredSummaryIsThePaperPresetsWholeCampaign) {

@@ -2,7 +2,8 @@
 // committed under docs/results/): its format and version, its campaign spec (read as
 // strictly as a campaign file), every (eta, theta) of that spec present in the DEM's
 // curves (and the FEM's (eta, theta) in the FEM's), the counts matching the runs listed,
-// the sections the report is made from, and no number that is not finite. Returns the
+// the sections the report is made from, and no number that is not finite; for a results
+// page's summary (`runs_table`), also its runs.csv beside it (run_table_csv.hpp). Returns the
 // problems found, one line each; empty when the summary passes.
 #pragma once
 
