@@ -35,17 +35,20 @@ CampaignSpec campaign_preset(const std::string& name) {
     // preset's samples (docs/compare.md, "The tolerance of the rigid-grain verdict"): the
     // DEM's equilibrium window (up to 3.65 %) plus the FEM's n / 2n and K / 10 K (0.09 %).
     c.tolerances.strength_ratio = 0.04;
-    // Two DEM paths measured on every sample (docs/compare.md, "The solver-path spread"): the
+    // Three DEM paths measured on every sample (docs/compare.md, "The solver-path spread"): the
     // sweep order and the fixed increment move the peak of a path-dependent sample by up to
-    // 7 % (eta 1, theta 0) and 64 % (eta 3, theta 90); where they exceed the tolerance above,
-    // the headline there is judged within them. The NLGS tolerance / 10 moves every sample by
+    // 7 % (eta 1, theta 0) and 64 % (eta 3, theta 90), and a hold of a fifth of the default
+    // (1 000 steps) by up to 36 % (eta 3, theta 0: a flow that regains equilibrium between
+    // 1 000 and 2 500 steps is then a failure); where they exceed the tolerance above, the
+    // headline there is judged within them. The NLGS tolerance / 10 moves every sample by
     // 0.3 % or less at three times the cost, and the FEM's n / 2n by 0.08 %: not rerun here.
     PathSpreadSpec spread;
     spread.eta = c.eta;
     spread.theta_deg = c.theta_deg;
     spread.configurations = 1;
     spread.dem = {{"sweep-order", {"--sweep-streams", "1"}},
-                  {"fixed-increment", {"--max-load-increment", "0"}}};
+                  {"fixed-increment", {"--max-load-increment", "0"}},
+                  {"hold-1000", {"--hold-steps", "1000"}}};
     c.path_spread = spread;
   } else if (name == "paper") {
     c.name = "paper";

@@ -81,14 +81,15 @@ TEST(CampaignFile, PresetsAndRoundTrip) {
   EXPECT_EQ(quick.fem.args, (std::vector<std::string>{"--integration", "implex-corrected",
                                                       "--steps-to-peak", "160"}));
   const auto jobs = campaign_jobs(quick);
-  // ... and the DEM again on two other paths per sample (path_spread): 8 x 2 more.
-  EXPECT_EQ(jobs.size(), 40u);
+  // ... and the DEM again on three other paths per sample (path_spread): 8 x 3 more.
+  EXPECT_EQ(jobs.size(), 48u);
   ASSERT_TRUE(quick.path_spread.has_value());
-  EXPECT_EQ(quick.path_spread->dem.size(), 2u);
+  EXPECT_EQ(quick.path_spread->dem.size(), 3u);
+  EXPECT_EQ(quick.path_spread->dem[2].args, (std::vector<std::string>{"--hold-steps", "1000"}));
   EXPECT_TRUE(quick.path_spread->fem_rigid.empty());
   EXPECT_EQ(std::count_if(jobs.begin(), jobs.end(),
                           [](const Job& j) { return j.method == "dem" && !j.variant.empty(); }),
-            16);
+            24);
   EXPECT_EQ(std::count_if(jobs.begin(), jobs.end(),
                           [](const Job& j) {
                             return j.rigid_grains && j.directory_name == "fem_rigid" && !j.primary;
