@@ -105,15 +105,22 @@ class BrazilianRun {
     return finder.fragment_of_cell();
   }
 
-  // The failure criterion on the committed state of step_.
+  // The failure criterion on the committed state of step_. With the control on the defect,
+  // a candidate peak kept over the bound (after its rejections: a cascade that no smaller
+  // step avoids) is not in equilibrium with the law within the bound; like a DEM step out of
+  // equilibrium, its force cannot be Fc (docs/fem.md, *Integration error*).
   meshes::StepVerdict observe(double force) {
     update_cohesive();
     const bool lost =
         failure_.peak_step() >= 0 && force < parameters_.stop_fraction * failure_.peak_force();
+    const bool counts =
+        !integration_control_ || failure_.failed() ||
+        step_log_.back().indicators.integration_defect <= parameters_.integration_bound;
+    step_log_.back().integration.counted_for_strength = counts;
     const meshes::StepVerdict v = failure_.observe({.step = step_,
                                                     .cohesive = &cohesive_,
                                                     .equilibrium_lost = lost,
-                                                    .counts_for_strength = true,
+                                                    .counts_for_strength = counts,
                                                     .strength_force = force,
                                                     .carried_force = force});
     if (v.new_peak) {

@@ -34,7 +34,16 @@ IntegrationSummary summarise_integration(const std::vector<StepIntegrationError>
   if (peak_step >= 2 && static_cast<std::size_t>(peak_step) < steps.size())
     s.peak_defect = relative_defect(steps[static_cast<std::size_t>(peak_step)]);
   s.work_fraction = platen_work > 0.0 ? work / platen_work : 0.0;
-  s.error = std::max(s.peak_defect, std::abs(s.work_fraction));
+  const double fc = peak_step >= 0 && static_cast<std::size_t>(peak_step) < steps.size()
+                        ? steps[static_cast<std::size_t>(peak_step)].force
+                        : 0.0;
+  for (std::size_t k = 2; k < steps.size(); ++k) {
+    if (steps[k].counted_for_strength) continue;
+    ++s.steps_not_counted;
+    const double shown = steps[k].force - steps[k].defect;
+    if (shown > fc) s.not_counted_excess = std::max(s.not_counted_excess, 1.0 - fc / shown);
+  }
+  s.error = std::max({s.peak_defect, std::abs(s.work_fraction), s.not_counted_excess});
   s.converged = s.error <= bound;
   return s;
 }
@@ -45,6 +54,8 @@ nlohmann::json to_json(const IntegrationSummary& s) {
                         {"converged", s.converged},
                         {"peak_defect", s.peak_defect},
                         {"work_fraction", s.work_fraction},
+                        {"steps_not_counted", s.steps_not_counted},
+                        {"not_counted_excess", s.not_counted_excess},
                         {"largest_step_defect", s.largest_step_defect},
                         {"largest_step", s.largest_step}};
 }

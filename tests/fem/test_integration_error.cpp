@@ -49,6 +49,33 @@ TEST(IntegrationError, PeakStepDefectAndWorkToThePeakMakeTheRunsFigure) {
   EXPECT_TRUE(s.converged);
 }
 
+// A step kept over the bound is not a candidate for Fc (brazilian_run.cpp); what it still
+// shows above Fc once its defect is taken off is the share of its load that Fc misses.
+TEST(IntegrationError, StepsNotCountedForFcAddWhatTheyShowAboveIt) {
+  std::vector<StepIntegrationError> steps(6);
+  steps[2] = {.defect = 1.0, .work = 0.0, .force = 200.0, .platen_work = 10.0};  // Fc
+  steps[3] = {.defect = 600.0, .work = 0.0, .force = 350.0, .platen_work = 10.0};
+  steps[3].counted_for_strength = false;  // a spike that its defect explains: 350 - 600 < Fc
+  steps[4] = {.defect = 10.0, .work = 0.0, .force = 190.0, .platen_work = 10.0};
+  IntegrationSummary s = summarise_integration(steps, 2, 0.01);
+  EXPECT_EQ(s.steps_not_counted, 1);
+  EXPECT_EQ(s.not_counted_excess, 0.0);
+  EXPECT_DOUBLE_EQ(s.error, 1.0 / 200.0);
+  EXPECT_TRUE(s.converged);
+  steps[4].counted_for_strength = false;  // 190 - 10 < 200: shows nothing above Fc either
+  steps[5] = {.defect = 50.0, .work = 0.0, .force = 300.0, .platen_work = 10.0};
+  steps[5].counted_for_strength = false;  // 300 - 50 = 250: Fc misses a fifth of it
+  s = summarise_integration(steps, 2, 0.01);
+  EXPECT_EQ(s.steps_not_counted, 3);
+  EXPECT_DOUBLE_EQ(s.not_counted_excess, 1.0 - 200.0 / 250.0);
+  EXPECT_DOUBLE_EQ(s.error, 0.2);
+  EXPECT_FALSE(s.converged);
+  // No step counted (the probe is the peak, Fc = 0): all of the load is missed.
+  s = summarise_integration(steps, 1, 0.01);
+  EXPECT_DOUBLE_EQ(s.not_counted_excess, 1.0);
+  EXPECT_FALSE(s.converged);
+}
+
 meshes::Result chord_run(const std::string& integration, int steps_to_peak) {
   FemParameters p;
   p.integration = integration;
@@ -204,6 +231,43 @@ TEST(IntegrationError, StepControlKeepsTheRigidPeakUnderItsLimitLoad) {
   EXPECT_GT(off_ratio, 1.005);
   // Pinned: rigid grains' n against 2n moves the test sample's strength by 1e-5 (docs/fem.md).
   EXPECT_NEAR(on.peak.sigma_c_over_cn, 0.7486, 0.002);
+}
+
+// A cascade step that no smaller step avoids is kept over the bound after its rejections;
+// its force is then no candidate for Fc (brazilian_run.cpp). On the paper campaign's eta = 6,
+// theta = 0, configuration 0 sample (N0 = 400) the first rupture is such a step: the force
+// jumps from 452 867 to 752 171 N with a defect of 1.81 Fc (extrapolated tractions up to
+// 4.6 Cn at points the corrector left on IMPL-EX) and the disk splits at the next step. Taken
+// as Fc it was 1.34 times the limit load of the run's own contacts, which the lower-bound
+// theorem forbids. Not counted, Fc is the largest force within the bound: sigma_c/Cn 0.71538
+// at n = 160 and 0.71537 at n = 320, 0.997 of that limit (docs/measurements.md).
+TEST(IntegrationError, ACascadeStepOverTheBoundIsNotTheRigidPeak) {
+  meshes::GeneratorParameters g;
+  g.eta = 6.0;
+  g.n_reference = 400;
+  const meshes::Sample sample = meshes::generate_sample(g);
+  FemParameters p;
+  p.grains = "rigid";
+  p.integration = "implex-corrected";
+  p.steps_to_peak = 160;
+  p.output_every = 0;
+  const meshes::Result r = run_brazilian(sample, p, {}, "generated");
+  const auto& i = r.solver_statistics.at("integration_error");
+  const double ratio = fc_over_own_limit(sample, r);
+  std::printf(
+      "[ figures  ] rigid eta 6 theta 0, N0 400: sigma_c/Cn %.5f at step %d, Fc/limit %.4f, "
+      "error %.4g, steps not counted %d\n",
+      r.peak.sigma_c_over_cn, r.peak.step, ratio, r.integration.error,
+      i.at("steps_not_counted").get<int>());
+  EXPECT_EQ(r.stop_reason, meshes::StopReason::kFailed);
+  EXPECT_GE(i.at("steps_not_counted").get<int>(), 1);
+  EXPECT_EQ(i.at("not_counted_excess").get<double>(), 0.0);  // the spike is its defect
+  EXPECT_TRUE(r.integration.converged) << r.integration.error;
+  // The theorem, with the Newton tolerance's room; a mechanism sits at its limit load.
+  EXPECT_LE(ratio, 1.0 + 1e-6);
+  EXPECT_GE(ratio, 0.99);
+  // Pinned: n against 2n moves it by 1.2e-5.
+  EXPECT_NEAR(r.peak.sigma_c_over_cn, 0.71538, 0.0007);
 }
 
 }  // namespace
