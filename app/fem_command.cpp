@@ -133,6 +133,11 @@ void add_step_options(CLI::App* cmd, fem::FemParameters& p) {
       ->capture_default_str();
   add_quantity(cmd, "--max-steps", p.max_steps, "Load-step budget", kMaxSteps)
       ->capture_default_str();
+  add_quantity(cmd, "--stall-steps", p.stall_steps,
+               "With the integration control on: stop (integration-stalled) after this many "
+               "candidate peaks in a row kept over the integration bound",
+               kMaxSteps)
+      ->capture_default_str();
   add_quantity(cmd, "--max-cuts", p.max_cuts, "Successive step halvings before giving up", kMaxCuts)
       ->capture_default_str();
   add_quantity(cmd, "--max-newton", p.max_newton, "Newton iterations per attempt", kMaxNewton)

@@ -117,6 +117,7 @@ class BrazilianRun {
         !integration_control_ || failure_.failed() ||
         step_log_.back().indicators.integration_defect <= parameters_.integration_bound;
     step_log_.back().integration.counted_for_strength = counts;
+    not_counted_in_a_row_ = counts ? 0 : not_counted_in_a_row_ + 1;
     const meshes::StepVerdict v = failure_.observe({.step = step_,
                                                     .cohesive = &cohesive_,
                                                     .equilibrium_lost = lost,
@@ -287,6 +288,10 @@ class BrazilianRun {
       if (periodic || verdict.failed_now) output(step_, failure_.fragments().fragment_of_cell());
       if (verdict.stop) {
         stop_reason_ = meshes::StopReason::kFailed;
+        return;
+      }
+      if (not_counted_in_a_row_ >= parameters_.stall_steps) {
+        stop_reason_ = meshes::StopReason::kIntegrationStalled;
         return;
       }
     }
@@ -461,6 +466,7 @@ class BrazilianRun {
   int corrector_cuts_ = 0;         // steps cut because the implicit corrector cycled
   int implex_fallback_steps_ = 0;  // steps kept with the IMPL-EX predictor's state
   int rejected_steps_ = 0;
+  int not_counted_in_a_row_ = 0;  // candidate peaks kept over the bound in a row
   std::array<int, kStepIndicatorCount> limited_by_{};
   struct StepLogEntry {
     StepIndicators indicators;

@@ -57,6 +57,7 @@ void validate(const FemParameters& p) {
               p.integration_control == "off",
           "--integration-control must be auto, on or off, got '" + p.integration_control + "'");
   require(p.max_steps >= 1, "--max-steps must be >= 1");
+  require(p.stall_steps >= 1, "--stall-steps must be >= 1");
   require(p.max_cuts >= 0 && p.max_cuts <= 40, "--max-cuts must be in [0, 40]");
   require(p.max_newton >= 1, "--max-newton must be >= 1");
   // The residual is assembled on a grid of 2^-44 Cn d (partition-independent sums): a
@@ -99,6 +100,7 @@ nlohmann::json to_json(const FemParameters& p) {
       {"integration_bound", p.integration_bound},
       {"integration_control", integration_control_on(p) ? "on" : "off"},
       {"max_steps", p.max_steps},
+      {"stall_steps", p.stall_steps},
       {"max_cuts", p.max_cuts},
       {"max_newton", p.max_newton},
       {"newton_tolerance", p.newton_tolerance},

@@ -70,17 +70,21 @@ const char* to_string(StopReason reason) {
       return "newton-failed";
     case StopReason::kNonFinite:
       return "non-finite";
+    case StopReason::kIntegrationStalled:
+      return "integration-stalled";
   }
   return "max-steps";
 }
 
 StopReason stop_reason_from_string(const std::string& text, const std::string& source) {
-  for (auto r : {StopReason::kFailed, StopReason::kMaxSteps, StopReason::kPlatenTravel,
-                 StopReason::kNewtonFailed, StopReason::kNonFinite}) {
+  for (auto r :
+       {StopReason::kFailed, StopReason::kMaxSteps, StopReason::kPlatenTravel,
+        StopReason::kNewtonFailed, StopReason::kNonFinite, StopReason::kIntegrationStalled}) {
     if (text == to_string(r)) return r;
   }
   throw InputError(source + ": unknown stop reason '" + text +
-                   "' (failed, max-steps, platen-travel, newton-failed, non-finite)");
+                   "' (failed, max-steps, platen-travel, newton-failed, non-finite, "
+                   "integration-stalled)");
 }
 
 bool is_solver_failure(StopReason reason) {

@@ -270,5 +270,39 @@ TEST(IntegrationError, ACascadeStepOverTheBoundIsNotTheRigidPeak) {
   EXPECT_NEAR(r.peak.sigma_c_over_cn, 0.71538, 0.0007);
 }
 
+// Where the mechanism flows at its limit load and the corrector leaves points at the corner of
+// the caps on IMPL-EX, every step is a candidate peak whose defect a smaller step does not
+// bring down (docs/fem.md, *Known limits*): on the quick preset's eta = 3, theta = 60 sample
+// from step 814 on, to the end of the 3 000-step budget. The run stops once `stall_steps`
+// such steps came in a row, with its largest counted load as a lower bound at the limit load
+// of its own contacts (measured: sigma_c/Cn 0.80476, 0.990 of it, at step 813).
+TEST(IntegrationError, ARunWhoseIntegrationCannotFollowItsMechanismStopsAsStalled) {
+  meshes::GeneratorParameters g;
+  g.eta = 3.0;
+  g.n_reference = 100;
+  g.lloyd_iterations = 30;
+  g.theta_deg = 60.0;
+  const meshes::Sample sample = meshes::generate_sample(g);
+  FemParameters p;
+  p.grains = "rigid";
+  p.integration = "implex-corrected";
+  p.steps_to_peak = 160;
+  p.output_every = 0;
+  p.stall_steps = 20;
+  const meshes::Result r = run_brazilian(sample, p, {}, "generated");
+  const double ratio = fc_over_own_limit(sample, r);
+  const int steps = r.solver_statistics.at("load_steps").get<int>();
+  std::printf(
+      "[ figures  ] rigid eta 3 theta 60: %s at step %d, sigma_c/Cn %.5f at step %d, "
+      "Fc/limit %.4f\n",
+      meshes::to_string(r.stop_reason), steps, r.peak.sigma_c_over_cn, r.peak.step, ratio);
+  EXPECT_EQ(r.stop_reason, meshes::StopReason::kIntegrationStalled);
+  EXPECT_FALSE(r.peak.found);
+  EXPECT_EQ(steps, r.peak.step + 20);  // the peak, then the 20 in a row
+  EXPECT_LE(ratio, 1.0 + 1e-6);
+  EXPECT_GE(ratio, 0.98);
+  EXPECT_NEAR(r.peak.sigma_c_over_cn, 0.80476, 0.002);
+}
+
 }  // namespace
 }  // namespace cellbreak::fem

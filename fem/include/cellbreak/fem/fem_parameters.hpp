@@ -61,6 +61,11 @@ struct FemParameters {
   // otherwise: with elastic grains part of the defect does not fall with the step (measured:
   // docs/fem.md "Integration error") and the run spends its budget before the peak.
   std::string integration_control = "auto";
+  // With the control on: the run stops ("integration-stalled") after this many candidate
+  // peaks in a row kept over the bound (none counts for Fc, and a smaller step did not bring
+  // the defect down): the integration cannot follow the mechanism, and the largest counted
+  // force is a lower bound (docs/fem.md "Integration error").
+  int stall_steps = 200;
   int max_steps = 3000;            // load-step budget
   int max_cuts = 12;               // successive step halvings before giving up
   int max_newton = 25;             // Newton iterations per attempt

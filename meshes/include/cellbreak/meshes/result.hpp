@@ -27,7 +27,14 @@ FailureCriterion failure_criterion_from_string(const std::string& text, const st
 // Why a run stopped, one vocabulary for both methods: failed (and ran its steps after
 // failure), the step budget, the platen's travel limit (DEM), Newton failing at the
 // smallest step (FEM), or a non-finite number in the solution (both; exit code 3).
-enum class StopReason { kFailed, kMaxSteps, kPlatenTravel, kNewtonFailed, kNonFinite };
+enum class StopReason {
+  kFailed,
+  kMaxSteps,
+  kPlatenTravel,
+  kNewtonFailed,
+  kNonFinite,
+  kIntegrationStalled
+};
 const char* to_string(StopReason reason);
 StopReason stop_reason_from_string(const std::string& text, const std::string& source);
 // The solver failed: the CLI exits with 3.
