@@ -203,17 +203,24 @@ double fc_over_own_limit(const meshes::Sample& sample, const meshes::Result& r) 
   return r.peak.force / limit::solve_limit_load(sample, problem, "the run").load;
 }
 
+// The rigid-grain runs below: the corrector at 160 steps to the estimated peak (the quick
+// preset's), no VTK.
+FemParameters rigid_corrected_160() {
+  FemParameters p;
+  p.grains = "rigid";
+  p.integration = "implex-corrected";
+  p.steps_to_peak = 160;
+  p.output_every = 0;
+  return p;
+}
+
 TEST(IntegrationError, StepControlKeepsTheRigidPeakUnderItsLimitLoad) {
   meshes::GeneratorParameters g;
   g.eta = 3.0;
   g.n_reference = 100;
   g.lloyd_iterations = 30;
   const meshes::Sample sample = meshes::generate_sample(g);
-  FemParameters p;
-  p.grains = "rigid";
-  p.integration = "implex-corrected";
-  p.steps_to_peak = 160;
-  p.output_every = 0;
+  FemParameters p = rigid_corrected_160();
   const meshes::Result on = run_brazilian(sample, p, {}, "generated");
   p.integration_control = "off";
   const meshes::Result off = run_brazilian(sample, p, {}, "generated");
@@ -246,11 +253,7 @@ TEST(IntegrationError, ACascadeStepOverTheBoundIsNotTheRigidPeak) {
   g.eta = 6.0;
   g.n_reference = 400;
   const meshes::Sample sample = meshes::generate_sample(g);
-  FemParameters p;
-  p.grains = "rigid";
-  p.integration = "implex-corrected";
-  p.steps_to_peak = 160;
-  p.output_every = 0;
+  FemParameters p = rigid_corrected_160();
   const meshes::Result r = run_brazilian(sample, p, {}, "generated");
   const auto& i = r.solver_statistics.at("integration_error");
   const double ratio = fc_over_own_limit(sample, r);
@@ -283,11 +286,7 @@ TEST(IntegrationError, ARunWhoseIntegrationCannotFollowItsMechanismStopsAsStalle
   g.lloyd_iterations = 30;
   g.theta_deg = 60.0;
   const meshes::Sample sample = meshes::generate_sample(g);
-  FemParameters p;
-  p.grains = "rigid";
-  p.integration = "implex-corrected";
-  p.steps_to_peak = 160;
-  p.output_every = 0;
+  FemParameters p = rigid_corrected_160();
   p.stall_steps = 20;
   const meshes::Result r = run_brazilian(sample, p, {}, "generated");
   const double ratio = fc_over_own_limit(sample, r);
