@@ -1,8 +1,8 @@
 // The results of a finished campaign in a form small enough to keep in a repository
 // (`cellbreak report DIR --results-page OUT`, e.g. docs/results/paper/): OUT/summary.json
 // (the report's, each run's analysis and limit loads moved into OUT/runs.csv:
-// run_table_csv.hpp), OUT/reproduction.md, OUT/campaign.json (the spec, to re-run it), every figure of the
-// report as CSV and SVG, and OUT/index.html, which shows the headline, the verdicts, the
+// run_table_csv.hpp), OUT/reproduction.md, OUT/campaign.json (the spec, to re-run it), every figure
+// of the report as CSV and SVG, and OUT/index.html, which shows the headline, the verdicts, the
 // E/Cn sweep, the reproduction table and the figures (as images beside it), and lists
 // every run with the one `cellbreak campaign ... --job NAME` command that regenerates it.
 // No per-run file (VTK, force curves, crack thumbnails): those stay in the campaign
