@@ -147,7 +147,7 @@ std::vector<std::string> check_runs_table(const json& summary, const std::filesy
       out.push_back(fmt::format("{}: {} rows, the summary lists {} runs", name, row, runs.size()));
   } catch (const InputError& e) {
     out.push_back(e.what());
-  } catch (const json::exception& e) {
+  } catch (const json::exception&) {
     out.push_back(name + ": the summary has no runs[] to check it against");
   }
   return out;
